@@ -1,0 +1,137 @@
+cmake_minimum_required(VERSION 3.21)
+project(sphdem VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Header-only SPH-DEM framework for soil-rock mixture slopes")
+
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+
+option(SPHDEM_BUILD_TESTS "Build the tests" ${PROJECT_IS_TOP_LEVEL})
+option(SPHDEM_BUILD_EXAMPLES "Build the example drivers" ${PROJECT_IS_TOP_LEVEL})
+option(SPHDEM_BUILD_BENCHMARKS "Build the Google Benchmark micro-benchmarks" ${PROJECT_IS_TOP_LEVEL})
+option(SPHDEM_ENABLE_CUDA "Build the CUDA component where nvcc is found" ON)
+option(SPHDEM_WARNINGS_AS_ERRORS "Treat compiler warnings as errors in project targets" OFF)
+option(SPHDEM_SANITIZE "Build project targets with AddressSanitizer and UBSan" OFF)
+
+# Core: header-only, needs only Eigen.
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+add_library(sphdem INTERFACE)
+add_library(sphdem::sphdem ALIAS sphdem)
+target_include_directories(sphdem INTERFACE
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_compile_features(sphdem INTERFACE cxx_std_17)
+target_link_libraries(sphdem INTERFACE Eigen3::Eigen)
+set(SPHDEM_EXPORTED sphdem)
+
+# Optional components, each its own INTERFACE target.
+find_package(TBB CONFIG QUIET)
+if(TBB_FOUND)
+  add_library(sphdem_tbb INTERFACE)
+  add_library(sphdem::tbb ALIAS sphdem_tbb)
+  target_link_libraries(sphdem_tbb INTERFACE sphdem TBB::tbb)
+  target_compile_definitions(sphdem_tbb INTERFACE SPHDEM_HAVE_TBB=1)
+  set_target_properties(sphdem_tbb PROPERTIES EXPORT_NAME tbb)
+  list(APPEND SPHDEM_EXPORTED sphdem_tbb)
+endif()
+
+find_package(nanoflann QUIET)
+if(nanoflann_FOUND)
+  target_compile_definitions(sphdem INTERFACE SPHDEM_HAVE_NANOFLANN=1)
+  target_link_libraries(sphdem INTERFACE nanoflann::nanoflann)
+endif()
+
+# Thrust on the TBB device system: the device code path, compiled by g++ alone.
+set(SPHDEM_CCCL_INCLUDE "/usr/local/cuda/include/cccl" CACHE PATH "CCCL (Thrust/CUB/libcu++) headers")
+if(TBB_FOUND AND EXISTS "${SPHDEM_CCCL_INCLUDE}/thrust/version.h")
+  add_library(sphdem_thrust_tbb INTERFACE)
+  add_library(sphdem::thrust_tbb ALIAS sphdem_thrust_tbb)
+  target_include_directories(sphdem_thrust_tbb SYSTEM INTERFACE "${SPHDEM_CCCL_INCLUDE}")
+  target_compile_definitions(sphdem_thrust_tbb INTERFACE THRUST_DEVICE_SYSTEM=THRUST_DEVICE_SYSTEM_TBB)
+  target_link_libraries(sphdem_thrust_tbb INTERFACE sphdem_tbb)
+  set_target_properties(sphdem_thrust_tbb PROPERTIES EXPORT_NAME thrust_tbb)
+  list(APPEND SPHDEM_EXPORTED sphdem_thrust_tbb)
+endif()
+
+include(CheckLanguage)
+if(SPHDEM_ENABLE_CUDA)
+  check_language(CUDA)
+endif()
+if(SPHDEM_ENABLE_CUDA AND CMAKE_CUDA_COMPILER)
+  if(NOT DEFINED CMAKE_CUDA_ARCHITECTURES)
+    set(CMAKE_CUDA_ARCHITECTURES 90)
+  endif()
+  enable_language(CUDA)
+  find_package(CUDAToolkit REQUIRED)
+  add_library(sphdem_cuda INTERFACE)
+  add_library(sphdem::cuda ALIAS sphdem_cuda)
+  target_link_libraries(sphdem_cuda INTERFACE sphdem CUDA::cudart)
+  target_compile_options(sphdem_cuda INTERFACE
+    $<$<COMPILE_LANGUAGE:CUDA>:--extended-lambda --expt-relaxed-constexpr -diag-suppress=20012,20011,20014>)
+  target_compile_definitions(sphdem_cuda INTERFACE SPHDEM_HAVE_CUDA=1)
+  set_target_properties(sphdem_cuda PROPERTIES EXPORT_NAME cuda)
+  list(APPEND SPHDEM_EXPORTED sphdem_cuda)
+  set(SPHDEM_HAVE_CUDA ON)
+endif()
+
+find_package(VTK QUIET COMPONENTS CommonCore CommonDataModel IOXML IOGeometry IOPLY FiltersCore FiltersGeneral)
+if(VTK_FOUND)
+  add_library(sphdem_vtk INTERFACE)
+  add_library(sphdem::vtk ALIAS sphdem_vtk)
+  target_link_libraries(sphdem_vtk INTERFACE sphdem ${VTK_LIBRARIES})
+  target_compile_definitions(sphdem_vtk INTERFACE SPHDEM_HAVE_VTK=1)
+  set_target_properties(sphdem_vtk PROPERTIES EXPORT_NAME vtk)
+  list(APPEND SPHDEM_EXPORTED sphdem_vtk)
+endif()
+
+# Warnings and sanitizers for the project's own targets only (never global flags).
+add_library(sphdem_project_options INTERFACE)
+target_compile_options(sphdem_project_options INTERFACE
+  $<$<COMPILE_LANGUAGE:CXX>:-Wall -Wextra -Wpedantic>)
+if(SPHDEM_WARNINGS_AS_ERRORS)
+  target_compile_options(sphdem_project_options INTERFACE $<$<COMPILE_LANGUAGE:CXX>:-Werror>)
+endif()
+if(SPHDEM_SANITIZE)
+  target_compile_options(sphdem_project_options INTERFACE
+    $<$<COMPILE_LANGUAGE:CXX>:-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined>)
+  target_link_options(sphdem_project_options INTERFACE -fsanitize=address,undefined)
+endif()
+
+# Subdirectories that carry their own CMakeLists.txt join the build automatically,
+# so each area (core, soil, dem, model, ...) owns its files.
+function(sphdem_add_subdirs parent)
+  file(GLOB children RELATIVE ${PROJECT_SOURCE_DIR}/${parent} ${PROJECT_SOURCE_DIR}/${parent}/*)
+  list(SORT children)
+  foreach(child ${children})
+    if(EXISTS ${PROJECT_SOURCE_DIR}/${parent}/${child}/CMakeLists.txt)
+      add_subdirectory(${parent}/${child})
+    endif()
+  endforeach()
+endfunction()
+
+if(SPHDEM_BUILD_TESTS)
+  enable_testing()
+  find_package(doctest REQUIRED)
+  include(${PROJECT_SOURCE_DIR}/cmake/SphdemTesting.cmake)
+  sphdem_add_subdirs(tests)
+endif()
+if(SPHDEM_BUILD_EXAMPLES)
+  sphdem_add_subdirs(examples)
+endif()
+if(SPHDEM_BUILD_BENCHMARKS)
+  find_package(benchmark QUIET)
+  if(benchmark_FOUND)
+    sphdem_add_subdirs(benchmarks)
+  endif()
+endif()
+
+# Install and package config.
+install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(TARGETS ${SPHDEM_EXPORTED} EXPORT sphdemTargets)
+install(EXPORT sphdemTargets NAMESPACE sphdem:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/sphdem)
+configure_package_config_file(cmake/sphdemConfig.cmake.in
+  ${PROJECT_BINARY_DIR}/sphdemConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/sphdem)
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/sphdemConfigVersion.cmake
+  COMPATIBILITY SameMajorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/sphdemConfig.cmake ${PROJECT_BINARY_DIR}/sphdemConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/sphdem)

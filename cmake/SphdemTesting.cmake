@@ -1,0 +1,11 @@
+# sphdem_add_test(NAME name SOURCES a.cpp ... [LINK targets...] [LABELS labels...])
+# One doctest executable per call, registered in CTest with the given labels.
+function(sphdem_add_test)
+  cmake_parse_arguments(T "" "NAME" "SOURCES;LINK;LABELS" ${ARGN})
+  add_executable(${T_NAME} ${T_SOURCES})
+  target_link_libraries(${T_NAME} PRIVATE sphdem::sphdem doctest::doctest sphdem_project_options ${T_LINK})
+  add_test(NAME ${T_NAME} COMMAND ${T_NAME})
+  if(T_LABELS)
+    set_tests_properties(${T_NAME} PROPERTIES LABELS "${T_LABELS}")
+  endif()
+endfunction()

@@ -1,0 +1,27 @@
+#!/usr/bin/env bash
+# Set up, build and run every test: the strict build (warnings as errors, with
+# the CUDA component compiled by nvcc where it is found), the install +
+# downstream-project check, and the unit tests once more under ASan + UBSan.
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+"$root/scripts/setup.sh"
+jobs=${SPHDEM_JOBS:-$(nproc)}
+build=${SPHDEM_BUILD_DIR:-$root/build/ci}
+
+cmake -S "$root" -B "$build/strict" -DCMAKE_BUILD_TYPE=Release -DSPHDEM_WARNINGS_AS_ERRORS=ON \
+  -DSPHDEM_BUILD_BENCHMARKS=ON -DCMAKE_INSTALL_PREFIX="$build/install"
+cmake --build "$build/strict" -j "$jobs"
+(cd "$build/strict" && ctest --output-on-failure -j "$jobs")
+
+# Downstream project against the installed package.
+cmake --install "$build/strict" > /dev/null
+cmake -S "$root/tests/downstream" -B "$build/downstream" -DCMAKE_PREFIX_PATH="$build/install"
+cmake --build "$build/downstream" -j "$jobs"
+"$build/downstream/downstream_demo"
+
+# Unit tests under the sanitizers.
+cmake -S "$root" -B "$build/asan" -DCMAKE_BUILD_TYPE=Debug -DSPHDEM_SANITIZE=ON -DSPHDEM_ENABLE_CUDA=OFF \
+  -DSPHDEM_BUILD_EXAMPLES=OFF -DSPHDEM_BUILD_BENCHMARKS=OFF
+cmake --build "$build/asan" -j "$jobs"
+(cd "$build/asan" && ctest --output-on-failure -L unit -j "$jobs")
+echo "sphdem: all tests passed"

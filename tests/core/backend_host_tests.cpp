@@ -1,0 +1,81 @@
+// Grid and density sweeps on the host backends, and Serial == Tbb.
+#include "backend_suite.hpp"
+#include "sphdem/exec/serial.hpp"
+#if defined(SPHDEM_HAVE_TBB)
+#include "sphdem/exec/tbb.hpp"
+#endif
+#if defined(SPHDEM_HAVE_NANOFLANN)
+#include "sphdem/neighbor/kdtree.hpp"
+#endif
+
+using namespace sphdem;
+
+TEST_CASE_TEMPLATE("serial cell grid equals brute force", Real, float, double) {
+  suite::check_grid_equals_brute_force<exec::Serial, Real, 2>();
+  suite::check_grid_equals_brute_force<exec::Serial, Real, 3>();
+}
+
+TEST_CASE("cell grid refuses bad input") {
+  neighbor::CellGrid<exec::Serial, double, 3> grid;
+  std::vector<Vec<double, 3>> x(3, Vec<double, 3>::Zero());
+  CHECK_THROWS_WITH_AS(grid.build(x, -1.0), doctest::Contains("cell_size must be positive"), std::invalid_argument);
+  x[1][2] = std::nan("");
+  CHECK_THROWS_WITH_AS(grid.build(x, 0.1), doctest::Contains("not finite"), std::invalid_argument);
+}
+
+TEST_CASE("density summation reproduces the lattice density in the interior") {
+  // On a regular lattice with h = 2 dx, summation density is within 1 % of the
+  // true density for all three kernels (partition of unity of a wide kernel).
+  const int mid = (7 * 14 + 7) * 14 + 7;
+  CHECK(suite::sample_density<exec::Serial, kernel::WendlandC2<3, double>, double, 3>(14, 3, 2.0, 0.0)[mid] ==
+        doctest::Approx(1000.0).epsilon(0.01));
+  CHECK(suite::sample_density<exec::Serial, kernel::WendlandC4<3, double>, double, 3>(14, 3, 2.0, 0.0)[mid] ==
+        doctest::Approx(1000.0).epsilon(0.01));
+  CHECK(suite::sample_density<exec::Serial, kernel::CubicSpline<3, double>, double, 3>(14, 3, 2.0, 0.0)[mid] ==
+        doctest::Approx(1000.0).epsilon(0.01));
+}
+
+#if defined(SPHDEM_HAVE_TBB)
+TEST_CASE_TEMPLATE("tbb cell grid equals brute force", Real, float, double) {
+  suite::check_grid_equals_brute_force<exec::Tbb, Real, 2>();
+  suite::check_grid_equals_brute_force<exec::Tbb, Real, 3>();
+}
+
+TEST_CASE("serial and tbb density summation agree to round-off") {
+  const auto a = suite::sample_density<exec::Serial, kernel::WendlandC2<3, double>, double, 3>(20, 5);
+  const auto b = suite::sample_density<exec::Tbb, kernel::WendlandC2<3, double>, double, 3>(20, 5);
+  REQUIRE(a.size() == b.size());
+  double worst = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) worst = std::max(worst, std::abs(a[i] - b[i]) / a[i]);
+  CHECK(worst <= 1e-14);
+  const auto a2 = suite::sample_density<exec::Serial, kernel::CubicSpline<2, float>, float, 2>(60, 5);
+  const auto b2 = suite::sample_density<exec::Tbb, kernel::CubicSpline<2, float>, float, 2>(60, 5);
+  float worst2 = 0;
+  for (std::size_t i = 0; i < a2.size(); ++i) worst2 = std::max(worst2, std::abs(a2[i] - b2[i]) / a2[i]);
+  CHECK(worst2 <= 1e-6f);
+}
+
+TEST_CASE("tbb reductions and scans match serial") {
+  const std::size_t n = 100003;
+  const double s = exec::Tbb::reduce(n, 0.0, [](int i) { return 1.0 / (1.0 + i); }, exec::Plus{});
+  const double t = exec::Serial::reduce(n, 0.0, [](int i) { return 1.0 / (1.0 + i); }, exec::Plus{});
+  CHECK(s == doctest::Approx(t).epsilon(1e-12));
+  std::vector<int> in(n, 1), out;
+  exec::Tbb::exclusive_scan(in, out, 0);
+  CHECK(out[n - 1] == static_cast<int>(n - 1));
+}
+#endif
+
+#if defined(SPHDEM_HAVE_NANOFLANN)
+TEST_CASE("kd-tree radius search equals brute force") {
+  const auto pts = suite::random_cloud<double, 3>(2000, 1.0, 21);
+  neighbor::KdTree<double, 3> tree(pts);
+  const auto brute = suite::brute_neighbours<double, 3>(pts, 0.1);
+  for (int i = 0; i < 2000; i += 37) CHECK(tree.within(pts[i], 0.1) == brute[i]);
+  const std::vector<Vec<double, 3>> none;
+  neighbor::KdTree<double, 3> empty(none);
+  CHECK(empty.within(Vec<double, 3>::Zero(), 1.0).empty());
+  CHECK(empty.nearest(Vec<double, 3>::Zero()).first == -1);
+  CHECK(tree.nearest(pts[5]).first == 5);
+}
+#endif

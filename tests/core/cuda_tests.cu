@@ -1,0 +1,21 @@
+// The CUDA backend: the same suite, compiled by nvcc, run on the GPU machine.
+#include "backend_suite.hpp"
+#include "sphdem/exec/serial.hpp"
+#include "sphdem/exec/cuda.hpp"
+
+using namespace sphdem;
+
+TEST_CASE_TEMPLATE("cuda cell grid equals brute force", Real, float, double) {
+  suite::check_grid_equals_brute_force<exec::Cuda, Real, 2>();
+  suite::check_grid_equals_brute_force<exec::Cuda, Real, 3>();
+}
+
+TEST_CASE("cuda and serial density summation agree to round-off") {
+  const auto a = suite::sample_density<exec::Serial, kernel::WendlandC2<3, double>, double, 3>(20, 5);
+  const auto b = suite::sample_density<exec::Cuda, kernel::WendlandC2<3, double>, double, 3>(20, 5);
+  REQUIRE(a.size() == b.size());
+  double worst = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) worst = std::max(worst, std::abs(a[i] - b[i]) / a[i]);
+  CHECK(worst <= 1e-14);
+  CHECK(std::string(exec::Cuda::name).size() > 0);
+}
