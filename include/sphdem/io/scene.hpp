@@ -1,0 +1,292 @@
+#pragma once
+/// \file
+/// \brief Scene files for example drivers: TOML with dotted keys, `--set`
+/// overrides, a record of every value used, and an error for unknown keys.
+///
+/// Command line: `<driver> [--scene FILE.toml] [--set key=value ...] [--out DIR]`.
+/// Precedence: built-in default scene < scene file < --set.
+#include <toml++/toml.h>
+
+#include <array>
+#include <filesystem>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace sphdem::io {
+
+/// \brief Error in a scene: names the key or file and the problem.
+struct SceneError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+/// \brief A parsed scene (or one table of an array of tables within it).
+class Scene {
+ public:
+  /// Parses the command line over the driver's built-in default scene.
+  static Scene from_args(int argc, char** argv, const std::string& driver, const std::string& default_toml) {
+    auto state = std::make_shared<State>();
+    state->driver = driver;
+    state->root = parse_text(default_toml, "<built-in default scene of " + driver + ">");
+    std::string out = "out/" + driver;
+    std::vector<std::string> sets;
+    for (int i = 1; i < argc; ++i) {
+      const std::string arg = argv[i];
+      auto next = [&](const char* what) -> std::string {
+        if (i + 1 >= argc) throw SceneError(std::string("missing value after ") + what);
+        return argv[++i];
+      };
+      if (arg == "--scene") {
+        const std::string path = next("--scene");
+        if (!std::filesystem::exists(path)) throw SceneError("scene file not found: " + path);
+        toml::table file;
+        try {
+          file = toml::parse_file(path);
+        } catch (const toml::parse_error& e) {
+          std::ostringstream msg;
+          msg << "cannot parse scene file " << path << ": " << e.description() << " at " << e.source().begin;
+          throw SceneError(msg.str());
+        }
+        // The file overrides the built-in scene key by key: a key it leaves
+        // out keeps the built-in value.
+        merge(state->root, file);
+        state->scene_file = path;
+      } else if (arg == "--set") {
+        sets.push_back(next("--set"));
+      } else if (arg.rfind("--set=", 0) == 0) {
+        sets.push_back(arg.substr(6));
+      } else if (arg == "--out") {
+        out = next("--out");
+      } else if (arg == "--help" || arg == "-h") {
+        throw SceneError("usage: " + driver + " [--scene FILE.toml] [--set key=value ...] [--out DIR]");
+      } else {
+        throw SceneError("unknown argument '" + arg + "' (usage: " + driver +
+                         " [--scene FILE.toml] [--set key=value ...] [--out DIR])");
+      }
+    }
+    for (const auto& s : sets) apply_set(state->root, s);
+    state->out_dir = out;
+    state->overrides = sets;
+    return Scene(state, &state->root, "");
+  }
+
+  /// Builds a scene from TOML text alone (tests, programmatic use).
+  static Scene from_string(const std::string& toml_text, const std::string& out_dir = "out/scene") {
+    auto state = std::make_shared<State>();
+    state->root = parse_text(toml_text, "<scene text>");
+    state->out_dir = out_dir;
+    return Scene(state, &state->root, "");
+  }
+
+  bool has(const std::string& key) const { return static_cast<bool>(table_->at_path(key)); }
+
+  /// Value at a dotted key, or `fallback` when absent. Integers are accepted
+  /// where a real is asked for. The value used is recorded.
+  template <class T>
+  T get(const std::string& key, const T& fallback) const {
+    const auto node = table_->at_path(key);
+    T value = fallback;
+    if (node) value = convert<T>(node, key);
+    record(key, nlohmann::json(value));
+    return value;
+  }
+
+  /// Value at a dotted key that has no default: missing is an error.
+  template <class T>
+  T require(const std::string& key) const {
+    if (!table_->at_path(key)) throw SceneError("scene key '" + full(key) + "' is required");
+    return get<T>(key, T{});
+  }
+
+  std::vector<double> get_array(const std::string& key, const std::vector<double>& fallback) const {
+    const auto node = table_->at_path(key);
+    std::vector<double> out = fallback;
+    if (node) {
+      const auto* arr = node.as_array();
+      if (!arr) throw SceneError("scene key '" + full(key) + "' must be an array of numbers");
+      out.clear();
+      for (const auto& e : *arr) out.push_back(number(e, key));
+    }
+    record(key, nlohmann::json(out));
+    return out;
+  }
+
+  /// An array of [x, y] pairs, e.g. a ground profile.
+  std::vector<std::array<double, 2>> get_points(const std::string& key,
+                                                const std::vector<std::array<double, 2>>& fallback) const {
+    const auto node = table_->at_path(key);
+    std::vector<std::array<double, 2>> out = fallback;
+    if (node) {
+      const auto* arr = node.as_array();
+      if (!arr) throw SceneError("scene key '" + full(key) + "' must be an array of [x, y] points");
+      out.clear();
+      for (const auto& e : *arr) {
+        const auto* p = e.as_array();
+        if (!p || p->size() != 2) throw SceneError("scene key '" + full(key) + "': each point must be [x, y]");
+        out.push_back({number((*p)[0], key), number((*p)[1], key)});
+      }
+    }
+    nlohmann::json j = nlohmann::json::array();
+    for (const auto& p : out) j.push_back({p[0], p[1]});
+    record(key, j);
+    return out;
+  }
+
+  /// The tables of an array of tables (`[[slope.layer]]`), each a Scene whose
+  /// keys are recorded as `key[i].sub`.
+  std::vector<Scene> tables(const std::string& key) const {
+    std::vector<Scene> out;
+    const auto node = table_->at_path(key);
+    if (!node) return out;
+    const auto* arr = node.as_array();
+    if (!arr) throw SceneError("scene key '" + full(key) + "' must be an array of tables");
+    for (std::size_t i = 0; i < arr->size(); ++i) {
+      auto* t = const_cast<toml::node&>((*arr)[i]).as_table();
+      if (!t) throw SceneError("scene key '" + full(key) + "': element " + std::to_string(i) + " is not a table");
+      out.push_back(Scene(state_, t, full(key) + "[" + std::to_string(i) + "]."));
+    }
+    state_->used.insert(full(key));
+    return out;
+  }
+
+  /// Throws naming every key of the scene that the driver never read.
+  void reject_unknown() const {
+    std::vector<std::string> leaves;
+    collect_leaves(state_->root, "", leaves);
+    std::vector<std::string> unknown;
+    for (const auto& k : leaves)
+      if (!state_->used.count(k)) unknown.push_back(k);
+    if (!unknown.empty()) {
+      std::string msg = "unknown scene key";
+      msg += unknown.size() > 1 ? "s: " : ": ";
+      for (std::size_t i = 0; i < unknown.size(); ++i) msg += (i ? ", " : "") + unknown[i];
+      throw SceneError(msg + " (not used by " + state_->driver + ")");
+    }
+  }
+
+  /// Output directory, created on first use.
+  std::string out_dir() const {
+    std::filesystem::create_directories(state_->out_dir);
+    return state_->out_dir;
+  }
+  std::string path(const std::string& file) const { return (std::filesystem::path(out_dir()) / file).string(); }
+  const std::string& driver() const { return state_->driver; }
+  const nlohmann::json& inputs() const { return state_->inputs; }
+  const std::string& scene_file() const { return state_->scene_file; }
+  const std::vector<std::string>& overrides() const { return state_->overrides; }
+
+ private:
+  struct State {
+    toml::table root;
+    std::set<std::string> used;
+    nlohmann::json inputs = nlohmann::json::object();
+    std::string out_dir, driver = "sphdem", scene_file;
+    std::vector<std::string> overrides;
+  };
+  Scene(std::shared_ptr<State> s, toml::table* t, std::string prefix)
+      : state_(std::move(s)), table_(t), prefix_(std::move(prefix)) {}
+
+  std::string full(const std::string& key) const { return prefix_ + key; }
+
+  void record(const std::string& key, const nlohmann::json& value) const {
+    state_->used.insert(full(key));
+    state_->inputs[full(key)] = value;
+  }
+
+  static toml::table parse_text(const std::string& text, const std::string& what) {
+    try {
+      return toml::parse(text);
+    } catch (const toml::parse_error& e) {
+      std::ostringstream msg;
+      msg << "cannot parse " << what << ": " << e.description() << " at " << e.source().begin;
+      throw SceneError(msg.str());
+    }
+  }
+
+  static double number(const toml::node& n, const std::string& key) {
+    if (auto v = n.value<double>()) return *v;
+    throw SceneError("scene key '" + key + "' must be a number");
+  }
+
+  template <class T>
+  T convert(toml::node_view<toml::node> node, const std::string& key) const {
+    if constexpr (std::is_same_v<T, bool>) {
+      if (auto v = node.value_exact<bool>()) return *v;
+      throw SceneError("scene key '" + full(key) + "' must be true or false");
+    } else if constexpr (std::is_integral_v<T>) {
+      if (auto v = node.value_exact<int64_t>()) return static_cast<T>(*v);
+      throw SceneError("scene key '" + full(key) + "' must be an integer");
+    } else if constexpr (std::is_floating_point_v<T>) {
+      if (node.is_number()) return static_cast<T>(*node.value<double>());
+      throw SceneError("scene key '" + full(key) + "' must be a number");
+    } else {
+      if (auto v = node.value_exact<std::string>()) return *v;
+      throw SceneError("scene key '" + full(key) + "' must be a string");
+    }
+  }
+
+  static void apply_set(toml::table& root, const std::string& assignment) {
+    const auto eq = assignment.find('=');
+    if (eq == std::string::npos || eq == 0) throw SceneError("--set expects key=value, got '" + assignment + "'");
+    const std::string key = assignment.substr(0, eq), text = assignment.substr(eq + 1);
+    toml::table parsed;
+    try {
+      parsed = toml::parse("v = " + text);
+    } catch (const toml::parse_error&) {
+      // A bare word is taken as a string (e.g. --set contact.damping=tsuji).
+      parsed = toml::table{};
+      parsed.insert("v", text);
+    }
+    toml::table* t = &root;
+    std::size_t start = 0;
+    for (;;) {
+      const auto dot = key.find('.', start);
+      const std::string part = key.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
+      if (part.empty()) throw SceneError("--set: malformed key '" + key + "'");
+      if (dot == std::string::npos) {
+        t->insert_or_assign(part, *parsed.get("v"));
+        return;
+      }
+      auto* child = t->get(part);
+      if (!child) child = &t->insert(part, toml::table{}).first->second;
+      t = child->as_table();
+      if (!t) throw SceneError("--set: '" + key.substr(0, dot) + "' is not a table");
+      start = dot + 1;
+    }
+  }
+
+  static void merge(toml::table& base, const toml::table& over) {
+    for (const auto& [k, v] : over) {
+      auto* existing = base.get(k);
+      if (existing && existing->is_table() && v.is_table())
+        merge(*existing->as_table(), *v.as_table());
+      else
+        base.insert_or_assign(k, v);
+    }
+  }
+
+  static void collect_leaves(const toml::table& t, const std::string& prefix, std::vector<std::string>& out) {
+    for (const auto& [k, v] : t) {
+      const std::string key = prefix + std::string(k.str());
+      if (const auto* sub = v.as_table()) {
+        collect_leaves(*sub, key + ".", out);
+      } else if (const auto* arr = v.as_array(); arr && !arr->empty() && arr->is_array_of_tables()) {
+        out.push_back(key);
+        for (std::size_t i = 0; i < arr->size(); ++i)
+          collect_leaves(*(*arr)[i].as_table(), key + "[" + std::to_string(i) + "].", out);
+      } else {
+        out.push_back(key);
+      }
+    }
+  }
+
+  std::shared_ptr<State> state_;
+  toml::table* table_;
+  std::string prefix_;
+};
+
+}  // namespace sphdem::io
