@@ -1,0 +1,334 @@
+#pragma once
+/// \file
+/// \brief Closed triangle surface meshes: welding, topology checks, winding repair, transforms
+/// and the point-in-mesh test. Pure C++/Eigen (no VTK), usable on the GPU machine's host code.
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <map>
+#include <stdexcept>
+#include <string>
+#include <unordered_map>
+#include <utility>
+#include <vector>
+
+namespace sphdem::geometry {
+
+/// \brief Indexed triangle mesh; triangles wind counter-clockwise seen from outside
+/// (outward normals) once the mesh is repaired by `orient_outward`.
+struct TriangleMesh {
+  std::vector<Eigen::Vector3d> vertices;
+  std::vector<std::array<int, 3>> triangles;
+};
+
+/// \brief Axis-aligned bounding box.
+struct Aabb {
+  Eigen::Vector3d lo{Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity())};
+  Eigen::Vector3d hi{Eigen::Vector3d::Constant(-std::numeric_limits<double>::infinity())};
+  void extend(const Eigen::Vector3d& p) {
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+  Eigen::Vector3d extent() const { return hi - lo; }
+  bool contains(const Eigen::Vector3d& p) const {
+    return (p.array() >= lo.array()).all() && (p.array() <= hi.array()).all();
+  }
+  bool overlaps(const Aabb& o) const {
+    return (lo.array() <= o.hi.array()).all() && (o.lo.array() <= hi.array()).all();
+  }
+};
+
+inline Aabb bounding_box(const TriangleMesh& m) {
+  Aabb b;
+  for (const auto& v : m.vertices) b.extend(v);
+  return b;
+}
+
+/// \brief Result of the topology check of a welded mesh.
+struct MeshTopology {
+  int boundary_edges = 0;      ///< edges used by one triangle (holes)
+  int nonmanifold_edges = 0;   ///< edges used by more than two triangles
+  int inconsistent_edges = 0;  ///< edges whose two triangles traverse it in the same direction
+  int components = 0;          ///< edge-connected components
+  bool closed() const { return boundary_edges == 0 && nonmanifold_edges == 0; }
+  bool manifold() const { return nonmanifold_edges == 0; }
+  bool consistently_oriented() const { return inconsistent_edges == 0; }
+};
+
+namespace detail {
+inline std::uint64_t edge_key(int a, int b) {
+  const auto lo = static_cast<std::uint64_t>(std::min(a, b));
+  const auto hi = static_cast<std::uint64_t>(std::max(a, b));
+  return (lo << 32) | hi;
+}
+}  // namespace detail
+
+/// Merges vertices closer than `tol` (absolute length; <= 0 picks 1e-9 of the box diagonal),
+/// drops triangles that become degenerate (repeated index or zero area) and unused vertices.
+/// Returns the number of triangles dropped through `dropped` when given.
+inline TriangleMesh weld(const TriangleMesh& in, double tol = -1.0, int* dropped = nullptr) {
+  const Aabb box = bounding_box(in);
+  const double diag = in.vertices.empty() ? 1.0 : box.extent().norm();
+  if (tol <= 0) tol = 1e-9 * diag;
+  // Snap to a grid of cell tol; look in the 27 neighbouring cells so that close pairs
+  // across a cell border merge too.
+  const double inv = 1.0 / tol;
+  auto cell_of = [&](const Eigen::Vector3d& p) {
+    return std::array<long long, 3>{static_cast<long long>(std::floor((p.x() - box.lo.x()) * inv)),
+                                    static_cast<long long>(std::floor((p.y() - box.lo.y()) * inv)),
+                                    static_cast<long long>(std::floor((p.z() - box.lo.z()) * inv))};
+  };
+  std::map<std::array<long long, 3>, std::vector<int>> grid;
+  std::vector<int> remap(in.vertices.size(), -1);
+  TriangleMesh out;
+  for (std::size_t i = 0; i < in.vertices.size(); ++i) {
+    const auto& p = in.vertices[i];
+    const auto c = cell_of(p);
+    int found = -1;
+    for (int dx = -1; dx <= 1 && found < 0; ++dx)
+      for (int dy = -1; dy <= 1 && found < 0; ++dy)
+        for (int dz = -1; dz <= 1 && found < 0; ++dz) {
+          auto it = grid.find({c[0] + dx, c[1] + dy, c[2] + dz});
+          if (it == grid.end()) continue;
+          for (int j : it->second)
+            if ((out.vertices[j] - p).norm() <= tol) {
+              found = j;
+              break;
+            }
+        }
+    if (found < 0) {
+      found = static_cast<int>(out.vertices.size());
+      out.vertices.push_back(p);
+      grid[c].push_back(found);
+    }
+    remap[i] = found;
+  }
+  int n_drop = 0;
+  const double area_tol = 1e-14 * diag * diag;
+  for (const auto& t : in.triangles) {
+    const std::array<int, 3> r{remap.at(t[0]), remap.at(t[1]), remap.at(t[2])};
+    if (r[0] == r[1] || r[1] == r[2] || r[0] == r[2]) {
+      ++n_drop;
+      continue;
+    }
+    const double area2 = (out.vertices[r[1]] - out.vertices[r[0]])
+                             .cross(out.vertices[r[2]] - out.vertices[r[0]])
+                             .norm();
+    if (area2 <= area_tol) {
+      ++n_drop;
+      continue;
+    }
+    out.triangles.push_back(r);
+  }
+  // Drop unused vertices.
+  std::vector<int> used(out.vertices.size(), -1);
+  TriangleMesh packed;
+  for (auto& t : out.triangles)
+    for (int& v : t) {
+      if (used[v] < 0) {
+        used[v] = static_cast<int>(packed.vertices.size());
+        packed.vertices.push_back(out.vertices[v]);
+      }
+      v = used[v];
+    }
+  packed.triangles = std::move(out.triangles);
+  if (dropped) *dropped = n_drop;
+  return packed;
+}
+
+/// Counts boundary, non-manifold and inconsistently oriented edges and the components.
+inline MeshTopology check_topology(const TriangleMesh& m) {
+  struct EdgeUse {
+    int count = 0;
+    int forward = 0;  // uses traversing min->max
+  };
+  std::unordered_map<std::uint64_t, EdgeUse> edges;
+  edges.reserve(m.triangles.size() * 2);
+  for (const auto& t : m.triangles)
+    for (int k = 0; k < 3; ++k) {
+      const int a = t[k], b = t[(k + 1) % 3];
+      auto& e = edges[detail::edge_key(a, b)];
+      ++e.count;
+      if (a < b) ++e.forward;
+    }
+  MeshTopology topo;
+  for (const auto& [key, e] : edges) {
+    (void)key;
+    if (e.count == 1) ++topo.boundary_edges;
+    if (e.count > 2) ++topo.nonmanifold_edges;
+    if (e.count == 2 && e.forward != 1) ++topo.inconsistent_edges;
+  }
+  // Components through shared vertices (union-find).
+  std::vector<int> parent(m.vertices.size());
+  for (std::size_t i = 0; i < parent.size(); ++i) parent[i] = static_cast<int>(i);
+  auto find = [&](int x) {
+    while (parent[x] != x) x = parent[x] = parent[parent[x]];
+    return x;
+  };
+  for (const auto& t : m.triangles) {
+    const int r0 = find(t[0]);
+    parent[find(t[1])] = r0;
+    parent[find(t[2])] = r0;
+  }
+  std::vector<char> is_root(m.vertices.size(), 0);
+  for (const auto& t : m.triangles) is_root[find(t[0])] = 1;
+  topo.components = static_cast<int>(std::count(is_root.begin(), is_root.end(), 1));
+  return topo;
+}
+
+/// Signed enclosed volume (divergence theorem); positive for outward normals.
+inline double signed_volume(const TriangleMesh& m) {
+  if (m.vertices.empty()) return 0.0;
+  const Eigen::Vector3d o = m.vertices.front();  // reference point near the mesh: precision
+  double six_v = 0;
+  for (const auto& t : m.triangles)
+    six_v += (m.vertices[t[0]] - o).dot((m.vertices[t[1]] - o).cross(m.vertices[t[2]] - o));
+  return six_v / 6.0;
+}
+
+inline double surface_area(const TriangleMesh& m) {
+  double a = 0;
+  for (const auto& t : m.triangles)
+    a += 0.5 * (m.vertices[t[1]] - m.vertices[t[0]]).cross(m.vertices[t[2]] - m.vertices[t[0]]).norm();
+  return a;
+}
+
+/// Makes the winding consistent across each component (flood fill over shared edges) and then
+/// flips whole components whose signed volume is negative. Returns the number of triangles
+/// flipped. Requires a manifold mesh.
+inline int orient_outward(TriangleMesh& m) {
+  std::unordered_map<std::uint64_t, std::vector<int>> edge_tris;
+  edge_tris.reserve(m.triangles.size() * 2);
+  for (int t = 0; t < static_cast<int>(m.triangles.size()); ++t)
+    for (int k = 0; k < 3; ++k)
+      edge_tris[detail::edge_key(m.triangles[t][k], m.triangles[t][(k + 1) % 3])].push_back(t);
+  auto has_directed = [](const std::array<int, 3>& t, int a, int b) {
+    for (int k = 0; k < 3; ++k)
+      if (t[k] == a && t[(k + 1) % 3] == b) return true;
+    return false;
+  };
+  std::vector<int> comp(m.triangles.size(), -1);
+  int flipped = 0;
+  int n_comp = 0;
+  std::vector<int> stack;
+  for (int seed = 0; seed < static_cast<int>(m.triangles.size()); ++seed) {
+    if (comp[seed] >= 0) continue;
+    comp[seed] = n_comp;
+    stack.push_back(seed);
+    while (!stack.empty()) {
+      const int t = stack.back();
+      stack.pop_back();
+      for (int k = 0; k < 3; ++k) {
+        const int a = m.triangles[t][k], b = m.triangles[t][(k + 1) % 3];
+        for (int u : edge_tris[detail::edge_key(a, b)]) {
+          if (u == t || comp[u] >= 0) continue;
+          // A consistent neighbour traverses the shared edge b->a.
+          if (has_directed(m.triangles[u], a, b)) {
+            std::swap(m.triangles[u][1], m.triangles[u][2]);
+            ++flipped;
+          }
+          comp[u] = n_comp;
+          stack.push_back(u);
+        }
+      }
+    }
+    ++n_comp;
+  }
+  // Orientation of each component by its signed volume.
+  std::vector<double> vol(n_comp, 0.0);
+  const Eigen::Vector3d o = m.vertices.empty() ? Eigen::Vector3d::Zero() : m.vertices.front();
+  for (std::size_t t = 0; t < m.triangles.size(); ++t) {
+    const auto& tr = m.triangles[t];
+    vol[comp[t]] += (m.vertices[tr[0]] - o).dot((m.vertices[tr[1]] - o).cross(m.vertices[tr[2]] - o));
+  }
+  for (std::size_t t = 0; t < m.triangles.size(); ++t)
+    if (vol[comp[t]] < 0) {
+      std::swap(m.triangles[t][1], m.triangles[t][2]);
+      ++flipped;
+    }
+  return flipped;
+}
+
+/// Applies x -> R x + shift to every vertex (R a rotation keeps the winding).
+inline void transform(TriangleMesh& m, const Eigen::Matrix3d& R, const Eigen::Vector3d& shift) {
+  for (auto& v : m.vertices) v = R * v + shift;
+}
+inline void translate(TriangleMesh& m, const Eigen::Vector3d& shift) {
+  for (auto& v : m.vertices) v += shift;
+}
+/// Uniform scaling about the origin; a negative factor would turn the mesh inside out.
+inline void scale(TriangleMesh& m, double factor) {
+  if (!(factor > 0)) throw std::invalid_argument("geometry::scale: factor must be > 0");
+  for (auto& v : m.vertices) v *= factor;
+}
+
+/// Generalized winding number of a closed, outward mesh about p (1 inside, 0 outside):
+/// the sum of the triangles' signed solid angles over 4 pi (Van Oosterom & Strackee 1983).
+/// Robust to small cracks and needs no ray direction.
+inline double winding_number(const TriangleMesh& m, const Eigen::Vector3d& p) {
+  double omega = 0;
+  for (const auto& t : m.triangles) {
+    const Eigen::Vector3d a = m.vertices[t[0]] - p, b = m.vertices[t[1]] - p, c = m.vertices[t[2]] - p;
+    const double la = a.norm(), lb = b.norm(), lc = c.norm();
+    const double num = a.dot(b.cross(c));
+    const double den = la * lb * lc + a.dot(b) * lc + b.dot(c) * la + c.dot(a) * lb;
+    omega += 2.0 * std::atan2(num, den);
+  }
+  return omega / (4.0 * 3.14159265358979323846);
+}
+
+/// \brief True when p lies inside the closed, outward-oriented mesh.
+inline bool contains(const TriangleMesh& m, const Eigen::Vector3d& p) {
+  return winding_number(m, p) > 0.5;
+}
+
+/// \brief Point-in-mesh queries with a bounding-box early exit, for many points per mesh.
+class MeshInside {
+ public:
+  explicit MeshInside(const TriangleMesh& m) : mesh_(&m), box_(bounding_box(m)) {}
+  bool operator()(const Eigen::Vector3d& p) const { return box_.contains(p) && contains(*mesh_, p); }
+  const Aabb& box() const { return box_; }
+
+ private:
+  const TriangleMesh* mesh_;
+  Aabb box_;
+};
+
+/// Distance from p to the closest point of triangle (a, b, c) (Ericson, Real-Time Collision
+/// Detection, 5.1.5: region test on the barycentric coordinates).
+inline double point_triangle_distance(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
+                                      const Eigen::Vector3d& b, const Eigen::Vector3d& c) {
+  const Eigen::Vector3d ab = b - a, ac = c - a, ap = p - a;
+  const double d1 = ab.dot(ap), d2 = ac.dot(ap);
+  if (d1 <= 0 && d2 <= 0) return ap.norm();
+  const Eigen::Vector3d bp = p - b;
+  const double d3 = ab.dot(bp), d4 = ac.dot(bp);
+  if (d3 >= 0 && d4 <= d3) return bp.norm();
+  const double vc = d1 * d4 - d3 * d2;
+  if (vc <= 0 && d1 >= 0 && d3 <= 0) return (p - (a + d1 / (d1 - d3) * ab)).norm();
+  const Eigen::Vector3d cp = p - c;
+  const double d5 = ab.dot(cp), d6 = ac.dot(cp);
+  if (d6 >= 0 && d5 <= d6) return cp.norm();
+  const double vb = d5 * d2 - d1 * d6;
+  if (vb <= 0 && d2 >= 0 && d6 <= 0) return (p - (a + d2 / (d2 - d6) * ac)).norm();
+  const double va = d3 * d6 - d5 * d4;
+  if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0)
+    return (p - (b + (d4 - d3) / ((d4 - d3) + (d5 - d6)) * (c - b))).norm();
+  const double denom = 1.0 / (va + vb + vc);
+  return (p - (a + ab * (vb * denom) + ac * (vc * denom))).norm();
+}
+
+/// Unsigned distance from p to the mesh surface (brute force over triangles).
+inline double distance_to_surface(const TriangleMesh& m, const Eigen::Vector3d& p) {
+  double d = std::numeric_limits<double>::infinity();
+  for (const auto& t : m.triangles)
+    d = std::min(d, point_triangle_distance(p, m.vertices[t[0]], m.vertices[t[1]], m.vertices[t[2]]));
+  return d;
+}
+
+}  // namespace sphdem::geometry
