@@ -115,6 +115,23 @@ class Scene {
     return out;
   }
 
+  std::vector<std::string> get_strings(const std::string& key, const std::vector<std::string>& fallback) const {
+    const auto node = table_->at_path(key);
+    std::vector<std::string> out = fallback;
+    if (node) {
+      const auto* arr = node.as_array();
+      if (!arr) throw SceneError("scene key '" + full(key) + "' must be an array of strings");
+      out.clear();
+      for (const auto& e : *arr) {
+        auto v = e.value_exact<std::string>();
+        if (!v) throw SceneError("scene key '" + full(key) + "' must be an array of strings");
+        out.push_back(*v);
+      }
+    }
+    record(key, nlohmann::json(out));
+    return out;
+  }
+
   /// An array of [x, y] pairs, e.g. a ground profile.
   std::vector<std::array<double, 2>> get_points(const std::string& key,
                                                 const std::vector<std::array<double, 2>>& fallback) const {

@@ -1,0 +1,161 @@
+// Study 1 of Su et al. 2026: the slope_house run at rock contents 0-15 %, ten
+// seeds each; impact-force histories per content (their Fig. 9) and a box plot
+// of peak impact force per content (their Fig. 10).
+//
+// Each run goes to <out>/runs/c<content>_s<seed>/ and is skipped when its
+// summary.json exists, so a killed study resumes where it stopped.
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "sphdem/io/csv.hpp"
+#include "sphdem/io/driver.hpp"
+#include "sphdem/io/plot.hpp"
+#include "sphdem/io/progress.hpp"
+#include "sphdem/io/scene.hpp"
+#include "sphdem/io/summary.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+const char* kDefaultScene = R"(
+# Coarse default: finishes on a 2-core machine within about an hour.
+# The paper's resolution (particle radius 0.15 m) on the GPU machine:
+#   --set study.set='["resolution.dx=0.3"]'
+[study]
+contents = [0.0, 0.05, 0.10, 0.15]
+seeds = 10
+first_seed = 1
+set = []
+)";
+
+std::string quote(const std::string& s) {
+  std::string q = "'";
+  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+fs::path default_driver(const char* argv0) {
+  const fs::path self = fs::absolute(argv0).parent_path();
+  for (const auto& candidate : {self / ".." / "slope_house" / "slope_house", self / "slope_house"})
+    if (fs::exists(candidate)) return fs::canonical(candidate);
+  return {};
+}
+
+const char* kPlot = R"PY(
+import csv, sys, os
+import matplotlib
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt
+out = sys.argv[1]
+runs = list(csv.DictReader(open(os.path.join(out, "peaks.csv"))))
+contents = sorted({float(r["content"]) for r in runs})
+fig, axes = plt.subplots(1, len(contents), figsize=(4 * len(contents), 3.4), sharey=True, squeeze=False)
+for ax, c in zip(axes[0], contents):
+    for r in runs:
+        if float(r["content"]) != c:
+            continue
+        path = os.path.join(r["dir"], "impact_force.csv")
+        if not os.path.exists(path):
+            continue
+        rows = list(csv.DictReader(open(path)))
+        t = [float(x["t"]) for x in rows]
+        f = [float(x["f"]) / 1e3 for x in rows]
+        ax.plot(t, f, lw=0.8, label="seed %s" % r["seed"])
+    ax.set_title("rock content %g %%" % (100 * c))
+    ax.set_xlabel("t (s)")
+    ax.grid(alpha=0.3)
+axes[0][0].set_ylabel("impact force |F| (kN)")
+fig.tight_layout()
+fig.savefig(os.path.join(out, "impact_force_histories.png"), dpi=130)
+fig, ax = plt.subplots(figsize=(5, 3.6))
+data = [[float(r["peak_impact_force_n"]) / 1e3 for r in runs if float(r["content"]) == c] for c in contents]
+ax.boxplot(data, labels=["%g %%" % (100 * c) for c in contents])
+ax.axhline(3290, ls="--", color="gray", lw=1, label="paper, homogeneous (3290 kN)")
+ax.set_xlabel("rock content")
+ax.set_ylabel("peak impact force (kN)")
+ax.legend(fontsize=8)
+ax.grid(alpha=0.3)
+fig.tight_layout()
+fig.savefig(os.path.join(out, "peak_force_boxplot.png"), dpi=130)
+)PY";
+
+int run(int argc, char** argv) {
+  auto scene = sphdem::io::Scene::from_args(argc, argv, "slope_house_study", kDefaultScene);
+  const auto contents = scene.get_array("study.contents", {0.0, 0.05, 0.10, 0.15});
+  const int seeds = scene.get<int>("study.seeds", 10);
+  const int first_seed = scene.get<int>("study.first_seed", 1);
+  std::string driver = scene.get<std::string>("study.driver", default_driver(argv[0]).string());
+  // "key=value" overrides passed to every run (resolution, time, ...).
+  const std::vector<std::string> extra = scene.get_strings("study.set", {});
+  scene.reject_unknown();
+  if (driver.empty() || !fs::exists(driver))
+    throw std::runtime_error("slope_house driver not found (set study.driver to its path): '" + driver + "'");
+  if (seeds < 1) throw std::runtime_error("study.seeds must be at least 1, got " + std::to_string(seeds));
+  for (double c : contents)
+    if (!(c >= 0 && c <= 0.3)) throw std::runtime_error("study.contents: each content must be in [0, 0.3]");
+
+  const fs::path out = scene.out_dir();
+  sphdem::io::Summary summary(scene);
+  sphdem::io::CsvWriter peaks(scene.path("peaks_raw.csv"), {"content", "seed", "peak_impact_force_n",
+                                                            "peak_impact_time_s", "rock_content_achieved"});
+  std::ofstream table(out / "peaks.csv");
+  table << "content,seed,peak_impact_force_n,peak_impact_time_s,rock_content_achieved,dir\n";
+  const int total = static_cast<int>(contents.size()) * seeds;
+  sphdem::io::Progress progress(total, "slope_house_study", 0.0);
+  int done = 0;
+  nlohmann::json per_content = nlohmann::json::object();
+  for (double c : contents) {
+    std::vector<double> values;
+    for (int s = first_seed; s < first_seed + seeds; ++s) {
+      char name[64];
+      std::snprintf(name, sizeof name, "c%02d_s%02d", static_cast<int>(std::lround(100 * c)), s);
+      const fs::path dir = out / "runs" / name;
+      if (!fs::exists(dir / "summary.json")) {
+        std::ostringstream cmd;
+        cmd << quote(driver) << " --out " << quote(dir.string()) << " --set rocks.content=" << c
+            << " --set rocks.seed=" << s;
+        for (const auto& e : extra) cmd << " --set " << quote(e);
+        cmd << " > " << quote((out / "runs" / (std::string(name) + ".log")).string()) << " 2>&1";
+        fs::create_directories(out / "runs");
+        const int rc = std::system(cmd.str().c_str());
+        if (rc != 0) {
+          std::fprintf(stderr, "run %s failed (exit %d); see %s.log\n", name, rc, (out / "runs" / name).c_str());
+          continue;
+        }
+      }
+      std::ifstream in(dir / "summary.json");
+      const auto j = nlohmann::json::parse(in);
+      const double peak = j.value("peak_impact_force_n", 0.0);
+      values.push_back(peak);
+      peaks.row({c, double(s), peak, j.value("peak_impact_time_s", 0.0), j.value("rock_content_achieved", 0.0)});
+      table << c << "," << s << "," << peak << "," << j.value("peak_impact_time_s", 0.0) << ","
+            << j.value("rock_content_achieved", 0.0) << "," << dir.string() << "\n";
+      table.flush();
+      ++done;
+      progress.update(done, done, true);
+    }
+    double mean = 0, sd = 0;
+    for (double v : values) mean += v / values.size();
+    for (double v : values) sd += (v - mean) * (v - mean) / std::max<std::size_t>(1, values.size() - 1);
+    char key[32];
+    std::snprintf(key, sizeof key, "%g", c);
+    per_content[key] = {{"runs", values.size()}, {"mean_peak_n", mean}, {"std_peak_n", std::sqrt(sd)}};
+  }
+  table.close();
+  summary["per_content"] = per_content;
+  summary["runs"] = done;
+  summary.write();
+  sphdem::io::run_python_code(kPlot, scene.path("plot_study.py"), {out.string()});
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) { return sphdem::io::run_driver("slope_house_study", argc, argv, run); }
