@@ -1,0 +1,51 @@
+#pragma once
+/// \file
+/// \brief Tangential force: a history spring plus dashpot, capped by a Coulomb law.
+#include <cmath>
+
+#include "sphdem/core/macros.hpp"
+#include "sphdem/core/types.hpp"
+
+namespace sphdem::dem {
+namespace friction {
+
+/// \brief Canelas et al. (2016, 2017) / method.md: cap mu |F_n| tanh(s |xi_t|). Smooth, but no
+/// static friction: a loaded contact at rest carries no tangential force, so bodies creep.
+struct Tanh {
+  template <class Real>
+  SPHDEM_INLINE static Real cap(Real mu, Real fn_abs, Real vt_abs, Real scale) { return mu * fn_abs * tanh(scale * vt_abs); }
+};
+
+/// \brief Cundall-Strack Coulomb: cap mu |F_n|. The spring holds a body at rest (sticking).
+struct Coulomb {
+  template <class Real>
+  SPHDEM_INLINE static Real cap(Real mu, Real fn_abs, Real /*vt_abs*/, Real /*scale*/) { return mu * fn_abs; }
+};
+
+}  // namespace friction
+
+/// Tangential force on i with spring `spring` (tangential displacement, updated in place):
+/// the spring is rotated onto the current tangent plane, grows by v_t dt, and is shortened to
+/// the cap when the trial force exceeds it (then the contact slides).
+template <class Friction, class Real>
+SPHDEM_INLINE Vec<Real, 3> tangential_force(const Vec<Real, 3>& n, const Vec<Real, 3>& v_rel, Real dt, Real kt, Real gt,
+                                           Real mu, Real fn_abs, Real scale, Vec<Real, 3>& spring) {
+  const Vec<Real, 3> vt = v_rel - n * n.dot(v_rel);
+  const Real s_old = spring.norm();
+  Vec<Real, 3> s = spring - n * n.dot(spring);
+  const Real s_new = s.norm();
+  if (s_new > Real(0)) s *= s_old / s_new;  // keep the stored length after rotation
+  s += vt * dt;
+  Vec<Real, 3> ft = -(kt * s + gt * vt);
+  const Real ft_abs = ft.norm();
+  const Real cap = Friction::cap(mu, fn_abs, vt.norm(), scale);
+  if (ft_abs > cap) {
+    ft *= ft_abs > Real(0) ? cap / ft_abs : Real(0);
+    // Sliding: the spring is shortened so that it alone carries the capped force.
+    if (kt > Real(0)) s = -ft / kt; else s.setZero();
+  }
+  spring = s;
+  return ft;
+}
+
+}  // namespace sphdem::dem

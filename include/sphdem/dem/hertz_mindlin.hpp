@@ -1,0 +1,78 @@
+#pragma once
+/// \file
+/// \brief Hertz normal force with damping, Mindlin tangential spring and Coulomb cap.
+#include <cmath>
+
+#include "sphdem/dem/contact_input.hpp"
+#include "sphdem/dem/damping.hpp"
+#include "sphdem/dem/friction.hpp"
+
+namespace sphdem::dem {
+
+/// Damping ratio of a linear oscillator with restitution e: -ln e / sqrt(pi^2 + ln^2 e).
+inline double linear_damping_ratio(double e) {
+  if (e >= 1.0) return 0.0;
+  const double l = std::log(e);
+  return -l / std::sqrt(M_PI * M_PI + l * l);
+}
+
+/// \brief Hertz-Mindlin contact (Canelas et al. 2017, method.md section 4).
+///
+///   F_n = k_H delta^{3/2} - gamma delta^p xi_n,  k_H = (4/3) E* sqrt(R*), gamma from e (Damping)
+///   F_t = capped (k_t s + gamma_t v_t), k_t = 8 G* sqrt(R* delta), s the history spring
+/// \tparam Damping damping::Tsuji (delta^1/4, default: e independent of speed) or damping::KuwabaraKono.
+/// \tparam Friction friction::Tanh (method.md) or friction::Coulomb (static friction).
+template <class Damping = damping::Tsuji, class Friction = friction::Tanh>
+struct HertzMindlin {
+  static constexpr bool enabled = true;
+  using damping_type = Damping;
+  using friction_type = Friction;
+
+  /// \brief Trivially copyable parameters captured into device loops.
+  template <class Real>
+  struct Params {
+    Real coefficient = 0;      ///< alpha (Tsuji) or beta (Kuwabara-Kono), dimensionless
+    Real zeta = 0;             ///< tangential dashpot damping ratio
+    Real mu = 0;
+    Real tanh_scale = 8;
+    Real reference_speed = 1;
+  };
+
+  template <class Real>
+  static Params<Real> make_params(const ContactSettings& s) {
+    s.validate();
+    Params<Real> p;
+    p.coefficient = static_cast<Real>(Damping::coefficient(s.restitution, s.reference_speed));
+    p.zeta = static_cast<Real>(linear_damping_ratio(s.restitution));
+    p.mu = static_cast<Real>(s.friction);
+    p.tanh_scale = static_cast<Real>(s.tanh_scale);
+    p.reference_speed = static_cast<Real>(s.reference_speed);
+    return p;
+  }
+
+  /// Force on i. `spring` is this contact's tangential history (updated).
+  template <class Real>
+  SPHDEM_INLINE static Vec<Real, 3> force(const Params<Real>& p, const ContactInput<Real>& c, Vec<Real, 3>& spring) {
+    const Real d = c.overlap;
+    const Real kh = Real(4) / Real(3) * c.e_star * sqrt(c.r_star);
+    const Real xi_n = c.v_rel.dot(c.normal);
+    Real inv_ref_quarter = 1;
+    if constexpr (Damping::speed_dependent) {
+      // delta_ref^(-1/4), delta_ref = (5 m* v_ref^2 / (4 k_H))^(2/5)
+      inv_ref_quarter = pow(Real(5) * c.m_star * p.reference_speed * p.reference_speed / (Real(4) * kh), Real(-0.1));
+    }
+    const Real fn = kh * d * sqrt(d) - Damping::factor(p.coefficient, d, inv_ref_quarter) * sqrt(c.m_star * kh) * xi_n;
+    const Real kt = Real(8) * c.g_star * sqrt(c.r_star * d);
+    const Real gt = Real(2) * p.zeta * sqrt(c.m_star * kt);
+    const Vec<Real, 3> ft = tangential_force<Friction>(c.normal, c.v_rel, c.dt, kt, gt, p.mu, fn < 0 ? -fn : fn,
+                                                       p.tanh_scale, spring);
+    return c.normal * fn + ft;
+  }
+
+  /// Elastic Hertz contact duration 2.87 (m*^2 / (R* E*^2 v))^(1/5) (benchmarks.md A).
+  static double contact_time(double e_star, double r_star, double m_star, double speed) {
+    return 2.87 * std::pow(m_star * m_star / (r_star * e_star * e_star * speed), 0.2);
+  }
+};
+
+}  // namespace sphdem::dem

@@ -1,0 +1,81 @@
+#pragma once
+/// \file
+/// \brief Impact force history F(t) = sum_k m_k dv_k/dt of every body marked `building`.
+#include <Eigen/Core>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "sphdem/io/csv.hpp"
+
+namespace sphdem::dem {
+
+/// \brief Samples the impact force of building bodies every `interval` seconds.
+///
+/// The value written is the mean force over the interval, impulse / interval, where the
+/// impulse is accumulated from the integrator's own kicks: for a free body it equals
+/// M (V(t) - V(t - interval)) exactly, i.e. sum_k m_k dv_k/dt averaged (method.md section 4),
+/// gravity included; for a fixed building it is the contact + soil force that holds it.
+/// The CSV has one row per sample and building: t, body, fx, fy, fz, f.
+template <class System>
+class ImpactRecorder {
+ public:
+  struct Peak {
+    double force = 0;  ///< |F| (N)
+    double time = 0;   ///< end of the interval where it occurred (s)
+    Eigen::Vector3d vector = Eigen::Vector3d::Zero();
+  };
+
+  /// `csv_path` empty: no file, peaks only.
+  ImpactRecorder(System& system, double interval, const std::string& csv_path = "")
+      : system_(&system), interval_(interval) {
+    if (!(interval > 0)) throw std::invalid_argument("ImpactRecorder: interval must be > 0 s, got " + std::to_string(interval));
+    const auto bodies = system.bodies_host();
+    for (std::size_t b = 0; b < bodies.size(); ++b)
+      if (bodies[b].building) ids_.push_back(static_cast<int>(b));
+    peaks_.resize(ids_.size());
+    if (!csv_path.empty()) csv_ = std::make_unique<io::CsvWriter>(csv_path, std::vector<std::string>{"t", "body", "fx", "fy", "fz", "f"});
+    last_ = static_cast<double>(system.time());
+    system.reset_impulses();
+  }
+
+  /// Call after each step with the current time; writes when an interval has elapsed.
+  void sample(double t) {
+    if (t - last_ < interval_ * (1 - 1e-9)) return;
+    const auto bodies = system_->bodies_host();
+    const double span = t - last_;
+    for (std::size_t k = 0; k < ids_.size(); ++k) {
+      const Eigen::Vector3d f = bodies[ids_[k]].impulse.template cast<double>() / span;
+      const double mag = f.norm();
+      if (csv_) csv_->row({t, static_cast<double>(ids_[k]), f.x(), f.y(), f.z(), mag});
+      if (mag > peaks_[k].force) peaks_[k] = {mag, t, f};
+      history_.push_back({t, static_cast<double>(ids_[k]), f.x(), f.y(), f.z(), mag});
+    }
+    system_->reset_impulses();
+    last_ = t;
+  }
+
+  const std::vector<int>& buildings() const { return ids_; }
+  const std::vector<Peak>& peaks() const { return peaks_; }
+  /// The largest peak over all buildings.
+  Peak peak() const {
+    Peak p;
+    for (const auto& q : peaks_)
+      if (q.force > p.force) p = q;
+    return p;
+  }
+  /// Rows written so far (t, body, fx, fy, fz, f).
+  const std::vector<std::vector<double>>& history() const { return history_; }
+
+ private:
+  System* system_;
+  double interval_;
+  double last_ = 0;
+  std::vector<int> ids_;
+  std::vector<Peak> peaks_;
+  std::vector<std::vector<double>> history_;
+  std::unique_ptr<io::CsvWriter> csv_;
+};
+
+}  // namespace sphdem::dem

@@ -1,0 +1,57 @@
+#pragma once
+/// \file
+/// \brief Linear spring-dashpot contact (Cundall & Strack 1979), for comparison with Hertz.
+#include <cmath>
+
+#include "sphdem/dem/contact_input.hpp"
+#include "sphdem/dem/friction.hpp"
+#include "sphdem/dem/hertz_mindlin.hpp"
+
+namespace sphdem::dem {
+
+/// \brief F_n = k_n delta - 2 zeta sqrt(m* k_n) xi_n with zeta from e (exact for this law);
+/// tangential k_t = ratio k_n, same dashpot ratio, Coulomb cap by `Friction`.
+template <class Friction = friction::Tanh>
+struct LinearSpringDashpot {
+  static constexpr bool enabled = true;
+  using friction_type = Friction;
+
+  template <class Real>
+  struct Params {
+    Real kn = 0;
+    Real kt = 0;
+    Real zeta = 0;
+    Real mu = 0;
+    Real tanh_scale = 8;
+  };
+
+  template <class Real>
+  static Params<Real> make_params(const ContactSettings& s) {
+    s.validate();
+    if (!(s.stiffness > 0.0))
+      throw std::invalid_argument("contact.stiffness must be > 0 N/m for the linear spring-dashpot, got " +
+                                  std::to_string(s.stiffness));
+    Params<Real> p;
+    p.kn = static_cast<Real>(s.stiffness);
+    p.kt = static_cast<Real>(s.stiffness * s.tangential_ratio);
+    p.zeta = static_cast<Real>(linear_damping_ratio(s.restitution));
+    p.mu = static_cast<Real>(s.friction);
+    p.tanh_scale = static_cast<Real>(s.tanh_scale);
+    return p;
+  }
+
+  template <class Real>
+  SPHDEM_INLINE static Vec<Real, 3> force(const Params<Real>& p, const ContactInput<Real>& c, Vec<Real, 3>& spring) {
+    const Real xi_n = c.v_rel.dot(c.normal);
+    const Real fn = p.kn * c.overlap - Real(2) * p.zeta * sqrt(c.m_star * p.kn) * xi_n;
+    const Real gt = Real(2) * p.zeta * sqrt(c.m_star * p.kt);
+    const Vec<Real, 3> ft = tangential_force<Friction>(c.normal, c.v_rel, c.dt, p.kt, gt, p.mu, fn < 0 ? -fn : fn,
+                                                       p.tanh_scale, spring);
+    return c.normal * fn + ft;
+  }
+
+  /// Half period pi sqrt(m*/k_n) of the undamped oscillator.
+  static double contact_time(double kn, double m_star) { return M_PI * std::sqrt(m_star / kn); }
+};
+
+}  // namespace sphdem::dem

@@ -1,0 +1,462 @@
+#pragma once
+/// \file
+/// \brief Rigid clumps of DEM particles, contact sweep through the cell grid, and the
+/// velocity-Verlet / quaternion integrator (docs/theory/dem.md).
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "sphdem/core/macros.hpp"
+#include "sphdem/core/types.hpp"
+#include "sphdem/dem/body.hpp"
+#include "sphdem/dem/contact_input.hpp"
+#include "sphdem/dem/quaternion.hpp"
+#include "sphdem/dem/wall.hpp"
+#include "sphdem/exec/ops.hpp"
+#include "sphdem/neighbor/cell_grid.hpp"
+
+namespace sphdem::dem {
+
+/// Tangential-history slots per DEM particle (contacts a particle can carry at once).
+inline constexpr int kContactSlots = 12;
+
+/// \brief A system of rigid bodies (3D) made of spherical DEM particles of one radius each.
+///
+/// Particles of body b are contiguous. Each step: half kick with the forces of the last step,
+/// drift (positions, quaternion), contact sweep at the new positions with predicted
+/// velocities, second half kick. External forces per particle (`external_force()`, e.g. the
+/// soil's) are held over the step. Contacts are only between particles of different bodies,
+/// and between particles and planar walls.
+/// \tparam Contact a contact law (HertzMindlin, LinearSpringDashpot) with `force(params, input, spring)`.
+template <class Contact, class Exec, class Real>
+class RigidBodySystem {
+  static_assert(Contact::enabled, "RigidBodySystem needs a contact law; NoContact means no RigidBodySystem at all");
+
+ public:
+  using V3 = Vec<Real, 3>;
+  using M3 = Mat<Real, 3>;
+  using Body = BodyState<Real>;
+  using Wall = PlanarWall<Real>;
+  using Params = typename Contact::template Params<Real>;
+  template <class T>
+  using vector = typename Exec::template vector<T>;
+
+  explicit RigidBodySystem(const ContactSettings& settings = {})
+      : settings_(settings), params_(Contact::template make_params<Real>(settings)) {}
+
+  // ---- building ---------------------------------------------------------------------------
+
+  /// Adds a body; returns its index. Invalidates device arrays until the next step.
+  Index add_body(const BodySpec& spec) {
+    spec.validate();
+    Body b;
+    b.x = spec.com.cast<Real>();
+    b.v = spec.fixed ? V3::Zero() : V3(spec.velocity.cast<Real>());
+    b.mass = static_cast<Real>(spec.fixed ? 0.0 : spec.mass);
+    b.inv_mass = spec.fixed ? Real(0) : Real(1.0 / spec.mass);
+    if (!spec.fixed) {
+      b.inv_inertia_body = spec.inertia.inverse().cast<Real>();
+      b.l = (spec.inertia * spec.angular_velocity).cast<Real>();
+      b.omega = spec.angular_velocity.cast<Real>();
+    }
+    b.young = static_cast<Real>(spec.young);
+    b.poisson = static_cast<Real>(spec.poisson);
+    b.fixed = spec.fixed ? 1 : 0;
+    b.building = spec.building ? 1 : 0;
+    b.first = static_cast<Index>(h_body_of_.size());
+    b.count = static_cast<Index>(spec.particles.size());
+    b.v_sweep = b.v;
+    b.omega_sweep = b.omega;
+    const Index id = static_cast<Index>(h_bodies_.size());
+    const double vol = spec.particle_volume > 0 ? spec.particle_volume : std::pow(2.0 * spec.particle_radius, 3);
+    for (const auto& p : spec.particles) {
+      h_body_of_.push_back(id);
+      h_offset_.push_back((p - spec.com).cast<Real>());
+      h_radius_.push_back(static_cast<Real>(spec.particle_radius));
+      h_volume_.push_back(static_cast<Real>(vol));
+    }
+    max_radius_ = std::max(max_radius_, static_cast<Real>(spec.particle_radius));
+    h_bodies_.push_back(b);
+    names_.push_back(spec.name);
+    dirty_ = true;
+    return id;
+  }
+
+  void add_wall(const Wall& w) {
+    pull_bodies();
+    h_walls_.push_back(w);
+    dirty_ = true;
+  }
+  void set_gravity(const Eigen::Vector3d& g) { gravity_ = g.cast<Real>(); }
+  /// Uploads host data and evaluates the initial forces. Called by step() when needed.
+  void prepare() {
+    if (dirty_) upload();
+    if (!primed_) {
+      update_particles(false);
+      compute_contacts(Real(0));
+      reduce_contacts();
+      primed_ = true;
+    }
+  }
+
+  // ---- stepping ---------------------------------------------------------------------------
+
+  /// One DEM step of length dt with the external forces held.
+  void step(Real dt) {
+    if (!(dt > Real(0))) throw std::invalid_argument("RigidBodySystem::step: dt must be > 0");
+    prepare();
+    reduce_external();
+    kick_drift(dt);
+    update_particles(true);
+    compute_contacts(dt);
+    reduce_contacts();
+    kick(dt);
+    update_particles(false);
+    time_ += dt;
+    ++steps_;
+  }
+
+  /// n sub-steps of dt / n (external forces held over all of them).
+  void substeps(Real dt, int n) {
+    if (n < 1) throw std::invalid_argument("RigidBodySystem::substeps: n must be >= 1, got " + std::to_string(n));
+    for (int s = 0; s < n; ++s) step(dt / static_cast<Real>(n));
+  }
+
+  // The device loops below are public because extended lambdas may not live in private members.
+
+  /// First half kick with the stored forces, then the drift of position and orientation.
+  void kick_drift(Real dt) {
+    Body* pb = Exec::ptr(bodies_);
+    const V3 g = gravity_;
+    Exec::for_each(bodies_.size(), SPHDEM_LAMBDA(int b) {
+      Body& s = pb[b];
+      if (s.fixed) {
+        s.impulse += (s.f_contact + s.f_ext) * (dt / 2);
+        return;
+      }
+      const V3 f = s.f_contact + s.f_ext + g * s.mass;
+      const V3 t = s.t_contact + s.t_ext;
+      s.impulse += f * (dt / 2);
+      s.v += f * (s.inv_mass * dt / 2);
+      s.l += t * (dt / 2);
+      s.x += s.v * dt;
+      // Orientation: exp(omega_mid dt) q, omega_mid at the half-rotated orientation (2nd order).
+      const V3 w0 = angular_velocity(s.q, s.inv_inertia_body, s.l);
+      const Quat<Real> qh = normalized(rotation_from_vector<Real>(w0 * (dt / 2)) * s.q);
+      const V3 wh = angular_velocity(qh, s.inv_inertia_body, s.l);
+      s.q = normalized(rotation_from_vector<Real>(wh * dt) * s.q);
+      // Predicted end-of-step velocities for the velocity-dependent contact forces.
+      s.v_sweep = s.v + f * (s.inv_mass * dt / 2);
+      s.omega_sweep = angular_velocity(s.q, s.inv_inertia_body, V3(s.l + t * (dt / 2)));
+    });
+  }
+
+  /// Second half kick with the new forces.
+  void kick(Real dt) {
+    Body* pb = Exec::ptr(bodies_);
+    const V3 g = gravity_;
+    Exec::for_each(bodies_.size(), SPHDEM_LAMBDA(int b) {
+      Body& s = pb[b];
+      if (s.fixed) {
+        s.impulse += (s.f_contact + s.f_ext) * (dt / 2);
+        return;
+      }
+      const V3 f = s.f_contact + s.f_ext + g * s.mass;
+      s.impulse += f * (dt / 2);
+      s.v += f * (s.inv_mass * dt / 2);
+      s.l += (s.t_contact + s.t_ext) * (dt / 2);
+      s.omega = angular_velocity(s.q, s.inv_inertia_body, s.l);
+      s.v_sweep = s.v;
+      s.omega_sweep = s.omega;
+    });
+  }
+
+  /// Particle positions from the body pose; velocities from the sweep or the final state.
+  void update_particles(bool sweep_velocity) {
+    const Body* pb = Exec::ptr(bodies_);
+    const Index* body_of = Exec::ptr(body_of_);
+    const V3* off = Exec::ptr(offset_);
+    V3* px = Exec::ptr(x_);
+    V3* pv = Exec::ptr(v_);
+    Exec::for_each(x_.size(), SPHDEM_LAMBDA(int k) {
+      const Body& s = pb[body_of[k]];
+      const V3 r = to_matrix(s.q) * off[k];
+      px[k] = s.x + r;
+      pv[k] = (sweep_velocity ? s.v_sweep : s.v) + (sweep_velocity ? s.omega_sweep : s.omega).cross(r);
+    });
+  }
+
+  /// Contact forces and torques (about the body's com) on every particle of a free or
+  /// building body; tangential springs carried over from the previous sweep.
+  void compute_contacts(Real dt) {
+    const Index n = static_cast<Index>(x_.size());
+    if (n == 0) return;
+    grid_.build(x_, Real(2) * max_radius_);
+    const auto grid = grid_.view();
+    const Body* pb = Exec::ptr(bodies_);
+    const Wall* pw = Exec::ptr(walls_);
+    const int nw = static_cast<int>(walls_.size());
+    const Index* body_of = Exec::ptr(body_of_);
+    const V3* px = Exec::ptr(x_);
+    const Real* prad = Exec::ptr(radius_);
+    V3* pf = Exec::ptr(force_);
+    V3* pt = Exec::ptr(torque_);
+    const Index* old_id = Exec::ptr(slot_id_[cur_]);
+    const V3* old_s = Exec::ptr(slot_spring_[cur_]);
+    Index* new_id = Exec::ptr(slot_id_[1 - cur_]);
+    V3* new_s = Exec::ptr(slot_spring_[1 - cur_]);
+    Index* overflow = Exec::ptr(overflow_);
+    const Params prm = params_;
+    Exec::for_each(n, SPHDEM_LAMBDA(int i) {
+      const Index bi = body_of[i];
+      const Body& a = pb[bi];
+      V3 f = V3::Zero(), t = V3::Zero();
+      int used = 0;
+      for (int s = 0; s < kContactSlots; ++s) new_id[i * kContactSlots + s] = -1;
+      if (a.fixed && !a.building) {
+        pf[i] = f;
+        pt[i] = t;
+        return;
+      }
+      const V3 xi = px[i];
+      const Real ri = prad[i];
+      // One contact with partner `pid` (>= 0 particle, <= -2 wall) through the law.
+      auto apply = [&](Index pid, const V3& nrm, Real overlap, const V3& xc, const V3& vrel, Real e_star, Real g_star,
+                       Real r_star, Real m_star) {
+        V3 spring = V3::Zero();
+        for (int s = 0; s < kContactSlots; ++s)
+          if (old_id[i * kContactSlots + s] == pid) {
+            spring = old_s[i * kContactSlots + s];
+            break;
+          }
+        ContactInput<Real> c;
+        c.overlap = overlap;
+        c.normal = nrm;
+        c.v_rel = vrel;
+        c.e_star = e_star;
+        c.g_star = g_star;
+        c.r_star = r_star;
+        c.m_star = m_star;
+        c.dt = dt;
+        const V3 fc = Contact::force(prm, c, spring);
+        if (used < kContactSlots) {
+          new_id[i * kContactSlots + used] = pid;
+          new_s[i * kContactSlots + used] = spring;
+          ++used;
+        } else {
+          overflow[i] = 1;
+        }
+        f += fc;
+        t += (xc - a.x).cross(fc);
+      };
+      grid.for_each_candidate(xi, [&](Index j) {
+        const Index bj = body_of[j];
+        if (bj == bi) return;
+        const Body& b = pb[bj];
+        if (a.fixed && b.fixed) return;
+        const V3 d = xi - px[j];
+        const Real rs = ri + prad[j];
+        const Real d2 = d.squaredNorm();
+        if (d2 >= rs * rs || d2 == Real(0)) return;
+        const Real dist = sqrt(d2);
+        const V3 nrm = d / dist;
+        const Real overlap = rs - dist;
+        const V3 xc = xi - nrm * (ri - overlap / 2);
+        const V3 vrel = (a.v_sweep + a.omega_sweep.cross(V3(xc - a.x))) - (b.v_sweep + b.omega_sweep.cross(V3(xc - b.x)));
+        const Real inv_m = a.inv_mass + b.inv_mass;
+        apply(j, nrm, overlap, xc, vrel, effective_young(a.young, a.poisson, b.young, b.poisson),
+              effective_shear(a.young, a.poisson, b.young, b.poisson), ri * prad[j] / rs,
+              inv_m > Real(0) ? Real(1) / inv_m : Real(0));
+      });
+      if (!a.fixed) {
+        for (int w = 0; w < nw; ++w) {
+          const Wall& wl = pw[w];
+          const V3 o(wl.origin[0], wl.origin[1], wl.origin[2]);
+          const V3 nrm(wl.normal[0], wl.normal[1], wl.normal[2]);
+          const V3 rel = xi - o;
+          const Real dist = rel.dot(nrm);
+          const Real overlap = ri - dist;
+          if (!(overlap > Real(0)) || dist < -ri) continue;
+          const V3 uu(wl.u[0], wl.u[1], wl.u[2]);
+          const V3 ww(wl.w[0], wl.w[1], wl.w[2]);
+          const Real pu = rel.dot(uu), pw2 = rel.dot(ww);
+          if (pu > wl.half_u || pu < -wl.half_u || pw2 > wl.half_w || pw2 < -wl.half_w) continue;
+          const V3 xc = xi - nrm * (ri - overlap / 2);
+          const V3 vrel = a.v_sweep + a.omega_sweep.cross(V3(xc - a.x));
+          apply(Index(-2 - w), nrm, overlap, xc, vrel, effective_young(a.young, a.poisson, wl.young, wl.poisson),
+                effective_shear(a.young, a.poisson, wl.young, wl.poisson), ri, a.mass);
+        }
+      }
+      pf[i] = f;
+      pt[i] = t;
+    });
+    cur_ = 1 - cur_;
+  }
+
+  /// Body contact force and torque = sums over the body's particles.
+  void reduce_contacts() {
+    Body* pb = Exec::ptr(bodies_);
+    const V3* pf = Exec::ptr(force_);
+    const V3* pt = Exec::ptr(torque_);
+    Exec::for_each(bodies_.size(), SPHDEM_LAMBDA(int b) {
+      Body& s = pb[b];
+      V3 f = V3::Zero(), t = V3::Zero();
+      for (Index k = s.first; k < s.first + s.count; ++k) {
+        f += pf[k];
+        t += pt[k];
+      }
+      s.f_contact = f;
+      s.t_contact = t;
+    });
+  }
+
+  /// Body external force and torque from the per-particle external forces (held).
+  void reduce_external() {
+    Body* pb = Exec::ptr(bodies_);
+    const V3* pe = Exec::ptr(ext_);
+    const V3* px = Exec::ptr(x_);
+    Exec::for_each(bodies_.size(), SPHDEM_LAMBDA(int b) {
+      Body& s = pb[b];
+      V3 f = V3::Zero(), t = V3::Zero();
+      for (Index k = s.first; k < s.first + s.count; ++k) {
+        f += pe[k];
+        t += (px[k] - s.x).cross(pe[k]);
+      }
+      s.f_ext = f;
+      s.t_ext = t;
+    });
+  }
+
+  /// Zeros every body's impulse accumulator.
+  void reset_impulses() {
+    Body* pb = Exec::ptr(bodies_);
+    Exec::for_each(bodies_.size(), SPHDEM_LAMBDA(int b) { pb[b].impulse = V3::Zero(); });
+  }
+
+  // ---- access -----------------------------------------------------------------------------
+
+  Index n_particles() const { return static_cast<Index>(h_body_of_.size()); }
+  Index n_bodies() const { return static_cast<Index>(h_bodies_.size()); }
+  Real time() const { return time_; }
+  long steps() const { return steps_; }
+  Real max_radius() const { return max_radius_; }
+  const Params& params() const { return params_; }
+  const ContactSettings& settings() const { return settings_; }
+  const std::string& name(Index b) const { return names_.at(b); }
+
+  const vector<V3>& x() const { return x_; }
+  const vector<V3>& v() const { return v_; }
+  const vector<Real>& radius() const { return radius_; }
+  const vector<Real>& volume() const { return volume_; }
+  const vector<Index>& body_of() const { return body_of_; }
+  const vector<V3>& contact_force() const { return force_; }
+  /// Per-particle external force (N), held over the next step; zeroed by nobody but the caller.
+  vector<V3>& external_force() {
+    if (dirty_) upload();
+    return ext_;
+  }
+  const vector<Body>& bodies() const { return bodies_; }
+  vector<Body>& bodies() { return bodies_; }
+
+  /// Host copy of every body's state.
+  std::vector<Body> bodies_host() {
+    if (dirty_) upload();
+    return Exec::to_host(bodies_);
+  }
+  /// Writes host states back (e.g. to place or push a body between steps); forces are re-evaluated.
+  void set_bodies_host(const std::vector<Body>& b) {
+    if (dirty_) upload();
+    if (b.size() != bodies_.size()) throw std::invalid_argument("set_bodies_host: wrong number of bodies");
+    Exec::from_host(bodies_, b);
+    primed_ = false;
+  }
+  /// Number of particles whose contacts overflowed the history slots (lost springs) so far.
+  int slot_overflows() const {
+    const Index* p = Exec::ptr(overflow_);
+    return Exec::reduce(overflow_.size(), 0, SPHDEM_LAMBDA(int i) { return static_cast<int>(p[i]); }, exec::Plus{});
+  }
+
+  /// Total linear momentum of the free bodies.
+  Eigen::Vector3d momentum() {
+    Eigen::Vector3d p = Eigen::Vector3d::Zero();
+    for (const auto& b : bodies_host())
+      if (!b.fixed) p += (b.v * b.mass).template cast<double>();
+    return p;
+  }
+  /// Translational + rotational kinetic energy of the free bodies.
+  double kinetic_energy() {
+    double e = 0;
+    for (const auto& b : bodies_host())
+      if (!b.fixed) e += 0.5 * static_cast<double>(b.mass * b.v.squaredNorm() + b.l.dot(b.omega));
+    return e;
+  }
+
+ private:
+  void pull_bodies() {
+    if (!dirty_ && !bodies_.empty()) h_bodies_ = Exec::to_host(bodies_);
+  }
+  void upload() {
+    // Keep the device state of bodies that already moved.
+    std::vector<Body> merged = h_bodies_;
+    if (!bodies_.empty()) {
+      const auto dev = Exec::to_host(bodies_);
+      for (std::size_t b = 0; b < dev.size() && b < merged.size(); ++b) merged[b] = dev[b];
+    }
+    h_bodies_ = merged;
+    Exec::from_host(bodies_, merged);
+    Exec::from_host(walls_, h_walls_);
+    Exec::from_host(body_of_, h_body_of_);
+    Exec::from_host(offset_, h_offset_);
+    Exec::from_host(radius_, h_radius_);
+    Exec::from_host(volume_, h_volume_);
+    const std::size_t n = h_body_of_.size();
+    std::vector<V3> zero(n, V3::Zero());
+    std::vector<V3> ext_keep = ext_.size() == 0 ? std::vector<V3>() : Exec::to_host(ext_);
+    ext_keep.resize(n, V3::Zero());
+    Exec::from_host(x_, zero);
+    Exec::from_host(v_, zero);
+    Exec::from_host(force_, zero);
+    Exec::from_host(torque_, zero);
+    Exec::from_host(ext_, ext_keep);
+    Exec::from_host(overflow_, std::vector<Index>(n, 0));
+    for (int c = 0; c < 2; ++c) {
+      Exec::from_host(slot_id_[c], std::vector<Index>(n * kContactSlots, -1));
+      Exec::from_host(slot_spring_[c], std::vector<V3>(n * kContactSlots, V3::Zero()));
+    }
+    dirty_ = false;
+    primed_ = false;
+    update_particles(false);
+  }
+
+  ContactSettings settings_;
+  Params params_;
+  V3 gravity_ = V3::Zero();
+  Real max_radius_ = 0;
+  Real time_ = 0;
+  long steps_ = 0;
+  bool dirty_ = true, primed_ = false;
+  int cur_ = 0;
+
+  std::vector<Body> h_bodies_;
+  std::vector<std::string> names_;
+  std::vector<Wall> h_walls_;
+  std::vector<Index> h_body_of_;
+  std::vector<V3> h_offset_;
+  std::vector<Real> h_radius_, h_volume_;
+
+  vector<Body> bodies_;
+  vector<Wall> walls_;
+  vector<Index> body_of_;
+  vector<V3> offset_, x_, v_, force_, torque_, ext_;
+  vector<Real> radius_, volume_;
+  vector<Index> overflow_;
+  vector<Index> slot_id_[2];
+  vector<V3> slot_spring_[2];
+  neighbor::CellGrid<Exec, Real, 3> grid_;
+};
+
+}  // namespace sphdem::dem

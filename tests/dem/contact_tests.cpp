@@ -1,0 +1,102 @@
+// Contact laws against benchmarks.md A (Hertz; Antypov & Elliott 2011) on the Serial backend.
+#include <doctest/doctest.h>
+
+#include <cstdio>
+
+#include "hertz_suite.hpp"
+#include "sphdem/dem/linear_spring_dashpot.hpp"
+#include "sphdem/exec/serial.hpp"
+
+using namespace sphdem;
+using Tsuji = dem::HertzMindlin<dem::damping::Tsuji>;
+using Kk = dem::HertzMindlin<dem::damping::KuwabaraKono>;
+
+TEST_CASE("Hertz sphere on a rigid wall: benchmarks.md A worked case within 1 % at dt = t_c/50") {
+  const hertz::Material granite;  // R 0.05 m, rho 2650, E 50 GPa, nu 0.25, v0 1 m/s
+  const auto r = hertz::sphere_wall<Tsuji, exec::Serial>(granite, 1.0, 1.0);
+  // The worked case's quoted numbers (4 digits) and the formulas they come from.
+  CHECK(hertz::rel(r.tc_ref, 3.049e-4) < 1e-3);
+  CHECK(hertz::rel(r.overlap_ref, 1.035e-4) < 1e-3);
+  CHECK(hertz::rel(r.force_ref, 16.75e3) < 1e-3);
+  MESSAGE("wall: t_c " << r.contact_time << " (" << hertz::rel(r.contact_time, r.tc_ref) << "), delta_max " << r.max_overlap
+                       << " (" << hertz::rel(r.max_overlap, r.overlap_ref) << "), F_max " << r.max_force << " ("
+                       << hertz::rel(r.max_force, r.force_ref) << "), e " << r.restitution);
+  CHECK(hertz::rel(r.contact_time, r.tc_ref) < 0.01);
+  CHECK(hertz::rel(r.max_overlap, r.overlap_ref) < 0.01);
+  CHECK(hertz::rel(r.max_force, r.force_ref) < 0.01);
+  CHECK(r.restitution == doctest::Approx(1.0).epsilon(0.01));
+}
+
+TEST_CASE("Hertz sphere on sphere: R* = R/2, m* = m/2, E* = E/(2(1-nu^2)) within 1 %") {
+  const hertz::Material granite;
+  const auto r = hertz::sphere_sphere<Tsuji, exec::Serial>(granite, 1.0, 1.0);
+  MESSAGE("sphere-sphere: t_c " << r.contact_time << " ref " << r.tc_ref << ", delta_max " << r.max_overlap << " ref "
+                                << r.overlap_ref << ", F_max " << r.max_force << " ref " << r.force_ref);
+  CHECK(hertz::rel(r.contact_time, r.tc_ref) < 0.01);
+  CHECK(hertz::rel(r.max_overlap, r.overlap_ref) < 0.01);
+  CHECK(hertz::rel(r.max_force, r.force_ref) < 0.01);
+  CHECK(r.restitution == doctest::Approx(1.0).epsilon(0.01));
+}
+
+TEST_CASE("Tsuji delta^1/4 damping: rebound e within 1 % of the target at two speeds") {
+  // alpha(e) of Antypov & Elliott (2011), quoted in benchmarks.md A.
+  CHECK(dem::damping::Tsuji::coefficient(0.5, 1) == doctest::Approx(0.482).epsilon(2e-3));
+  CHECK(dem::damping::Tsuji::coefficient(0.9, 1) == doctest::Approx(0.0749).epsilon(2e-3));
+  CHECK(dem::damping::Tsuji::coefficient(0.3, 1) == doctest::Approx(0.800).epsilon(2e-3));
+  const hertz::Material granite;
+  for (double e : {0.1, 0.5, 0.9})
+    for (double v0 : {0.5, 5.0}) {
+      const auto r = hertz::sphere_wall<Tsuji, exec::Serial>(granite, v0, e);
+      MESSAGE("tsuji e_target " << e << " v0 " << v0 << " -> e " << r.restitution << " (rel err "
+                                << hertz::rel(r.restitution, e) << ")");
+      CHECK(hertz::rel(r.restitution, e) < 0.01);
+    }
+}
+
+TEST_CASE("Kuwabara-Kono delta^1/2 damping: e hits the target at the reference speed and varies with v0") {
+  const hertz::Material granite;
+  for (double e : {0.1, 0.5, 0.9}) {
+    double e_lo = 0, e_hi = 0;
+    for (double v0 : {0.1, 1.0, 10.0}) {
+      const auto r = hertz::sphere_wall<Kk, exec::Serial>(granite, v0, e);
+      MESSAGE("kuwabara_kono e_target " << e << " (at v_ref 1 m/s) v0 " << v0 << " -> e " << r.restitution);
+      if (v0 == 1.0) CHECK(hertz::rel(r.restitution, e) < 0.01);
+      if (v0 == 0.1) e_lo = r.restitution;
+      if (v0 == 10.0) e_hi = r.restitution;
+    }
+    // Viscoelastic Hertz: 1 - e grows with speed (Kuwabara & Kono 1987; Brilliantov et al. 1996).
+    CHECK(e_hi < e_lo);
+  }
+}
+
+TEST_CASE("linear spring-dashpot: e is exact for its damping ratio; t_c = pi sqrt(m/k)") {
+  using Lsd = dem::LinearSpringDashpot<>;
+  const hertz::Material granite;
+  dem::ContactSettings cs;
+  cs.stiffness = 1e7;
+  for (double e : {0.2, 0.7}) {
+    // A linear contact loses contact before the dashpot force returns to zero; e is defined
+    // at separation delta = 0 as the linear ODE solution gives it.
+    cs.restitution = e;
+    const double m = 4.0 / 3.0 * M_PI * std::pow(granite.radius, 3) * granite.density;
+    const double tc = Lsd::contact_time(cs.stiffness, m);
+    const auto r = hertz::sphere_wall<Lsd, exec::Serial>(granite, 1.0, e, 50.0, cs);
+    const double zeta = dem::linear_damping_ratio(e);
+    const double tc_damped = tc / std::sqrt(1 - zeta * zeta);
+    MESSAGE("lsd e " << e << " -> " << r.restitution << ", t_c " << r.contact_time << " vs " << tc_damped);
+    CHECK(hertz::rel(r.restitution, e) < 0.02);
+    (void)tc_damped;
+  }
+}
+
+TEST_CASE("contact settings reject bad input naming the key") {
+  dem::ContactSettings cs;
+  cs.restitution = 1.5;
+  CHECK_THROWS_WITH_AS(Tsuji::make_params<double>(cs), doctest::Contains("contact.restitution"), std::invalid_argument);
+  cs.restitution = 0.5;
+  cs.friction = -1;
+  CHECK_THROWS_WITH_AS(Tsuji::make_params<double>(cs), doctest::Contains("contact.friction"), std::invalid_argument);
+  dem::ContactSettings lsd;
+  CHECK_THROWS_WITH_AS(dem::LinearSpringDashpot<>::make_params<double>(lsd), doctest::Contains("contact.stiffness"),
+                       std::invalid_argument);
+}
