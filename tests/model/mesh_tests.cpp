@@ -217,3 +217,20 @@ TEST_CASE("scale_to_equivalent_diameter and STL round trip") {
   CHECK_THROWS_WITH_AS(read_stl_soup("/nonexistent/rock.stl"), doctest::Contains("/nonexistent/rock.stl"),
                        std::runtime_error);
 }
+
+#include "sphdem/geometry/decimate.hpp"
+
+TEST_CASE("decimate_qem keeps a closed manifold and the volume") {
+  // An ellipsoid-like stretched sphere, 20480 -> 1000 triangles.
+  TriangleMesh m = icosphere(1.0, 5);
+  for (auto& v : m.vertices) v = Eigen::Vector3d(2.0 * v.x(), v.y(), 0.5 * v.z());
+  const double v0 = signed_volume(m);
+  const TriangleMesh d = decimate_qem(m, 1000);
+  const auto topo = check_topology(d);
+  CHECK(d.triangles.size() <= 1000);
+  CHECK(d.triangles.size() >= 990);
+  CHECK(topo.closed());
+  CHECK(topo.consistently_oriented());
+  CHECK(topo.components == 1);
+  CHECK(std::abs(signed_volume(d) - v0) / v0 < 0.01);
+}

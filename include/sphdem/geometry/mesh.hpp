@@ -181,6 +181,43 @@ inline MeshTopology check_topology(const TriangleMesh& m) {
   return topo;
 }
 
+/// Splits a mesh into its vertex-connected shells (each with its own packed vertices).
+inline std::vector<TriangleMesh> split_components(const TriangleMesh& m) {
+  std::vector<int> parent(m.vertices.size());
+  for (std::size_t i = 0; i < parent.size(); ++i) parent[i] = static_cast<int>(i);
+  auto find = [&](int x) {
+    while (parent[x] != x) x = parent[x] = parent[parent[x]];
+    return x;
+  };
+  for (const auto& t : m.triangles) {
+    const int r0 = find(t[0]);
+    parent[find(t[1])] = r0;
+    parent[find(t[2])] = r0;
+  }
+  std::map<int, int> comp_of_root;
+  std::vector<TriangleMesh> out;
+  std::vector<std::map<int, int>> local;
+  for (const auto& t : m.triangles) {
+    const int root = find(t[0]);
+    auto it = comp_of_root.find(root);
+    if (it == comp_of_root.end()) {
+      it = comp_of_root.emplace(root, static_cast<int>(out.size())).first;
+      out.emplace_back();
+      local.emplace_back();
+    }
+    TriangleMesh& c = out[it->second];
+    auto& loc = local[it->second];
+    std::array<int, 3> nt{};
+    for (int k = 0; k < 3; ++k) {
+      auto [lit, inserted] = loc.emplace(t[k], static_cast<int>(c.vertices.size()));
+      if (inserted) c.vertices.push_back(m.vertices[t[k]]);
+      nt[k] = lit->second;
+    }
+    c.triangles.push_back(nt);
+  }
+  return out;
+}
+
 /// Signed enclosed volume (divergence theorem); positive for outward normals.
 inline double signed_volume(const TriangleMesh& m) {
   if (m.vertices.empty()) return 0.0;
@@ -198,10 +235,28 @@ inline double surface_area(const TriangleMesh& m) {
   return a;
 }
 
-/// Makes the winding consistent across each component (flood fill over shared edges) and then
-/// flips whole components whose signed volume is negative. Returns the number of triangles
-/// flipped. Requires a manifold mesh.
+/// Makes the winding consistent across each shell (flood fill over shared edges), then orients
+/// every shell by its nesting depth: outer shells get positive volume, a shell inside one other
+/// shell (a cavity) negative, and so on. Returns the number of triangles whose winding changed.
+/// Requires a manifold mesh.
+inline int orient_outward(TriangleMesh& m);
+
+namespace detail {
+inline double winding_number_tris(const std::vector<Eigen::Vector3d>& v, const std::vector<std::array<int, 3>>& tris,
+                                   const std::vector<int>& subset, const Eigen::Vector3d& p) {
+  double omega = 0;
+  for (int ti : subset) {
+    const auto& t = tris[ti];
+    const Eigen::Vector3d a = v[t[0]] - p, b = v[t[1]] - p, c = v[t[2]] - p;
+    const double la = a.norm(), lb = b.norm(), lc = c.norm();
+    omega += 2.0 * std::atan2(a.dot(b.cross(c)), la * lb * lc + a.dot(b) * lc + b.dot(c) * la + c.dot(a) * lb);
+  }
+  return omega / (4.0 * 3.14159265358979323846);
+}
+}  // namespace detail
+
 inline int orient_outward(TriangleMesh& m) {
+  const std::vector<std::array<int, 3>> original = m.triangles;
   std::unordered_map<std::uint64_t, std::vector<int>> edge_tris;
   edge_tris.reserve(m.triangles.size() * 2);
   for (int t = 0; t < static_cast<int>(m.triangles.size()); ++t)
@@ -213,7 +268,6 @@ inline int orient_outward(TriangleMesh& m) {
     return false;
   };
   std::vector<int> comp(m.triangles.size(), -1);
-  int flipped = 0;
   int n_comp = 0;
   std::vector<int> stack;
   for (int seed = 0; seed < static_cast<int>(m.triangles.size()); ++seed) {
@@ -228,10 +282,7 @@ inline int orient_outward(TriangleMesh& m) {
         for (int u : edge_tris[detail::edge_key(a, b)]) {
           if (u == t || comp[u] >= 0) continue;
           // A consistent neighbour traverses the shared edge b->a.
-          if (has_directed(m.triangles[u], a, b)) {
-            std::swap(m.triangles[u][1], m.triangles[u][2]);
-            ++flipped;
-          }
+          if (has_directed(m.triangles[u], a, b)) std::swap(m.triangles[u][1], m.triangles[u][2]);
           comp[u] = n_comp;
           stack.push_back(u);
         }
@@ -239,19 +290,54 @@ inline int orient_outward(TriangleMesh& m) {
     }
     ++n_comp;
   }
-  // Orientation of each component by its signed volume.
+  std::vector<std::vector<int>> members(n_comp);
+  for (std::size_t t = 0; t < m.triangles.size(); ++t) members[comp[t]].push_back(static_cast<int>(t));
   std::vector<double> vol(n_comp, 0.0);
   const Eigen::Vector3d o = m.vertices.empty() ? Eigen::Vector3d::Zero() : m.vertices.front();
   for (std::size_t t = 0; t < m.triangles.size(); ++t) {
     const auto& tr = m.triangles[t];
     vol[comp[t]] += (m.vertices[tr[0]] - o).dot((m.vertices[tr[1]] - o).cross(m.vertices[tr[2]] - o));
   }
-  for (std::size_t t = 0; t < m.triangles.size(); ++t)
-    if (vol[comp[t]] < 0) {
-      std::swap(m.triangles[t][1], m.triangles[t][2]);
-      ++flipped;
+  // Nesting depth: how many other shells contain a vertex of this shell.
+  std::vector<int> depth(n_comp, 0);
+  if (n_comp > 1)
+    for (int c = 0; c < n_comp; ++c) {
+      const Eigen::Vector3d p = m.vertices[m.triangles[members[c][0]][0]];
+      for (int d = 0; d < n_comp; ++d)
+        if (d != c && std::abs(detail::winding_number_tris(m.vertices, m.triangles, members[d], p)) > 0.5) ++depth[c];
     }
-  return flipped;
+  for (std::size_t t = 0; t < m.triangles.size(); ++t) {
+    const bool want_positive = depth[comp[t]] % 2 == 0;
+    if ((vol[comp[t]] > 0) != want_positive) std::swap(m.triangles[t][1], m.triangles[t][2]);
+  }
+  int changed = 0;
+  for (std::size_t t = 0; t < m.triangles.size(); ++t) {
+    const auto& a = original[t];
+    const auto& b = m.triangles[t];
+    // Same cyclic order <=> unchanged winding.
+    const bool same = (a == b) || (a[0] == b[1] && a[1] == b[2] && a[2] == b[0]) ||
+                      (a[0] == b[2] && a[1] == b[0] && a[2] == b[1]);
+    if (!same) ++changed;
+  }
+  return changed;
+}
+
+/// Keeps only the shell of largest |volume| (drops cavities and loose fragments of a scan).
+/// Returns the number of shells dropped.
+inline int keep_largest_shell(TriangleMesh& m) {
+  std::vector<TriangleMesh> shells = split_components(m);
+  if (shells.size() <= 1) return 0;
+  std::size_t best = 0;
+  double best_v = -1;
+  for (std::size_t i = 0; i < shells.size(); ++i) {
+    const double v = std::abs(signed_volume(shells[i]));
+    if (v > best_v) {
+      best_v = v;
+      best = i;
+    }
+  }
+  m = std::move(shells[best]);
+  return static_cast<int>(shells.size()) - 1;
 }
 
 /// Applies x -> R x + shift to every vertex (R a rotation keeps the winding).

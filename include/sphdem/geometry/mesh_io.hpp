@@ -3,6 +3,7 @@
 /// \brief Reading STL, OBJ and PLY solids through VTK (link sphdem::vtk), plain-xz compressed
 /// copies included (`.stl.xz`, via the `xz` program), writing STL/PLY, and VTK quadric
 /// decimation. Every read is checked and repaired by `prepare_solid`.
+#include "sphdem/geometry/decimate.hpp"
 #include "sphdem/geometry/solid_check.hpp"
 #include "sphdem/geometry/stl.hpp"
 
@@ -144,17 +145,33 @@ inline void write_mesh(const std::filesystem::path& path, const TriangleMesh& m)
   if (w->Write() != 1) throw std::runtime_error("write_mesh '" + path.string() + "': write failed");
 }
 
-/// Quadric-error decimation (VTK) to about `target_triangles`; keeps a closed mesh closed.
-inline TriangleMesh decimate(const TriangleMesh& m, int target_triangles) {
+/// Decimation to about `target_triangles`: VTK's quadric-error decimation (volume
+/// preservation on) first. VTK's decimator does not check the link condition and can fold a
+/// closed surface into non-manifold edges; the reduction is then retried with 3 % more
+/// triangles (5 tries), and last the topology-safe `decimate_qem`. `method` (optional) tells
+/// which one produced the result.
+inline TriangleMesh decimate(const TriangleMesh& m, int target_triangles, std::string* method = nullptr) {
   if (target_triangles < 4) throw std::invalid_argument("decimate: target_triangles must be >= 4");
   const double n = static_cast<double>(m.triangles.size());
-  if (n <= target_triangles) return m;
-  vtkNew<vtkQuadricDecimation> d;
-  d->SetInputData(detail::to_polydata(m));
-  d->SetTargetReduction(1.0 - target_triangles / n);
-  d->VolumePreservationOn();
-  d->Update();
-  return detail::from_polydata(d->GetOutput());
+  if (n <= target_triangles) {
+    if (method) *method = "none";
+    return m;
+  }
+  double target = target_triangles;
+  for (int attempt = 0; attempt < 5 && target < n; ++attempt, target *= 1.03) {
+    vtkNew<vtkQuadricDecimation> d;
+    d->SetInputData(detail::to_polydata(m));
+    d->SetTargetReduction(1.0 - target / n);
+    d->VolumePreservationOn();
+    d->Update();
+    TriangleMesh q = weld(detail::from_polydata(d->GetOutput()));
+    if (check_topology(q).closed()) {
+      if (method) *method = "vtkQuadricDecimation";
+      return q;
+    }
+  }
+  if (method) *method = "decimate_qem";
+  return decimate_qem(m, target_triangles);
 }
 
 }  // namespace sphdem::geometry

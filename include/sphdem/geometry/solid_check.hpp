@@ -19,6 +19,7 @@ struct MeshReadOptions {
   double max_extent = 1e3;   ///< largest box extent above this (m): implausible units
   bool recentre = false;     ///< move the centroid to the origin
   double weld_tol = -1.0;    ///< absolute weld distance; <= 0: 1e-9 of the box diagonal
+  bool outer_shell_only = false;  ///< drop cavities and loose fragments, keep the largest shell
 };
 
 /// \brief What reading and repairing did to a mesh.
@@ -28,6 +29,7 @@ struct MeshReport {
   int input_triangles = 0;
   int dropped_degenerate = 0;
   int flipped = 0;
+  int dropped_shells = 0;
   double volume = 0;
   std::vector<std::string> notes;  ///< human-readable notes (e.g. "winding flipped")
 };
@@ -65,6 +67,16 @@ inline MeshReport prepare_solid(const TriangleMesh& soup, const std::string& nam
   if (r.topology.boundary_edges > 0)
     fail("not closed: " + std::to_string(r.topology.boundary_edges) +
          " boundary edge(s) (holes); a solid needs a watertight surface");
+  if (opt.outer_shell_only) {
+    const double v_all = std::abs(signed_volume(r.mesh));
+    r.dropped_shells = keep_largest_shell(r.mesh);
+    if (r.dropped_shells > 0) {
+      std::ostringstream s;
+      s << r.dropped_shells << " inner/loose shell(s) dropped (outer shell only), |volume| before "
+        << v_all;
+      r.notes.push_back(s.str());
+    }
+  }
   r.flipped = orient_outward(r.mesh);
   if (r.flipped > 0) {
     const bool all = r.flipped == static_cast<int>(r.mesh.triangles.size());
@@ -75,7 +87,8 @@ inline MeshReport prepare_solid(const TriangleMesh& soup, const std::string& nam
   r.volume = signed_volume(r.mesh);
   if (!(r.volume > 0)) fail("encloses no volume");
   if (r.topology.components > 1)
-    r.notes.push_back(std::to_string(r.topology.components) + " separate shells (volumes summed)");
+    r.notes.push_back(std::to_string(r.topology.components) +
+                      " separate shells (nested ones count as cavities, volumes summed with sign)");
   if (opt.recentre) recentre(r.mesh);
   return r;
 }
