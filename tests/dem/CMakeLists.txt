@@ -1,3 +1,18 @@
 sphdem_add_test(NAME sphdem_dem_tests
-  SOURCES main.cpp contact_tests.cpp
+  SOURCES main.cpp contact_tests.cpp body_tests.cpp backend_tests.cpp
+  LINK $<TARGET_NAME_IF_EXISTS:sphdem::tbb>
   LABELS unit)
+
+if(TARGET sphdem::thrust_tbb)
+  sphdem_add_test(NAME sphdem_dem_thrust_tbb_tests
+    SOURCES main.cpp thrust_tbb_tests.cpp
+    LINK sphdem::thrust_tbb
+    LABELS unit)
+endif()
+
+# Built where nvcc is found; run on the GPU machine.
+if(SPHDEM_HAVE_CUDA)
+  add_executable(sphdem_dem_cuda_tests main.cpp cuda_tests.cu)
+  target_link_libraries(sphdem_dem_cuda_tests PRIVATE sphdem::cuda doctest::doctest)
+  target_compile_features(sphdem_dem_cuda_tests PRIVATE cxx_std_17 cuda_std_17)
+endif()

@@ -1,0 +1,34 @@
+// The Hertz cases of benchmarks.md A on exec::Cuda (built with nvcc, run on the GPU machine).
+#include <doctest/doctest.h>
+
+#include "hertz_suite.hpp"
+#include "sphdem/exec/cuda.hpp"
+
+using namespace sphdem;
+using Law = dem::HertzMindlin<dem::damping::Tsuji>;
+
+TEST_CASE("cuda: Hertz sphere-wall and sphere-sphere within 1 % of benchmarks.md A") {
+  const hertz::Material granite;
+  const auto w = hertz::sphere_wall<Law, exec::Cuda>(granite, 1.0, 1.0);
+  MESSAGE("cuda wall: t_c " << w.contact_time << " ref " << w.tc_ref << ", delta " << w.max_overlap << " ref "
+                            << w.overlap_ref << ", F " << w.max_force << " ref " << w.force_ref);
+  CHECK(hertz::rel(w.contact_time, w.tc_ref) < 0.01);
+  CHECK(hertz::rel(w.max_overlap, w.overlap_ref) < 0.01);
+  CHECK(hertz::rel(w.max_force, w.force_ref) < 0.01);
+  const auto s = hertz::sphere_sphere<Law, exec::Cuda>(granite, 1.0, 1.0);
+  MESSAGE("cuda sphere-sphere: t_c " << s.contact_time << " ref " << s.tc_ref << ", F " << s.max_force << " ref "
+                                     << s.force_ref);
+  CHECK(hertz::rel(s.contact_time, s.tc_ref) < 0.01);
+  CHECK(hertz::rel(s.max_overlap, s.overlap_ref) < 0.01);
+  CHECK(hertz::rel(s.max_force, s.force_ref) < 0.01);
+}
+
+TEST_CASE("cuda: Tsuji restitution within 1 % for e = 0.1, 0.5, 0.9 at 0.5 and 5 m/s") {
+  const hertz::Material granite;
+  for (double e : {0.1, 0.5, 0.9})
+    for (double v0 : {0.5, 5.0}) {
+      const auto r = hertz::sphere_wall<Law, exec::Cuda>(granite, v0, e);
+      MESSAGE("cuda tsuji e " << e << " v0 " << v0 << " -> " << r.restitution);
+      CHECK(hertz::rel(r.restitution, e) < 0.01);
+    }
+}

@@ -1,0 +1,21 @@
+// The device code path (Thrust on TBB, compiled by g++): Hertz impacts and a clump pile.
+#include <doctest/doctest.h>
+
+#include "hertz_suite.hpp"
+#include "sphdem/exec/thrust.hpp"
+
+using namespace sphdem;
+using Law = dem::HertzMindlin<dem::damping::Tsuji>;
+
+TEST_CASE("thrust: Hertz sphere-wall and sphere-sphere within 1 %, Tsuji e within 1 %") {
+  const hertz::Material granite;
+  const auto w = hertz::sphere_wall<Law, exec::Thrust>(granite, 1.0, 1.0);
+  CHECK(hertz::rel(w.contact_time, w.tc_ref) < 0.01);
+  CHECK(hertz::rel(w.max_overlap, w.overlap_ref) < 0.01);
+  CHECK(hertz::rel(w.max_force, w.force_ref) < 0.01);
+  const auto s = hertz::sphere_sphere<Law, exec::Thrust>(granite, 1.0, 1.0);
+  CHECK(hertz::rel(s.contact_time, s.tc_ref) < 0.01);
+  CHECK(hertz::rel(s.max_force, s.force_ref) < 0.01);
+  const auto e = hertz::sphere_wall<Law, exec::Thrust>(granite, 2.0, 0.5);
+  CHECK(hertz::rel(e.restitution, 0.5) < 0.01);
+}
