@@ -79,3 +79,40 @@ TEST_CASE("kd-tree radius search equals brute force") {
   CHECK(tree.nearest(pts[5]).first == 5);
 }
 #endif
+
+namespace {
+/// sort_by_key of backend Exec against std::stable_sort on pairs, for keys
+/// with many ties and keys using the top byte (all radix passes).
+template <class Exec, class K>
+void check_sort_by_key_is_stable(std::size_t n, K key_range) {
+  std::mt19937_64 rng(n);
+  std::vector<K> keys(n);
+  std::vector<Index> values(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    keys[i] = static_cast<K>(rng() % key_range);
+    values[i] = static_cast<Index>((i * 7919) % (n ? n : 1));  // not in key order, not monotone
+  }
+  std::vector<std::pair<K, Index>> ref(n);
+  for (std::size_t i = 0; i < n; ++i) ref[i] = {keys[i], values[i]};
+  std::stable_sort(ref.begin(), ref.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  Exec::sort_by_key(keys, values);
+  bool same = keys.size() == n && values.size() == n;
+  for (std::size_t i = 0; same && i < n; ++i) same = keys[i] == ref[i].first && values[i] == ref[i].second;
+  CHECK(same);
+}
+
+template <class Exec>
+void check_host_sorts() {
+  check_sort_by_key_is_stable<Exec, std::uint32_t>(0, 10);
+  check_sort_by_key_is_stable<Exec, std::uint32_t>(1, 10);
+  check_sort_by_key_is_stable<Exec, std::uint32_t>(100000, 1000);
+  check_sort_by_key_is_stable<Exec, std::uint32_t>(50000, 0xffffffffu);
+  check_sort_by_key_is_stable<Exec, std::uint64_t>(70001, std::uint64_t(1) << 63);
+  check_sort_by_key_is_stable<Exec, std::uint64_t>(30000, 3);
+}
+}  // namespace
+
+TEST_CASE("serial sort_by_key is a stable sort") { check_host_sorts<exec::Serial>(); }
+#if defined(SPHDEM_HAVE_TBB)
+TEST_CASE("tbb sort_by_key is a stable sort") { check_host_sorts<exec::Tbb>(); }
+#endif

@@ -4,9 +4,11 @@
 #include <algorithm>
 #include <cstddef>
 #include <numeric>
+#include <type_traits>
 #include <vector>
 
 #include "sphdem/core/macros.hpp"
+#include "sphdem/exec/radix_sort.hpp"
 
 namespace sphdem::exec {
 
@@ -52,9 +54,15 @@ struct Serial {
     std::exclusive_scan(in.begin(), in.end(), out.begin(), init);
   }
 
-  /// Stable sort of values by keys, in place.
+  /// Stable sort of values by keys, in place (radix sort for unsigned integer keys).
   template <class K, class V>
   static void sort_by_key(vector<K>& keys, vector<V>& values) {
+    if constexpr (std::is_unsigned_v<K>) {
+      detail::radix_sort_by_key(keys, values, 1, [](std::size_t nb, auto&& g) {
+        for (std::size_t b = 0; b < nb; ++b) g(b);
+      });
+      return;
+    }
     std::vector<std::size_t> perm(keys.size());
     std::iota(perm.begin(), perm.end(), std::size_t{0});
     std::stable_sort(perm.begin(), perm.end(), [&](std::size_t a, std::size_t b) { return keys[a] < keys[b]; });

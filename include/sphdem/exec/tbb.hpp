@@ -6,8 +6,11 @@
 #include <tbb/parallel_reduce.h>
 #include <tbb/parallel_scan.h>
 #include <tbb/parallel_sort.h>
+#include <tbb/task_arena.h>
 
 #include <numeric>
+#include <type_traits>
+#include <utility>
 
 #include "sphdem/exec/serial.hpp"
 
@@ -69,9 +72,18 @@ struct Tbb {
         [](T a, T b) { return a + b; });
   }
 
-  /// Sort of values by keys (ties ordered by value, so the result is deterministic).
+  /// Sort of values by keys: stable parallel radix sort for unsigned integer keys
+  /// (the cell grid's); otherwise a parallel comparison sort with ties ordered by
+  /// value. Either way the result is deterministic.
   template <class K, class V>
   static void sort_by_key(vector<K>& keys, vector<V>& values) {
+    if constexpr (std::is_unsigned_v<K>) {
+      const auto nb = static_cast<std::size_t>(4 * tbb::this_task_arena::max_concurrency());
+      detail::radix_sort_by_key(keys, values, nb, [](std::size_t nblocks, auto&& g) {
+        tbb::parallel_for(std::size_t(0), nblocks, [&](std::size_t b) { g(b); });
+      });
+      return;
+    }
     const std::size_t n = keys.size();
     std::vector<std::pair<K, V>> kv(n);
     for_each(n, [&](int i) { kv[i] = {keys[i], values[i]}; });

@@ -2,16 +2,24 @@
 /// \file
 /// \brief Uniform cell grid built by sorting particles by cell key (the GPU path).
 ///
-/// Build: bounding box (reductions), one 64-bit linear cell key per particle,
-/// sort of particle ids by key, then cell ranges. When the box holds few enough
-/// cells the ranges live in dense start/end arrays (one lookup per cell);
-/// otherwise, e.g. a domain spanning 1e5 support radii, each neighbour cell's
-/// range is found by binary search in the sorted keys, so memory stays O(N).
+/// Build: bounding box (one fused reduction), one linear cell key per particle,
+/// sort of particle ids by key, a copy of the positions in sorted order, then
+/// cell ranges. When the box holds few enough cells (dense mode) the keys are
+/// 32-bit (a 4-pass radix sort on the GPU) and the ranges live in a dense
+/// offset array, one lookup per cell; otherwise, e.g. a domain spanning 1e5
+/// support radii, keys are 64-bit and each neighbour cell's range is found by
+/// binary search in the sorted keys, so memory stays O(N).
+///
+/// Sweeps are fastest when they run in sorted order (particle `sorted_ids[s]`
+/// at loop index s, so neighbouring threads share cells) and read candidate
+/// positions from `sorted_x` (contiguous per cell row): a visitor f(j, xj)
+/// passed to for_each_candidate gets both. See sph/density_summation.hpp.
 #include <cmath>
 #include <cstdint>
 #include <limits>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 
 #include "sphdem/core/macros.hpp"
 #include "sphdem/core/types.hpp"
@@ -22,9 +30,11 @@ namespace sphdem::neighbor {
 /// \brief Trivially copyable view of a built grid, captured by value into loops.
 template <class Real, int Dim>
 struct CellGridView {
-  const Index* sorted_ids = nullptr;       ///< particle ids ordered by cell key
-  const std::uint64_t* sorted_keys = nullptr;
-  const Index* cell_offset = nullptr;      ///< dense mode: first sorted slot of each cell, ncell + 1 entries
+  using Point = Vec<Real, Dim>;
+  const Index* sorted_ids = nullptr;        ///< particle ids ordered by cell key
+  const Point* sorted_x = nullptr;          ///< positions in that order: sorted_x[s] = x[sorted_ids[s]]
+  const std::uint64_t* sorted_keys = nullptr;  ///< sparse mode only (nullptr in dense mode)
+  const Index* cell_offset = nullptr;       ///< dense mode: first sorted slot of each cell, ncell + 1 entries
   Real origin[Dim] = {};
   Real inv_cell = 1;
   std::int64_t dims[Dim] = {};
@@ -55,7 +65,7 @@ struct CellGridView {
     end = lower_bound(key + 1);
   }
 
-  /// First slot in sorted order whose key is >= key.
+  /// Sparse mode: first slot in sorted order whose key is >= key.
   SPHDEM_INLINE Index lower_bound(std::uint64_t key) const {
     Index lo = 0, hi = n;
     while (lo < hi) {
@@ -65,10 +75,11 @@ struct CellGridView {
     return lo;
   }
 
-  /// Calls f(j) for every particle j in the 3^Dim cells around point x
-  /// (candidates: the caller checks the distance).
-  template <class Point, class F>
-  SPHDEM_INLINE void for_each_candidate(const Point& x, F&& f) const {
+  /// Calls f(j) -- or f(j, xj) when f takes a position too, xj read from the
+  /// contiguous sorted copy -- for every particle j in the 3^Dim cells around
+  /// point x (candidates: the caller checks the distance).
+  template <class P, class F>
+  SPHDEM_INLINE void for_each_candidate(const P& x, F&& f) const {
     if (n == 0) return;
     std::int64_t c[Dim];
     for (int d = 0; d < Dim; ++d) c[d] = coord(x[d], d);
@@ -77,30 +88,48 @@ struct CellGridView {
       lo[d] = c[d] > 0 ? c[d] - 1 : 0;
       hi[d] = c[d] + 1 < dims[d] ? c[d] + 1 : dims[d] - 1;
     }
+    // Cells adjacent in x are adjacent in key: one contiguous range per row.
     std::int64_t cc[Dim];
-    if constexpr (Dim == 2) {
+    const int rows2 = Dim == 3 ? static_cast<int>(hi[Dim - 1] - lo[Dim - 1] + 1) : 1;
+    for (int r2 = 0; r2 < rows2; ++r2)
       for (cc[1] = lo[1]; cc[1] <= hi[1]; ++cc[1]) {
-        // Cells adjacent in x are adjacent in key: one range per row.
+        if constexpr (Dim == 3) cc[2] = lo[2] + r2;
         cc[0] = lo[0];
         Index b0, e0, b1, e1;
         cell_range(key_of(cc), b0, e0);
         cc[0] = hi[0];
         cell_range(key_of(cc), b1, e1);
-        for (Index k = b0; k < e1; ++k) f(sorted_ids[k]);
-      }
-    } else {
-      for (cc[2] = lo[2]; cc[2] <= hi[2]; ++cc[2])
-        for (cc[1] = lo[1]; cc[1] <= hi[1]; ++cc[1]) {
-          cc[0] = lo[0];
-          Index b0, e0, b1, e1;
-          cell_range(key_of(cc), b0, e0);
-          cc[0] = hi[0];
-          cell_range(key_of(cc), b1, e1);
-          for (Index k = b0; k < e1; ++k) f(sorted_ids[k]);
+        for (Index k = b0; k < e1; ++k) {
+          if constexpr (std::is_invocable_v<F&, Index, const Point&>)
+            f(sorted_ids[k], sorted_x[k]);
+          else
+            f(sorted_ids[k]);
         }
-    }
+      }
   }
 };
+
+namespace detail {
+/// Bounding box and count of non-finite coordinates, reduced in one pass.
+template <class Real, int Dim>
+struct Box {
+  Real lo[Dim];
+  Real hi[Dim];
+  int bad;
+};
+template <class Real, int Dim>
+struct BoxMerge {
+  SPHDEM_INLINE Box<Real, Dim> operator()(const Box<Real, Dim>& a, const Box<Real, Dim>& b) const {
+    Box<Real, Dim> r;
+    for (int d = 0; d < Dim; ++d) {
+      r.lo[d] = b.lo[d] < a.lo[d] ? b.lo[d] : a.lo[d];
+      r.hi[d] = a.hi[d] < b.hi[d] ? b.hi[d] : a.hi[d];
+    }
+    r.bad = a.bad + b.bad;
+    return r;
+  }
+};
+}  // namespace detail
 
 /// \brief Cell grid on backend Exec. Cell size is the interaction radius.
 /// \tparam Exec an execution backend (sphdem::exec::Serial, Tbb, Cuda).
@@ -122,65 +151,98 @@ class CellGrid {
     view_.inv_cell = Real(1) / cell_size;
     if (n == 0) return;
     const Point* px = Exec::ptr(x);
-    // x - x is 0 only for finite x; a NaN or Inf coordinate would corrupt the keys.
-    const int non_finite = Exec::reduce(n, 0, SPHDEM_LAMBDA(int i) {
-      int bad = 0;
-      for (int d = 0; d < Dim; ++d) bad |= !(px[i][d] - px[i][d] == Real(0));
-      return bad;
-    }, exec::Plus{});
-    if (non_finite > 0)
-      throw std::invalid_argument("CellGrid::build: " + std::to_string(non_finite) +
+    using Box = detail::Box<Real, Dim>;
+    Box init;
+    for (int d = 0; d < Dim; ++d) {
+      init.lo[d] = std::numeric_limits<Real>::max();
+      init.hi[d] = std::numeric_limits<Real>::lowest();
+    }
+    init.bad = 0;
+    const Box box = Exec::reduce(n, init, SPHDEM_LAMBDA(int i) {
+      Box b;
+      b.bad = 0;
+      for (int d = 0; d < Dim; ++d) {
+        b.lo[d] = b.hi[d] = px[i][d];
+        b.bad |= !(px[i][d] - px[i][d] == Real(0));  // x - x is 0 only for finite x
+      }
+      return b;
+    }, detail::BoxMerge<Real, Dim>{});
+    if (box.bad > 0)
+      throw std::invalid_argument("CellGrid::build: " + std::to_string(box.bad) +
                                   " particle positions are not finite (NaN or Inf)");
     double cells = 1;
     for (int d = 0; d < Dim; ++d) {
-      const Real lo = Exec::reduce(n, std::numeric_limits<Real>::max(), SPHDEM_LAMBDA(int i) { return px[i][d]; }, exec::Min{});
-      const Real hi = Exec::reduce(n, std::numeric_limits<Real>::lowest(), SPHDEM_LAMBDA(int i) { return px[i][d]; }, exec::Max{});
-      view_.origin[d] = lo;
-      view_.dims[d] = static_cast<std::int64_t>(std::floor((static_cast<double>(hi) - lo) / cell_size)) + 1;
+      view_.origin[d] = box.lo[d];
+      view_.dims[d] = static_cast<std::int64_t>(std::floor((static_cast<double>(box.hi[d]) - box.lo[d]) / cell_size)) + 1;
       cells *= static_cast<double>(view_.dims[d]);
     }
     if (cells > 1.8e19) throw std::invalid_argument("CellGrid::build: domain has too many cells for a 64-bit key");
-    view_.dense = cells <= 8.0 * n + 4096.0;
+    view_.dense = cells <= 8.0 * n + 4096.0 && cells < 4.0e9;
 
-    keys_.resize(n);
     ids_.resize(n);
-    std::uint64_t* keys = Exec::ptr(keys_);
+    sorted_x_.resize(n);
     Index* ids = Exec::ptr(ids_);
     const auto v = view_;
-    Exec::for_each(n, SPHDEM_LAMBDA(int i) {
-      std::int64_t c[Dim];
-      for (int d = 0; d < Dim; ++d) c[d] = v.coord(px[i][d], d);
-      keys[i] = v.key_of(c);
-      ids[i] = i;
-    });
-    Exec::sort_by_key(keys_, ids_);
-    keys = Exec::ptr(keys_);  // a backend may sort into new storage
-    ids = Exec::ptr(ids_);
     if (view_.dense) {
-      // Offsets of every cell, empty ones included, so that a row of
-      // adjacent cells is one contiguous range.
-      const auto ncell = static_cast<std::size_t>(cells);
-      offset_.resize(ncell + 1);
+      keys32_.resize(n);
+      std::uint32_t* keys = Exec::ptr(keys32_);
+      Exec::for_each(n, SPHDEM_LAMBDA(int i) {
+        std::int64_t c[Dim];
+        for (int d = 0; d < Dim; ++d) c[d] = v.coord(px[i][d], d);
+        keys[i] = static_cast<std::uint32_t>(v.key_of(c));
+        ids[i] = i;
+      });
+      Exec::sort_by_key(keys32_, ids_);
+      keys = Exec::ptr(keys32_);  // a backend may sort into new storage
+      ids = Exec::ptr(ids_);
+      // Offsets of every cell, empty ones included, so that a row of adjacent
+      // cells is one contiguous range. Slot s opens the cells after its
+      // predecessor's key up to its own: each offset is written exactly once.
+      const auto ncell = static_cast<std::uint32_t>(cells);
+      offset_.resize(static_cast<std::size_t>(ncell) + 1);
       Index* offset = Exec::ptr(offset_);
-      auto search = view_;
-      search.sorted_keys = keys;
-      Exec::for_each(ncell + 1, SPHDEM_LAMBDA(int c) { offset[c] = search.lower_bound(static_cast<std::uint64_t>(c)); });
+      Exec::for_each(n, SPHDEM_LAMBDA(int s) {
+        const std::uint32_t first = s == 0 ? 0u : keys[s - 1] + 1u;
+        for (std::uint32_t c = first; c <= keys[s]; ++c) offset[c] = s;
+        if (s == n - 1)
+          for (std::uint32_t c = keys[s] + 1u; c <= ncell; ++c) offset[c] = n;
+      });
+      keys64_ = vector<std::uint64_t>();
       view_.cell_offset = offset;
     } else {
+      keys64_.resize(n);
+      std::uint64_t* keys = Exec::ptr(keys64_);
+      Exec::for_each(n, SPHDEM_LAMBDA(int i) {
+        std::int64_t c[Dim];
+        for (int d = 0; d < Dim; ++d) c[d] = v.coord(px[i][d], d);
+        keys[i] = v.key_of(c);
+        ids[i] = i;
+      });
+      Exec::sort_by_key(keys64_, ids_);
+      ids = Exec::ptr(ids_);
+      keys32_ = vector<std::uint32_t>();
       offset_ = vector<Index>();
+      view_.sorted_keys = Exec::ptr(keys64_);
     }
+    Point* sx = Exec::ptr(sorted_x_);
+    Exec::for_each(n, SPHDEM_LAMBDA(int s) { sx[s] = px[ids[s]]; });
     view_.sorted_ids = ids;
-    view_.sorted_keys = keys;
+    view_.sorted_x = sx;
   }
 
   const CellGridView<Real, Dim>& view() const { return view_; }
   bool dense() const { return view_.dense; }
+  /// Particle ids in cell order: the loop order that keeps sweeps cache-friendly.
   const vector<Index>& sorted_ids() const { return ids_; }
+  /// Positions in cell order, sorted_positions()[s] = x[sorted_ids()[s]].
+  const vector<Point>& sorted_positions() const { return sorted_x_; }
 
  private:
-  vector<std::uint64_t> keys_;
+  vector<std::uint32_t> keys32_;
+  vector<std::uint64_t> keys64_;
   vector<Index> ids_;
   vector<Index> offset_;
+  vector<Point> sorted_x_;
   CellGridView<Real, Dim> view_;
 };
 
