@@ -1,7 +1,7 @@
 # Geometry (meshes, mass properties, lattice fill) and model building (Bishop, rocks).
 set(SPHDEM_MODEL_DATA_DIR "${PROJECT_SOURCE_DIR}/data")
 sphdem_add_test(NAME sphdem_geometry_tests
-  SOURCES main.cpp mesh_tests.cpp rock_library_tests.cpp
+  SOURCES main.cpp mesh_tests.cpp rock_library_tests.cpp bishop_tests.cpp
   LABELS unit)
 target_compile_definitions(sphdem_geometry_tests PRIVATE SPHDEM_DATA_DIR="${SPHDEM_MODEL_DATA_DIR}")
 

@@ -67,27 +67,27 @@ TEST_CASE("box: volume, centroid and inertia equal the closed forms") {
   CHECK(topo.consistently_oriented());
   CHECK(topo.components == 1);
   const MassProperties p = mass_properties(m, rho);
-  CHECK(p.volume == doctest::Approx(a * b * c).epsilon(1e-12));
-  CHECK(p.mass == doctest::Approx(rho * a * b * c).epsilon(1e-12));
+  CHECK(p.volume == doctest::Approx(a * b * c).scale(0).epsilon(1e-12));
+  CHECK(p.mass == doctest::Approx(rho * a * b * c).scale(0).epsilon(1e-12));
   CHECK((p.centroid - Eigen::Vector3d(1e3 + 1, -2e3 + 1.5, 52.5)).norm() < 1e-9);
   const double mass = p.mass;
-  CHECK(p.inertia(0, 0) == doctest::Approx(mass * (b * b + c * c) / 12).epsilon(1e-9));
-  CHECK(p.inertia(1, 1) == doctest::Approx(mass * (a * a + c * c) / 12).epsilon(1e-9));
-  CHECK(p.inertia(2, 2) == doctest::Approx(mass * (a * a + b * b) / 12).epsilon(1e-9));
+  CHECK(p.inertia(0, 0) == doctest::Approx(mass * (b * b + c * c) / 12).scale(0).epsilon(1e-9));
+  CHECK(p.inertia(1, 1) == doctest::Approx(mass * (a * a + c * c) / 12).scale(0).epsilon(1e-9));
+  CHECK(p.inertia(2, 2) == doctest::Approx(mass * (a * a + b * b) / 12).scale(0).epsilon(1e-9));
   CHECK(std::abs(p.inertia(0, 1)) < 1e-6 * mass);
-  CHECK(p.equivalent_diameter == doctest::Approx(std::cbrt(6 * 30 / M_PI)));
+  CHECK(p.equivalent_diameter == doctest::Approx(std::cbrt(6 * 30 / 3.14159265358979323846)).scale(0).epsilon(1e-12));
 }
 
 TEST_CASE("icosphere: volume and inertia converge to the sphere's") {
   const double r = 0.7;
   const TriangleMesh m = icosphere(r, 5);
   const MassProperties p = mass_properties(m, 1.0);
-  const double v = 4.0 / 3.0 * M_PI * r * r * r;
+  const double v = 4.0 / 3.0 * 3.14159265358979323846 * r * r * r;
   // Inscribed polyhedron of 20480 faces: volume deficit ~ 1e-3 relative.
-  CHECK(p.volume == doctest::Approx(v).epsilon(2e-3));
+  CHECK(p.volume == doctest::Approx(v).scale(0).epsilon(2e-3));
   CHECK(p.volume < v);
-  CHECK(p.inertia(0, 0) == doctest::Approx(0.4 * p.mass * r * r).epsilon(4e-3));
-  CHECK(p.principal_moments(2) / p.principal_moments(0) == doctest::Approx(1.0).epsilon(1e-3));
+  CHECK(p.inertia(0, 0) == doctest::Approx(0.4 * p.mass * r * r).scale(0).epsilon(4e-3));
+  CHECK(p.principal_moments(2) / p.principal_moments(0) == doctest::Approx(1.0).scale(0).epsilon(1e-3));
 }
 
 TEST_CASE("rotated mesh: inertia transforms as R I R^T, volume invariant") {
@@ -97,7 +97,7 @@ TEST_CASE("rotated mesh: inertia transforms as R I R^T, volume invariant") {
   const Eigen::Matrix3d R = random_rotation(rng).toRotationMatrix();
   transform(m, R, Eigen::Vector3d(4, 5, 6));
   const MassProperties p1 = mass_properties(m, 3.0);
-  CHECK(p1.volume == doctest::Approx(p0.volume).epsilon(1e-12));
+  CHECK(p1.volume == doctest::Approx(p0.volume).scale(0).epsilon(1e-12));
   CHECK((p1.inertia - R * p0.inertia * R.transpose()).norm() < 1e-10 * p0.inertia.norm());
   CHECK((p1.principal_moments - p0.principal_moments).norm() < 1e-10 * p0.inertia.norm());
 }
@@ -206,13 +206,13 @@ TEST_CASE("scale_to_equivalent_diameter and STL round trip") {
   TriangleMesh m = box(1, 2, 3);
   const double f = scale_to_equivalent_diameter(m, 2.0);
   CHECK(f > 0);
-  CHECK(mass_properties(m).equivalent_diameter == doctest::Approx(2.0).epsilon(1e-12));
-  CHECK(mass_properties(m).volume == doctest::Approx(sphere_volume(2.0)).epsilon(1e-12));
+  CHECK(mass_properties(m).equivalent_diameter == doctest::Approx(2.0).scale(0).epsilon(1e-12));
+  CHECK(mass_properties(m).volume == doctest::Approx(sphere_volume(2.0)).scale(0).epsilon(1e-12));
   const auto path = (std::filesystem::temp_directory_path() / "sphdem_box_test.stl").string();
   write_stl(path, m);
   const MeshReport r = prepare_solid(read_stl_soup(path), path);
   CHECK(r.mesh.vertices.size() == 8);
-  CHECK(r.volume == doctest::Approx(sphere_volume(2.0)).epsilon(1e-6));  // float storage
+  CHECK(r.volume == doctest::Approx(sphere_volume(2.0)).scale(0).epsilon(1e-6));  // float storage
   std::remove(path.c_str());
   CHECK_THROWS_WITH_AS(read_stl_soup("/nonexistent/rock.stl"), doctest::Contains("/nonexistent/rock.stl"),
                        std::runtime_error);

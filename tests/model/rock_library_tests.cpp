@@ -17,7 +17,7 @@ TEST_CASE("rock library: 20 closed scanned stones, decimation changed each volum
     CHECK(topo.components == 1);
     CHECK(s.mesh.triangles.size() <= 2000);
     // Stored mesh vs the csv record of the same file (guards against a stale csv) ...
-    CHECK(s.props.volume == doctest::Approx(s.recorded_volume).epsilon(1e-5));
+    CHECK(s.props.volume == doctest::Approx(s.recorded_volume).scale(0).epsilon(1e-5));
     // ... and vs the original scan's outer shell (issue 5: decimation changes volume < 1 %).
     const double change = std::abs(s.props.volume - s.original_volume) / s.original_volume;
     CHECK(change < 0.01);
