@@ -1,14 +1,19 @@
 # Geometry (meshes, mass properties, lattice fill) and model building (Bishop, rocks).
+# SPHDEM_DATA_DIR points the tests at the carried rock library (data/rocks).
 set(SPHDEM_MODEL_DATA_DIR "${PROJECT_SOURCE_DIR}/data")
-sphdem_add_test(NAME sphdem_geometry_tests
-  SOURCES main.cpp mesh_tests.cpp rock_library_tests.cpp bishop_tests.cpp
+sphdem_add_test(NAME sphdem_model_tests
+  SOURCES main.cpp mesh_tests.cpp rock_library_tests.cpp bishop_tests.cpp model_tests.cpp
   LABELS unit)
-target_compile_definitions(sphdem_geometry_tests PRIVATE SPHDEM_DATA_DIR="${SPHDEM_MODEL_DATA_DIR}")
+target_compile_definitions(sphdem_model_tests PRIVATE SPHDEM_DATA_DIR="${SPHDEM_MODEL_DATA_DIR}")
+
+sphdem_add_test(NAME sphdem_model_verification
+  SOURCES main.cpp verification_tests.cpp
+  LABELS verification)
+target_compile_definitions(sphdem_model_verification PRIVATE SPHDEM_DATA_DIR="${SPHDEM_MODEL_DATA_DIR}")
 
 if(TARGET sphdem::vtk)
   sphdem_add_test(NAME sphdem_mesh_io_tests
     SOURCES main.cpp mesh_io_tests.cpp
     LINK sphdem::vtk
     LABELS unit)
-  target_compile_definitions(sphdem_mesh_io_tests PRIVATE SPHDEM_DATA_DIR="${SPHDEM_MODEL_DATA_DIR}")
 endif()

@@ -1,0 +1,368 @@
+#pragma once
+/// \file
+/// \brief Soil-rock mixture model builder: rocks at a target volume content placed in the
+/// sliding body, soil particles on a lattice around them, boundary particles under the body
+/// and the ground, the house. Output: `MixtureModel`, documented in docs/model.md.
+#include "sphdem/geometry/lattice.hpp"
+#include "sphdem/geometry/mass_properties.hpp"
+#include "sphdem/model/rock_library.hpp"
+#include "sphdem/model/slope3d.hpp"
+
+#include <cstdint>
+#include <random>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace sphdem::model {
+
+/// \brief Options of the rock placement.
+struct RockOptions {
+  double content = 0.10;       ///< target rock volume / body volume (fraction, 0..0.3)
+  double size_min = 1.5;       ///< volume-equivalent sphere diameter range (m)
+  double size_max = 2.5;
+  std::uint64_t seed = 1;
+  double density = 2731.7;     ///< kg/m^3 (paper, Table 2)
+  double gap = -1;             ///< minimum gap between rock meshes, and body clearance; < 0: dx / 2
+  int max_position_tries = 4000;  ///< random positions per rock before the placement restarts
+  int max_restarts = 20;          ///< placement restarts (same sizes, derived seed) before giving up
+  int orientation_tries = 8;   ///< shape/orientation draws per accepted sphere position
+};
+
+/// \brief Options of the particle discretisation.
+struct ParticleOptions {
+  double dx = 0.3;             ///< lattice spacing = particle diameter (paper: radius 0.15 m)
+  int boundary_layers = 3;     ///< layers of fixed particles under the slip surface and the ground
+  bool side_walls = true;      ///< fixed walls at y < 0 and y > width
+  double wall_height = 3.0;    ///< side walls reach this far above the highest ground (m)
+  double x_min = 0, x_max = 0; ///< domain along x; both 0: the section's extent
+};
+
+/// \brief A rigid body made of DEM particles: its surface mesh and particles on the lattice.
+struct RigidPart {
+  geometry::TriangleMesh mesh;             ///< world coordinates
+  geometry::MassProperties props;          ///< from the mesh, with the part's density
+  std::vector<Eigen::Vector3d> fill;       ///< lattice points inside the mesh (all DEM particles)
+  std::vector<int> surface;                ///< indices into fill closer than dx to the mesh surface
+};
+
+/// \brief One rock of the mixture.
+struct RockInstance {
+  int shape = -1;                 ///< index into the rock library
+  std::string shape_name;
+  double diameter = 0;            ///< volume-equivalent sphere diameter (m)
+  double scale = 0;               ///< factor applied to the library mesh
+  Eigen::Quaterniond rotation = Eigen::Quaterniond::Identity();  ///< applied to the library mesh
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();            ///< centroid
+  RigidPart part;
+};
+
+/// \brief The model the solver drivers consume.
+struct MixtureModel {
+  double dx = 0;
+  double width = 0;
+  double body_volume = 0;                   ///< sliding body from its geometry (m^3)
+  double body_volume_particles = 0;         ///< lattice sites in the body x dx^3
+  std::vector<Eigen::Vector3d> soil;        ///< SPH soil particles (body minus rocks)
+  std::vector<Eigen::Vector3d> boundary;    ///< fixed particles under the body and the ground
+  std::vector<Eigen::Vector3d> walls;       ///< fixed side-wall particles (if asked)
+  std::vector<RockInstance> rocks;
+  std::optional<RigidPart> house;
+  double content_target = 0;
+  double content_mesh = 0;                  ///< sum of rock mesh volumes / body_volume
+  double content_particles = 0;             ///< rock particles / body lattice sites
+  std::uint64_t seed = 0;
+  SlidingBody body;
+};
+
+namespace detail {
+/// Rock diameters (volume-equivalent, in [dmin, dmax]) whose volumes add up to `target`:
+/// uniform draws in diameter until the target is passed, then the last rock takes the rest;
+/// a rest smaller than the smallest size is spread over the others by a common factor.
+inline std::vector<double> draw_rock_sizes(double target, double dmin, double dmax, std::mt19937_64& rng) {
+  using geometry::sphere_volume;
+  using geometry::equivalent_sphere_diameter;
+  std::vector<double> v;
+  if (target <= 0) return {};
+  if (target < sphere_volume(dmin))
+    throw std::invalid_argument("rocks: target rock volume " + std::to_string(target) +
+                                " m3 is below one rock of size_min");
+  double total = 0;
+  for (;;) {
+    const double d = dmin + (dmax - dmin) * geometry::uniform01(rng);
+    const double vol = sphere_volume(d);
+    if (total + vol < target) {
+      v.push_back(vol);
+      total += vol;
+      continue;
+    }
+    const double rest = target - total;
+    if (equivalent_sphere_diameter(rest) >= dmin) {
+      v.push_back(rest);
+    } else if (!v.empty()) {
+      // Spread: scale every volume by target/total if that keeps all within dmax, else add
+      // one smallest rock and shrink the others.
+      double f = target / total;
+      bool fits = true;
+      for (double x : v) fits = fits && equivalent_sphere_diameter(x * f) <= dmax;
+      if (!fits) {
+        v.push_back(sphere_volume(dmin));
+        f = (target - sphere_volume(dmin)) / total;
+        for (std::size_t i = 0; i + 1 < v.size(); ++i) v[i] *= f;
+      } else {
+        for (double& x : v) x *= f;
+      }
+    } else {
+      v.push_back(target);
+    }
+    break;
+  }
+  std::vector<double> d;
+  for (double x : v) d.push_back(equivalent_sphere_diameter(x));
+  std::sort(d.begin(), d.end(), std::greater<double>());  // large rocks first
+  return d;
+}
+
+inline double bounding_radius(const geometry::TriangleMesh& m, const Eigen::Vector3d& c) {
+  double r = 0;
+  for (const auto& v : m.vertices) r = std::max(r, (v - c).norm());
+  return r;
+}
+}  // namespace detail
+
+/// Places rocks in the body: a random sphere centre where a sphere of the rock's size fits
+/// (clear of the body's surfaces and the other rocks' spheres by `gap`), then a random library
+/// shape scaled to the sphere's volume and rotated uniformly on SO(3); the rock is kept when
+/// its mesh lies inside the body (clearance >= gap at every vertex) and clear of the other
+/// rocks (no vertex inside another rock, and no vertex closer than gap to its surface).
+/// With `dx > 0` each accepted rock is then shifted by less than half a lattice cell, to the
+/// valid shift (of 32 drawn) whose lattice particle count keeps the running particle volume
+/// of all rocks closest to their running mesh volume: the particle content then matches the
+/// mesh content to about one particle.
+inline std::vector<RockInstance> place_rocks(const SlidingBody& body, const RockLibrary& lib, const RockOptions& o,
+                                             double gap, double dx = 0) {
+  if (lib.shapes.empty()) throw std::invalid_argument("rocks: empty rock library");
+  if (o.content < 0 || o.content > 0.3) throw std::invalid_argument("rocks.content must be in [0, 0.3] (a fraction)");
+  if (!(o.size_min > 0) || o.size_max < o.size_min)
+    throw std::invalid_argument("rocks.size_min/size_max: need 0 < size_min <= size_max");
+  std::mt19937_64 rng(o.seed);
+  const double vb = body.volume();
+  const std::vector<double> sizes = detail::draw_rock_sizes(o.content * vb, o.size_min, o.size_max, rng);
+  const geometry::Aabb box = body.box();
+  std::vector<RockInstance> rocks;
+  std::vector<double> bound_r;  // bounding radius of each placed mesh about its centroid
+  rocks.reserve(sizes.size());
+  double v_mesh_sum = 0, v_part_sum = 0;
+  int restarts = 0;
+  // Mesh m with centroid c and bounding radius rb: inside the body and clear of placed rocks?
+  auto valid = [&](const geometry::TriangleMesh& m, const Eigen::Vector3d& c, double rb) {
+    for (const auto& v : m.vertices)
+      if (body.clearance(v) < gap) return false;
+    for (std::size_t j = 0; j < rocks.size(); ++j) {
+      const double dist = (rocks[j].position - c).norm();
+      if (dist >= rb + bound_r[j] + gap) continue;
+      const geometry::MeshInside in_j(rocks[j].part.mesh);
+      for (const auto& v : m.vertices)
+        if (in_j(v)) return false;
+      const geometry::MeshInside in_m(m);
+      for (const auto& v : rocks[j].part.mesh.vertices)
+        if (in_m(v)) return false;
+      if (gap > 0)
+        for (const auto& v : m.vertices)
+          if ((v - rocks[j].position).norm() < bound_r[j] + gap &&
+              geometry::distance_to_surface(rocks[j].part.mesh, v) < gap)
+            return false;
+    }
+    return true;
+  };
+  for (std::size_t k = 0; k < sizes.size(); ++k) {
+    const double d = sizes[k];
+    bool placed = false;
+    if (k == 0) {
+      rocks.clear();
+      bound_r.clear();
+      v_mesh_sum = v_part_sum = 0;
+    }
+    for (int t = 0; t < o.max_position_tries && !placed; ++t) {
+      const Eigen::Vector3d c(box.lo.x() + (box.hi.x() - box.lo.x()) * geometry::uniform01(rng),
+                              box.lo.y() + (box.hi.y() - box.lo.y()) * geometry::uniform01(rng),
+                              box.lo.z() + (box.hi.z() - box.lo.z()) * geometry::uniform01(rng));
+      if (body.clearance(c) < 0.5 * d + gap) continue;
+      bool free = true;
+      for (const auto& r : rocks) free = free && (r.position - c).norm() >= 0.5 * (r.diameter + d) + gap;
+      if (!free) continue;
+      for (int q = 0; q < o.orientation_tries && !placed; ++q) {
+        const int shape = std::min(static_cast<int>(geometry::uniform01(rng) * lib.shapes.size()),
+                                   static_cast<int>(lib.shapes.size()) - 1);
+        const RockShape& sh = lib.shapes[static_cast<std::size_t>(shape)];
+        const Eigen::Quaterniond rot = geometry::random_rotation(rng);
+        const double scale = d / sh.props.equivalent_diameter;
+        geometry::TriangleMesh m = sh.mesh;
+        const Eigen::Matrix3d R = rot.toRotationMatrix();
+        for (auto& v : m.vertices) v = c + scale * (R * (v - sh.props.centroid));
+        const double rb = detail::bounding_radius(m, c);
+        if (!valid(m, c, rb)) continue;
+        Eigen::Vector3d shift = Eigen::Vector3d::Zero();
+        const double v_mesh = geometry::mass_properties(m).volume;
+        if (dx > 0) {
+          // Candidate shifts ordered by the running particle-volume error they leave.
+          std::vector<std::pair<double, Eigen::Vector3d>> cand;
+          for (int s = 0; s < 32; ++s) {
+            Eigen::Vector3d sh3 = Eigen::Vector3d::Zero();
+            if (s > 0)
+              for (int a = 0; a < 3; ++a) sh3[a] = (geometry::uniform01(rng) - 0.5) * dx;
+            geometry::TriangleMesh ms = m;
+            geometry::translate(ms, sh3);
+            const double vp = static_cast<double>(geometry::lattice_fill_mesh(ms, dx).size()) * dx * dx * dx;
+            cand.emplace_back(std::abs(v_part_sum + vp - (v_mesh_sum + v_mesh)), sh3);
+          }
+          std::stable_sort(cand.begin(), cand.end(),
+                           [](const auto& a, const auto& b) { return a.first < b.first; });
+          for (const auto& [err, sh3] : cand) {
+            (void)err;
+            geometry::TriangleMesh ms = m;
+            geometry::translate(ms, sh3);
+            if (sh3.isZero() || valid(ms, c + sh3, rb)) {
+              shift = sh3;
+              break;
+            }
+          }
+        }
+        geometry::translate(m, shift);
+        RockInstance ri;
+        ri.shape = shape;
+        ri.shape_name = sh.name;
+        ri.diameter = d;
+        ri.scale = scale;
+        ri.rotation = rot;
+        ri.position = c + shift;
+        ri.part.mesh = std::move(m);
+        ri.part.props = geometry::mass_properties(ri.part.mesh, o.density);
+        v_mesh_sum += ri.part.props.volume;
+        if (dx > 0)
+          v_part_sum += static_cast<double>(geometry::lattice_fill_mesh(ri.part.mesh, dx).size()) * dx * dx * dx;
+        rocks.push_back(std::move(ri));
+        bound_r.push_back(rb);
+        placed = true;
+      }
+    }
+    if (!placed && restarts < o.max_restarts) {
+      // Jammed: start the placement again from a seed derived from (seed, restart).
+      ++restarts;
+      rng.seed(o.seed ^ (0x9E3779B97F4A7C15ull * static_cast<std::uint64_t>(restarts)));
+      k = static_cast<std::size_t>(-1);  // the loop's ++k makes it 0
+      continue;
+    }
+    if (!placed) {
+      std::ostringstream s;
+      s << "rocks: could not place rock " << k + 1 << " of " << sizes.size() << " (diameter " << d << " m) in "
+        << o.max_restarts + 1 << " attempts of " << o.max_position_tries << " positions per rock: content " << o.content << " with sizes [" << o.size_min << ", "
+        << o.size_max << "] m is too dense for this body (" << vb << " m3); lower rocks.content or the sizes";
+      throw std::runtime_error(s.str());
+    }
+  }
+  return rocks;
+}
+
+/// Particles of a rigid part on the lattice: fill and its surface layer.
+inline void discretise(RigidPart& part, double dx) {
+  part.fill = geometry::lattice_fill_mesh(part.mesh, dx);
+  part.surface.clear();
+  for (std::size_t i = 0; i < part.fill.size(); ++i)
+    if (geometry::distance_to_surface(part.mesh, part.fill[i]) < dx) part.surface.push_back(static_cast<int>(i));
+}
+
+/// Box mesh (outward winding) between lo and hi.
+inline geometry::TriangleMesh box_mesh(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
+  geometry::TriangleMesh m;
+  for (int i = 0; i < 8; ++i)
+    m.vertices.emplace_back(i & 1 ? hi.x() : lo.x(), i & 2 ? hi.y() : lo.y(), i & 4 ? hi.z() : lo.z());
+  m.triangles = {{0, 2, 1}, {1, 2, 3}, {4, 5, 6}, {5, 7, 6}, {0, 1, 4}, {1, 5, 4},
+                 {2, 6, 3}, {3, 6, 7}, {0, 4, 2}, {2, 4, 6}, {1, 3, 5}, {3, 7, 5}};
+  return m;
+}
+
+/// Builds the full model: rocks, soil, boundary, walls and house. Same inputs and seed give
+/// the same model.
+inline MixtureModel build_mixture(const Slope3D& slope, const RockLibrary& lib, const RockOptions& ro,
+                                  const ParticleOptions& po) {
+  if (!(po.dx > 0)) throw std::invalid_argument("particles.dx must be > 0");
+  if (po.boundary_layers < 1) throw std::invalid_argument("particles.boundary_layers must be >= 1");
+  MixtureModel M;
+  M.dx = po.dx;
+  M.width = slope.width;
+  M.seed = ro.seed;
+  M.content_target = ro.content;
+  M.body = slope.body();
+  const SlidingBody& B = M.body;
+  M.body_volume = B.volume();
+  const double gap = ro.gap >= 0 ? ro.gap : 0.5 * po.dx;
+  M.rocks = place_rocks(B, lib, ro, gap, po.dx);
+  double v_rocks = 0;
+  std::size_t n_rock_particles = 0;
+  for (auto& r : M.rocks) {
+    discretise(r.part, po.dx);
+    v_rocks += r.part.props.volume;
+    n_rock_particles += r.part.fill.size();
+  }
+  // Soil: body lattice sites outside every rock. Rock fill sites are lattice sites inside the
+  // meshes, so a site is rock exactly when it appears in some rock's fill.
+  std::size_t n_body = 0;
+  const auto cell_key = [&](const Eigen::Vector3d& p) {
+    return std::array<long long, 3>{std::llround(p.x() / po.dx - 0.5), std::llround(p.y() / po.dx - 0.5),
+                                    std::llround(p.z() / po.dx - 0.5)};
+  };
+  std::vector<std::array<long long, 3>> rock_sites;
+  for (const auto& r : M.rocks)
+    for (const auto& p : r.part.fill) rock_sites.push_back(cell_key(p));
+  std::sort(rock_sites.begin(), rock_sites.end());
+  geometry::for_each_lattice_point(B.box(), po.dx, [&](const Eigen::Vector3d& p) {
+    if (!B.contains(p)) return;
+    ++n_body;
+    if (!std::binary_search(rock_sites.begin(), rock_sites.end(), cell_key(p))) M.soil.push_back(p);
+  });
+  M.body_volume_particles = static_cast<double>(n_body) * po.dx * po.dx * po.dx;
+  M.content_mesh = v_rocks / M.body_volume;
+  M.content_particles = n_body ? static_cast<double>(n_rock_particles) / static_cast<double>(n_body) : 0.0;
+  // Boundary: layers under the base surface, which is the slip circle under the body and the
+  // ground elsewhere, over the domain length and width.
+  const SlopeSection& S = slope.section;
+  const double X0 = (po.x_min == 0 && po.x_max == 0) ? S.surface.x_min() : po.x_min;
+  const double X1 = (po.x_min == 0 && po.x_max == 0) ? S.surface.x_max() : po.x_max;
+  auto base = [&](double x) { return (x > B.x_entry() && x < B.x_exit()) ? B.arc(x) : S.surface(x); };
+  const double depth = po.boundary_layers * po.dx;
+  double zlo = std::numeric_limits<double>::infinity(), zhi = -zlo;
+  for (int i = 0; i <= 1000; ++i) {
+    const double x = X0 + (X1 - X0) * i / 1000.0;
+    zlo = std::min(zlo, base(x));
+    zhi = std::max(zhi, S.surface(x));
+  }
+  geometry::Aabb bb;
+  bb.extend(Eigen::Vector3d(X0, 0, zlo - depth));
+  bb.extend(Eigen::Vector3d(X1, slope.width, zhi));
+  geometry::for_each_lattice_point(bb, po.dx, [&](const Eigen::Vector3d& p) {
+    const double zb = base(p.x());
+    if (p.z() < zb && p.z() >= zb - depth) M.boundary.push_back(p);
+  });
+  if (po.side_walls) {
+    geometry::Aabb wb;
+    wb.extend(Eigen::Vector3d(X0, -depth, zlo - depth));
+    wb.extend(Eigen::Vector3d(X1, slope.width + depth, zhi + po.wall_height));
+    geometry::for_each_lattice_point(wb, po.dx, [&](const Eigen::Vector3d& p) {
+      if (p.y() > 0 && p.y() < slope.width) return;
+      if (p.z() >= base(p.x()) - depth) M.walls.push_back(p);
+    });
+  }
+  if (slope.house) {
+    RigidPart h;
+    const geometry::Aabb hb = slope.house_box();
+    h.mesh = box_mesh(hb.lo, hb.hi);
+    h.props = geometry::mass_properties(h.mesh, slope.house->density);
+    discretise(h, po.dx);
+    M.house = std::move(h);
+  }
+  return M;
+}
+
+}  // namespace sphdem::model

@@ -1,0 +1,135 @@
+// The paper's default slope, lattice fill volumes, and the mixture builder (issue 5).
+#include <doctest/doctest.h>
+
+#include "sphdem/model/mixture.hpp"
+
+#include <set>
+
+using namespace sphdem;
+using namespace sphdem::model;
+
+namespace {
+double rel_err(double a, double b) { return std::abs(a - b) / std::abs(b); }
+
+const RockLibrary& library() {
+  static const RockLibrary lib = load_rock_library();
+  return lib;
+}
+
+// Checks every invariant of a built model; returns nothing, asserts inside.
+void check_model(const MixtureModel& M, const RockOptions& ro) {
+  CAPTURE(ro.content);
+  CAPTURE(ro.seed);
+  // Content from mesh volumes and from particles (issue 5 goal: < 0.5 % for every seed).
+  CHECK(rel_err(M.content_mesh, ro.content) < 0.005);
+  CHECK(rel_err(M.content_particles, ro.content) < 0.005);
+  std::set<std::array<long long, 3>> sites;
+  auto key = [&](const Eigen::Vector3d& p) {
+    return std::array<long long, 3>{std::llround(p.x() / M.dx - 0.5), std::llround(p.y() / M.dx - 0.5),
+                                    std::llround(p.z() / M.dx - 0.5)};
+  };
+  std::size_t n_rock = 0;
+  for (const auto& r : M.rocks) {
+    CHECK(r.diameter >= ro.size_min - 1e-9);
+    CHECK(r.diameter <= ro.size_max + 1e-9);
+    CHECK(rel_err(r.part.props.volume, geometry::sphere_volume(r.diameter)) < 1e-9);
+    CHECK(r.part.props.mass == doctest::Approx(ro.density * r.part.props.volume).scale(0).epsilon(1e-12));
+    for (const auto& v : r.part.mesh.vertices) CHECK_MESSAGE(M.body.clearance(v) >= 0, "rock vertex outside body");
+    CHECK(!r.part.surface.empty());
+    for (const auto& p : r.part.fill) {
+      CHECK_MESSAGE(sites.insert(key(p)).second, "two rocks share a lattice site");
+      CHECK(M.body.contains(p));
+    }
+    n_rock += r.part.fill.size();
+  }
+  for (const auto& p : M.soil) CHECK_MESSAGE(sites.insert(key(p)).second, "soil particle on a rock site");
+  CHECK(static_cast<double>(M.soil.size() + n_rock) * M.dx * M.dx * M.dx ==
+        doctest::Approx(M.body_volume_particles).scale(0).epsilon(1e-12));
+}
+}  // namespace
+
+TEST_CASE("default paper slope: Bishop FS 1.00 +- 0.02, body 334.84 m3, house 4 m from the toe") {
+  const Slope3D s = default_paper_slope();
+  const double fs = s.factor_of_safety();
+  MESSAGE("paper slope: stored circle FS = " << fs << ", width " << s.width << " m");
+  CHECK(std::abs(fs - 1.0) <= 0.02);
+  // The stored circle is the critical one: a fresh search finds no lower FS (to 0.5 %).
+  CircleSearch g;
+  g.nx = g.ny = g.nr = 11;
+  const SearchResult r = search_critical_circle(s.section, g);
+  REQUIRE(r.best.valid);
+  MESSAGE("search: FS = " << r.best.fs << " at (" << r.best.circle.xc << ", " << r.best.circle.yc << ") R "
+                          << r.best.circle.r);
+  CHECK(rel_err(r.best.fs, fs) < 0.005);
+  CHECK(std::abs(r.best.fs - 1.0) <= 0.02);
+  const SlidingBody b = s.body();
+  CHECK(rel_err(b.volume(), 334.84) < 1e-3);
+  CHECK(rel_err(b.area() * s.width, b.volume()) < 1e-12);
+  CHECK(b.x_exit() == doctest::Approx(s.toe_x).epsilon(1e-3));  // toe circle
+  const geometry::Aabb h = s.house_box();
+  CHECK(h.lo.x() - s.toe_x == doctest::Approx(4.0));
+  CHECK(h.lo.z() == doctest::Approx(s.section.surface(h.lo.x())));
+}
+
+TEST_CASE("lattice fill: particle volume of a rock and of the body match their volumes") {
+  const auto& lib = library();
+  const double dx = 0.01;  // library stones are ~0.1 m: ~500-4000 particles each
+  double worst = 0;
+  for (const auto& sh : lib.shapes) {
+    const auto pts = geometry::lattice_fill_mesh(sh.mesh, dx);
+    const double v = static_cast<double>(pts.size()) * dx * dx * dx;
+    worst = std::max(worst, rel_err(v, sh.props.volume));
+    // Every filled point is inside by the independent winding-number test.
+    for (std::size_t i = 0; i < pts.size(); i += 97) CHECK(geometry::contains(sh.mesh, pts[i]));
+  }
+  MESSAGE("rock lattice-fill volume: worst error " << 100 * worst << " % at d/dx ~ 6-20");
+  CHECK(worst < 0.06);  // surface-cell discretisation at d/dx ~ 6-20
+  const Slope3D s = default_paper_slope();
+  const SlidingBody b = s.body();
+  for (double dxb : {0.5, 0.3, 0.2}) {
+    const auto pts = geometry::lattice_fill(b.box(), dxb, [&](const Eigen::Vector3d& p) { return b.contains(p); });
+    const double v = static_cast<double>(pts.size()) * dxb * dxb * dxb;
+    CAPTURE(dxb);
+    CHECK(rel_err(v, b.volume()) < 0.01);
+  }
+}
+
+TEST_CASE("mixture: 5 % rocks, content from meshes and particles, invariants, determinism by seed") {
+  const Slope3D s = default_paper_slope();
+  RockOptions ro;
+  ro.content = 0.05;
+  ParticleOptions po;
+  po.dx = 0.3;
+  po.side_walls = false;
+  ro.seed = 7;
+  const MixtureModel a = build_mixture(s, library(), ro, po);
+  check_model(a, ro);
+  const MixtureModel b = build_mixture(s, library(), ro, po);
+  REQUIRE(a.rocks.size() == b.rocks.size());
+  for (std::size_t i = 0; i < a.rocks.size(); ++i) {
+    CHECK(a.rocks[i].position == b.rocks[i].position);
+    CHECK(a.rocks[i].rotation.coeffs() == b.rocks[i].rotation.coeffs());
+    CHECK(a.rocks[i].shape == b.rocks[i].shape);
+  }
+  CHECK(a.soil == b.soil);
+  ro.seed = 8;
+  const MixtureModel c = build_mixture(s, library(), ro, po);
+  check_model(c, ro);
+  CHECK(c.rocks.front().position != a.rocks.front().position);
+  // Boundary under the body and the ground, house particles fill its box.
+  CHECK(a.boundary.size() > 0);
+  REQUIRE(a.house);
+  CHECK(static_cast<double>(a.house->fill.size()) * 0.027 == doctest::Approx(36.0).scale(0).epsilon(0.05));
+  CHECK(a.walls.empty());
+}
+
+TEST_CASE("mixture: bad inputs name the key") {
+  const Slope3D s = default_paper_slope();
+  RockOptions ro;
+  ro.content = 0.45;
+  CHECK_THROWS_WITH_AS(build_mixture(s, library(), ro, {}), doctest::Contains("rocks.content"), std::invalid_argument);
+  ro.content = 0.1;
+  ro.size_min = 3;
+  ro.size_max = 2;
+  CHECK_THROWS_WITH_AS(build_mixture(s, library(), ro, {}), doctest::Contains("size_min"), std::invalid_argument);
+}
