@@ -1,5 +1,13 @@
+if(TARGET sphdem::io)
+  add_executable(build_mixture build_mixture.cpp)
+  target_link_libraries(build_mixture PRIVATE sphdem::io sphdem_project_options)
+  # Finds the carried rock library from the build tree; installed or moved binaries take
+  # rocks.library or run from the source root (data/rocks).
+  target_compile_definitions(build_mixture PRIVATE SPHDEM_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+endif()
+
 if(TARGET sphdem::vtk)
-  # Maintainer tool: regenerates data/rocks/ from ../shared/data/rocks (see data/rocks/README.md).
+  # Maintainer tool: regenerates data/rocks/ from ../shared/data/rocks (see data/rocks/SOURCES.md).
   add_executable(decimate_rocks decimate_rocks.cpp)
   target_link_libraries(decimate_rocks PRIVATE sphdem::vtk sphdem_project_options)
 endif()
