@@ -11,3 +11,10 @@ if(TARGET sphdem::vtk)
   add_executable(decimate_rocks decimate_rocks.cpp)
   target_link_libraries(decimate_rocks PRIVATE sphdem::vtk sphdem_project_options)
 endif()
+
+if(COMMAND sphdem_add_smoke_test)
+  sphdem_add_smoke_test(NAME build_mixture DRIVER build_mixture
+    ARGS --set particles.dx=0.5 --set rocks.content=0.05 --set particles.side_walls=false
+    KEYS rock_content_target rock_content_achieved rocks soil_particles particles
+    FILES summary.json soil.pvd rocks.pvd boundary.pvd rock_meshes.vtp model.json)
+endif()
