@@ -1,0 +1,27 @@
+# Soil solver tests (issue 3). Unit: constitutive point tests and solver
+# mechanics (seconds). Verification: geostatic column and column collapses
+# against published numbers (benchmarks.md B, C), coarse resolution.
+sphdem_add_test(NAME sphdem_soil_unit_tests
+  SOURCES main.cpp constitutive_tests.cpp solver_tests.cpp
+  LINK $<TARGET_NAME_IF_EXISTS:sphdem::tbb>
+  LABELS unit)
+
+sphdem_add_test(NAME sphdem_soil_verification_tests
+  SOURCES main.cpp geostatic_tests.cpp collapse_tests.cpp
+  LINK $<TARGET_NAME_IF_EXISTS:sphdem::tbb>
+  LABELS verification)
+
+if(TARGET sphdem::thrust_tbb)
+  sphdem_add_test(NAME sphdem_soil_thrust_tbb_tests
+    SOURCES main.cpp thrust_tbb_collapse_tests.cpp
+    LINK sphdem::thrust_tbb
+    LABELS unit)
+endif()
+
+# 3D collapse on the GPU against the Serial backend: built with nvcc in CI
+# (no GPU there), run on the GPU machine.
+if(SPHDEM_HAVE_CUDA)
+  add_executable(sphdem_soil_cuda_collapse cuda_collapse.cu)
+  target_link_libraries(sphdem_soil_cuda_collapse PRIVATE sphdem::cuda)
+  target_compile_features(sphdem_soil_cuda_collapse PRIVATE cxx_std_17 cuda_std_17)
+endif()

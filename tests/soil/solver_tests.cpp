@@ -1,0 +1,185 @@
+// SoilSolver mechanics: interface contract used by the coupled solver, time-step
+// refusal, walls, options, storage, backend agreement. Fast (unit).
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <string>
+#include <type_traits>
+#include <vector>
+
+#include "sphdem/exec/serial.hpp"
+#if defined(SPHDEM_HAVE_TBB)
+#include "sphdem/exec/tbb.hpp"
+#endif
+#include "sphdem/kernel/kernels.hpp"
+#include "sphdem/soil.hpp"
+
+using namespace sphdem;
+
+namespace {
+template <class Exec, class Model = soil::DruckerPrager<>, class... Opt>
+using Solver2 = soil::SoilSolver<kernel::WendlandC2<2, double>, Model, Exec, double, 2, Opt...>;
+
+template <class S>
+typename S::Params sand_params(double dx) {
+  typename S::Params p;
+  p.material.young = 0.84e6;
+  p.material.poisson = 0.3;
+  if constexpr (!std::is_same_v<typename S::constitutive_type, soil::LinearElastic>) {
+    p.material.friction_deg = 19.8;
+    p.material.cohesion = 0;
+  }
+  p.density = 2650;
+  p.dx = dx;
+  return p;
+}
+
+/// A small Bui column (coarse), run for `steps` stable steps.
+template <class S>
+S small_collapse(int steps, double dx = 0.01) {
+  S s(sand_params<S>(dx));
+  soil::ColumnGeometry<double> g;
+  g.dx = dx;
+  g.floor_length = 0.3;
+  soil::build_column(s, g);
+  soil::set_geostatic_stress(s, [](const auto&) { return 0.1; }, soil::k0_elastic(0.3));
+  for (int k = 0; k < steps; ++k) s.step(s.stable_dt());
+  return s;
+}
+}  // namespace
+
+TEST_CASE("step refuses a dt above the stable limit, naming both numbers") {
+  using S = Solver2<exec::Serial>;
+  S s(sand_params<S>(0.01));
+  s.add_soil({S::Point(0.005, 0.005)});
+  const double lim = s.stable_dt();
+  // Initial limit: cfl * min(sqrt(h/|g|), h/c_p), c_p = sqrt((K + 4G/3)/rho) (benchmarks.md F form).
+  const double K = 0.84e6 / (3 * 0.4), G = 0.84e6 / 2.6;
+  const double cp = std::sqrt((K + 4 * G / 3) / 2650);
+  CHECK(s.wave_speed() == doctest::Approx(cp).epsilon(1e-12));
+  CHECK(lim == doctest::Approx(0.2 * std::min(std::sqrt(0.015 / 9.81), 0.015 / cp)).epsilon(1e-12));
+  try {
+    s.step(2 * lim);
+    FAIL("step accepted an unstable dt");
+  } catch (const std::invalid_argument& e) {
+    const std::string msg = e.what();
+    CHECK(msg.find("above the stable limit") != std::string::npos);
+    std::ostringstream a, b;
+    a.precision(6);
+    b.precision(6);
+    a << 2 * lim;
+    b << lim;
+    CHECK(msg.find(a.str()) != std::string::npos);
+    CHECK(msg.find(b.str()) != std::string::npos);
+  }
+  CHECK_THROWS_AS(s.set_dt(1.5 * lim), std::invalid_argument);
+  CHECK_THROWS_AS(s.step(-1.0), std::invalid_argument);
+  s.set_dt(0.5 * lim);
+  s.step();
+  CHECK(s.steps() == 1);
+}
+
+TEST_CASE("add_external runs after the soil accelerations are in accel() and before they are used") {
+  using S = Solver2<exec::Serial>;
+  S s(sand_params<S>(0.01));
+  s.add_soil({S::Point(0.0, 1.0)});  // one free particle: its own acceleration is gravity
+  int calls = 0;
+  const double dt = s.stable_dt();
+  for (int k = 0; k < 10; ++k)
+    s.step(dt, [&](S& self) {
+      ++calls;
+      auto& a = self.accel();
+      CHECK(a[0][1] == doctest::Approx(-9.81));
+      a[0][1] += 9.81;  // cancel gravity: the particle must stay put
+    });
+  CHECK(calls == 10);
+  CHECK(std::abs(s.v()[0][1]) < 1e-14);
+  CHECK(s.x()[0][1] == doctest::Approx(1.0).epsilon(1e-14));
+  // Without the external force it falls: v = -g t after symplectic Euler steps.
+  s.step(dt);
+  CHECK(s.v()[0][1] == doctest::Approx(-9.81 * dt).epsilon(1e-12));
+}
+
+TEST_CASE("walls stay fixed; soil does not pass through them in a short collapse") {
+  auto s = small_collapse<Solver2<exec::Serial>>(300);
+  const auto x = s.x();
+  const auto k = s.kind();
+  soil::ColumnGeometry<double> g;
+  g.dx = 0.01;
+  g.floor_length = 0.3;
+  Solver2<exec::Serial> ref(sand_params<Solver2<exec::Serial>>(0.01));
+  soil::build_column(ref, g);
+  int soil_n = 0;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    if (k[i] == soil::kSoil) {
+      ++soil_n;
+      CHECK(x[i][1] > 0.0);
+      CHECK(x[i][0] > 0.0);
+    } else {
+      CHECK((x[i] - ref.x()[i]).norm() == 0.0);
+      CHECK(s.v()[i].norm() == 0.0);
+    }
+  }
+  CHECK(soil_n == s.soil_count());
+  CHECK(s.time() > 0);
+}
+
+TEST_CASE("stabiliser options compile, run and change the result only when on") {
+  using Plain = Solver2<exec::Serial>;
+  using All = Solver2<exec::Serial, soil::DruckerPrager<>, soil::option::Xsph, soil::option::ArtificialStress,
+                      soil::option::DensityDiffusion>;
+  static_assert(All::has_xsph && All::has_artificial_stress && All::has_density_diffusion);
+  static_assert(!Plain::has_xsph && !Plain::has_artificial_stress && !Plain::has_density_diffusion);
+  // Options that are off cost no storage.
+  static_assert(sizeof(Plain) < sizeof(All));
+  auto a = small_collapse<Plain>(200);
+  auto b = small_collapse<All>(200);
+  double diff = 0;
+  for (Index i = 0; i < a.size(); ++i) diff = std::max(diff, (a.x()[i] - b.x()[i]).norm());
+  CHECK(diff > 1e-9);
+  for (Index i = 0; i < b.size(); ++i) CHECK(std::isfinite(b.x()[i][0]));
+}
+
+TEST_CASE("softening state is stored only when the model needs it") {
+  using P = Solver2<exec::Serial, soil::DruckerPrager<soil::softening::None>>;
+  using E = Solver2<exec::Serial, soil::DruckerPrager<soil::softening::Exponential>>;
+  static_assert(!P::needs_plastic_strain && E::needs_plastic_strain);
+  static_assert(sizeof(P) < sizeof(E));
+  E::Params p = sand_params<E>(0.01);
+  p.material.cohesion = 2e3;
+  p.material.softening = {500.0, 15.0, 20.0, 20.0};
+  E s(p);
+  soil::ColumnGeometry<double> g;
+  g.dx = 0.01;
+  g.floor_length = 0.3;
+  soil::build_column(s, g);
+  for (int k = 0; k < 300; ++k) s.step(s.stable_dt());
+  double kmax = 0;
+  for (double k : s.kappa_host()) kmax = std::max(kmax, k);
+  CHECK(kmax > 0);
+  CHECK(s.kappa().size() == static_cast<std::size_t>(s.size()));
+}
+
+TEST_CASE("bad solver input is refused naming the input") {
+  using S = Solver2<exec::Serial>;
+  auto p = sand_params<S>(0.01);
+  p.density = 0;
+  CHECK_THROWS_WITH_AS(S{p}, doctest::Contains("density"), std::invalid_argument);
+  p = sand_params<S>(0.01);
+  p.material.friction_deg = 95;
+  CHECK_THROWS_WITH_AS(S{p}, doctest::Contains("friction_deg"), std::invalid_argument);
+  p = sand_params<S>(0.01);
+  S s(p);
+  CHECK_THROWS_WITH_AS(s.add_wall({S::Point(0, 0)}, soil::kFreeSlipWall, S::Point(0, 0)),
+                       doctest::Contains("normal"), std::invalid_argument);
+}
+
+#if defined(SPHDEM_HAVE_TBB)
+TEST_CASE("Tbb and Serial give the same collapse") {
+  auto a = small_collapse<Solver2<exec::Serial>>(200);
+  auto b = small_collapse<Solver2<exec::Tbb>>(200);
+  double diff = 0;
+  for (Index i = 0; i < a.size(); ++i) diff = std::max(diff, (a.x()[i] - b.x()[i]).norm());
+  CHECK(diff <= 1e-12);
+}
+#endif

@@ -1,0 +1,60 @@
+// The soil solver's device code path (exec::Thrust compiled by g++ on Thrust's
+// TBB system) against exec::Tbb: a small plane-strain collapse and a 3D one.
+#include <doctest/doctest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "sphdem/exec/tbb.hpp"
+#include "sphdem/exec/thrust.hpp"
+#include "sphdem/kernel/kernels.hpp"
+#include "sphdem/soil.hpp"
+
+using namespace sphdem;
+
+namespace {
+template <class Exec, int Dim>
+std::vector<Vec<double, Dim>> run(int steps, double& runout) {
+  using S = soil::SoilSolver<kernel::WendlandC2<Dim, double>, soil::DruckerPrager<soil::softening::Exponential>, Exec,
+                             double, Dim, soil::option::Xsph>;
+  typename S::Params p;
+  p.material.young = 0.84e6;
+  p.material.poisson = 0.3;
+  p.material.friction_deg = 19.8;
+  p.material.cohesion = 100;
+  p.material.softening = {0.0, 15.0, 10.0, 10.0};
+  p.density = 2650;
+  p.dx = Dim == 2 ? 0.01 : 0.02;
+  S s(p);
+  soil::ColumnGeometry<double> g;
+  g.dx = p.dx;
+  g.floor_length = 0.3;
+  g.depth = 0.06;
+  const auto x0 = soil::build_column(s, g);
+  soil::set_geostatic_stress(s, [](const auto&) { return 0.1; }, 0.5);
+  for (int k = 0; k < steps; ++k) s.step(s.stable_dt());
+  auto x = Exec::to_host(s.x());
+  x.resize(x0.size());
+  runout = soil::ColumnObservables<double, Dim>::measure(x, p.dx).runout;
+  return x;
+}
+}  // namespace
+
+TEST_CASE("Thrust-on-TBB and Tbb soil solvers agree (2D and 3D collapse)") {
+  double ra = 0, rb = 0;
+  const auto a = run<exec::Tbb, 2>(400, ra);
+  const auto b = run<exec::Thrust, 2>(400, rb);
+  REQUIRE(a.size() == b.size());
+  double diff = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) diff = std::max(diff, (a[i] - b[i]).norm());
+  CHECK(diff <= 1e-10);
+  CHECK(ra == doctest::Approx(rb).epsilon(1e-9));
+  CHECK(ra > 0.2);  // it did collapse
+  double r3a = 0, r3b = 0;
+  const auto c = run<exec::Tbb, 3>(150, r3a);
+  const auto d = run<exec::Thrust, 3>(150, r3b);
+  double diff3 = 0;
+  for (std::size_t i = 0; i < c.size(); ++i) diff3 = std::max(diff3, (c[i] - d[i]).norm());
+  CHECK(diff3 <= 1e-10);
+  CHECK(r3a == doctest::Approx(r3b).epsilon(1e-9));
+}
