@@ -3,6 +3,11 @@ sphdem_add_test(NAME sphdem_dem_tests
   LINK $<TARGET_NAME_IF_EXISTS:sphdem::tbb>
   LABELS unit)
 
+# SPH-DEM coupling: seconds to a minute, so verification.
+sphdem_add_test(NAME sphdem_coupling_tests
+  SOURCES main.cpp coupling_tests.cpp
+  LABELS verification)
+
 if(TARGET sphdem::thrust_tbb)
   sphdem_add_test(NAME sphdem_dem_thrust_tbb_tests
     SOURCES main.cpp thrust_tbb_tests.cpp

@@ -1,0 +1,113 @@
+#pragma once
+/// \file
+/// \brief sphdem::Solver: the soil solver, the rigid-body system and their coupling as one type.
+#include <cmath>
+#include <stdexcept>
+#include <string>
+#include <type_traits>
+
+#include "sphdem/coupling/stress_coupling.hpp"
+#include "sphdem/dem/contact_input.hpp"
+#include "sphdem/dem/no_contact.hpp"
+#include "sphdem/dem/rigid_body_system.hpp"
+#include "sphdem/soil/solver.hpp"
+
+namespace sphdem {
+
+namespace detail {
+/// Stands in for the DEM arrays and the coupling when the contact policy is NoContact.
+struct NoDem {};
+}  // namespace detail
+
+/// \brief Soil (SPH) + rigid bodies (DEM) + stress coupling.
+///
+/// One step(dt): the soil step, inside which the coupling sets the DEM particles' soil forces
+/// and adds their reaction to the soil; then `dem_substeps()` DEM sub-steps of dt / n with the
+/// soil forces held (n = ceil(dt / dem_dt), 1 when dem_dt is unset).
+/// With Contact = dem::NoContact there are no DEM arrays, no coupling and no DEM sweep: step()
+/// is the soil step (see benchmarks/dem).
+/// \tparam Contact dem::HertzMindlin<...>, dem::LinearSpringDashpot<...> or dem::NoContact.
+template <class Kernel, class Constitutive, class Contact, class Exec, class Real, int Dim, class... SoilOptions>
+class Solver {
+ public:
+  using Soil = soil::SoilSolver<Kernel, Constitutive, Exec, Real, Dim, SoilOptions...>;
+  static constexpr bool has_dem = Contact::enabled;
+  static_assert(!has_dem || Dim == 3, "sphdem::Solver: rigid bodies are 3D; use Dim = 3 or dem::NoContact");
+  using Dem = std::conditional_t<has_dem, dem::RigidBodySystem<Contact, Exec, Real>, detail::NoDem>;
+  using Coupling = std::conditional_t<has_dem, coupling::StressCoupling<Kernel, Exec, Real>, detail::NoDem>;
+  using real_type = Real;
+  using exec_type = Exec;
+  static constexpr int dim = Dim;
+
+  explicit Solver(const typename Soil::Params& soil_params, const dem::ContactSettings& contact = {})
+      : soil_(soil_params), dem_(make_dem(contact)) {
+    if constexpr (has_dem) {
+      Eigen::Vector3d g;
+      for (int d = 0; d < 3; ++d) g[d] = static_cast<double>(soil_params.gravity[d]);
+      dem_.set_gravity(g);
+    }
+  }
+
+  Soil& soil() { return soil_; }
+  const Soil& soil() const { return soil_; }
+  template <bool D = has_dem, std::enable_if_t<D, int> = 0>
+  Dem& dem() { return dem_; }
+  template <bool D = has_dem, std::enable_if_t<D, int> = 0>
+  Coupling& coupling() { return coupling_; }
+
+  /// DEM sub-step size; 0 (default) runs one DEM step per soil step.
+  void set_dem_dt(Real dt) {
+    if (!(dt >= Real(0))) throw std::invalid_argument("Solver::set_dem_dt: dt must be >= 0");
+    dem_dt_ = dt;
+  }
+  Real dem_dt() const { return dem_dt_; }
+  /// Number of DEM sub-steps a soil step of dt takes.
+  int dem_substeps(Real dt) const {
+    if (!(dem_dt_ > Real(0))) return 1;
+    return static_cast<int>(std::ceil(static_cast<double>(dt / dem_dt_) * (1 - 1e-12)));
+  }
+
+  Real stable_dt() const { return soil_.stable_dt(); }
+  Real time() const { return soil_.time(); }
+  long steps() const { return soil_.steps(); }
+
+  void step(Real dt) {
+    if constexpr (has_dem) {
+      auto& dem = dem_;
+      auto& cpl = coupling_;
+      soil_.step(dt, [&dem, &cpl](Soil& s) { cpl.apply(s, dem); });
+      dem_.substeps(dt, dem_substeps(dt));
+    } else {
+      soil_.step(dt);
+    }
+  }
+
+  /// Total linear momentum of soil particles and free bodies (host reduction).
+  Eigen::Vector3d momentum() const {
+    Eigen::Vector3d p = Eigen::Vector3d::Zero();
+    const auto v = Exec::to_host(soil_.v());
+    const auto m = Exec::to_host(soil_.mass());
+    const auto k = Exec::to_host(soil_.kind());
+    for (std::size_t i = 0; i < v.size(); ++i)
+      if (k[i] == soil::kSoil)
+        for (int d = 0; d < Dim; ++d) p[d] += static_cast<double>(m[i]) * static_cast<double>(v[i][d]);
+    if constexpr (has_dem) p += const_cast<Dem&>(dem_).momentum();
+    return p;
+  }
+
+ private:
+  static Dem make_dem(const dem::ContactSettings& c) {
+    if constexpr (has_dem) return Dem(c);
+    else {
+      (void)c;
+      return Dem{};
+    }
+  }
+
+  Soil soil_;
+  Dem dem_;
+  Coupling coupling_{};
+  Real dem_dt_ = 0;
+};
+
+}  // namespace sphdem

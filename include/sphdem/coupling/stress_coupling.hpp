@@ -1,0 +1,178 @@
+#pragma once
+/// \file
+/// \brief SPH-DEM coupling by stress interpolation (method.md section 4; Su et al. 2026):
+/// DEM particles act on soil particles, and back, through
+///   f_kj = V_k V_j (sigma_k + sigma_j) . grad_k W_kj  (+ artificial viscosity)
+/// with sigma_k of a DEM particle the Shepard average of the soil stress around it.
+#include <cmath>
+#include <stdexcept>
+
+#include "sphdem/core/macros.hpp"
+#include "sphdem/core/types.hpp"
+#include "sphdem/neighbor/cell_grid.hpp"
+#include "sphdem/soil/boundary.hpp"
+#include "sphdem/soil/stress.hpp"
+
+namespace sphdem::coupling {
+
+/// \brief No soil-rock coupling (and, in the coupled solver, no DEM at all).
+struct NoCoupling {
+  static constexpr bool enabled = false;
+};
+
+/// \brief Run-time parameters of the stress coupling (trivially copyable).
+template <class Real>
+struct StressCouplingParams {
+  Real visc_alpha = Real(1);  ///< Monaghan alpha on soil-rock pairs (0.1 lets a resting rock ring; docs/theory/dem.md)
+  /// Linear repulsion k (d0 - r) between a soil and a DEM particle closer than d0: it carries
+  /// a body's load into the soil (the stress term alone does not; docs/theory/dem.md).
+  /// < 0: E_soil dx; 0: off.
+  Real interface_stiffness = Real(-1);
+  Real interface_distance = Real(0);  ///< d0 (m); 0: the soil spacing dx
+  Real stress_scale = Real(1);        ///< weight of the stress term (1: method.md; 0: off, for studies)
+};
+
+namespace detail {
+/// The pair force on a (soil or DEM) particle a from b; computed identically from both sides,
+/// so f_ab = -f_ba to the last bit: Va Vb (Sa + Sb) d gf - m_ab Pi d gf, d = x_a - x_b.
+template <class Real>
+SPHDEM_INLINE Vec<Real, 3> pair_force(Real vab, const soil::Stress<Real>& sa, const soil::Stress<Real>& sb,
+                                      const Vec<Real, 3>& d, Real gf, Real visc) {
+  const Vec<Real, 3> gw = d * gf;
+  return (sa + sb) * gw * vab - gw * visc;
+}
+/// m_ab Pi_ab of the artificial viscosity (zero for separating pairs); symmetric in a, b.
+template <class Real>
+SPHDEM_INLINE Real viscous_term(Real m_ab, Real rho0, const Vec<Real, 3>& vab_rel, const Vec<Real, 3>& d, Real r2,
+                                Real h, Real alpha, Real c) {
+  const Real vx = vab_rel.dot(d);
+  if (!(vx < Real(0))) return Real(0);
+  const Real mu = h * vx / (r2 + Real(0.01) * h * h);
+  return m_ab * (-alpha * c * mu) / rho0;
+}
+
+}  // namespace detail
+
+/// \brief Stress-interpolation coupling between a 3D SoilSolver and a RigidBodySystem.
+///
+/// apply(soil, dem) is called inside the soil step, after the soil's own rates: it sets the
+/// DEM particles' external force and adds the reaction to the soil accelerations. The same
+/// pair function on both sides makes the pair forces exactly opposite, so soil + bodies keep
+/// their total momentum to round-off (gravity off). See docs/theory/dem.md.
+/// \tparam Kernel the soil's kernel policy.
+template <class Kernel, class Exec, class Real>
+class StressCoupling {
+ public:
+  static constexpr bool enabled = true;
+  using V3 = Vec<Real, 3>;
+  using S3 = soil::Stress<Real>;
+  using M3 = Mat<Real, 3>;
+  template <class T>
+  using vector = typename Exec::template vector<T>;
+
+  explicit StressCoupling(const StressCouplingParams<Real>& p = {}) : params_(p) {
+    if (!(p.visc_alpha >= Real(0))) throw std::invalid_argument("StressCoupling: visc_alpha must be >= 0");
+  }
+  StressCouplingParams<Real>& params() { return params_; }
+
+  /// DEM-particle stresses, forces on DEM particles (written to dem.external_force()) and the
+  /// reaction on soil particles (added to soil.accel()).
+  template <class Soil, class Dem>
+  void apply(Soil& soil, Dem& dem) {
+    static_assert(Soil::dim == 3, "StressCoupling: the DEM is 3D, so the soil must be 3D");
+    dem.prepare();  // uploads new bodies before any pointer is taken
+    const Index nd = dem.n_particles();
+    const Index ns = soil.size();
+    if (nd == 0 || ns == 0) return;
+    const Real h = soil.h();
+    const Real supp = Real(Kernel::support) * h;
+    const Real supp2 = supp * supp;
+    dem_grid_.build(dem.x(), supp);
+    const auto dgrid = dem_grid_.view();
+    const auto sgrid = soil.grid().view();
+    sigma_.resize(nd);
+    S3* psig = Exec::ptr(sigma_);
+    const V3* pxd = Exec::ptr(dem.x());
+    const V3* pvd = Exec::ptr(dem.v());
+    const Real* pvol = Exec::ptr(dem.volume());
+    V3* pext = Exec::ptr(dem.external_force());
+    const V3* pxs = Exec::ptr(soil.x());
+    const V3* pvs = Exec::ptr(soil.v());
+    const Real* prho = Exec::ptr(soil.rho());
+    const Real* pm = Exec::ptr(soil.mass());
+    const S3* pss = Exec::ptr(soil.stress());
+    const int* pk = Exec::ptr(soil.kind());
+    V3* pa = Exec::ptr(soil.accel());
+    const Real rho0 = soil.params().density;
+    const Real c = soil.wave_speed();
+    const Real alpha = params_.visc_alpha;
+    const Real sscale = params_.stress_scale;
+    // Interface spring: soil particle (diameter dx) against DEM particle, k = E_soil dx.
+    const Real d0 = params_.interface_distance > Real(0) ? params_.interface_distance : soil.dx();
+    const Real kp = params_.interface_stiffness >= Real(0) ? params_.interface_stiffness
+                                                           : Real(soil.params().material.young) * soil.dx();
+
+    // Pass 1: Shepard-interpolated soil stress at each DEM particle (0 with no soil around).
+    Exec::for_each(nd, SPHDEM_LAMBDA(int k) {
+      const V3 xk = pxd[k];
+      Real sw = 0;
+      S3 ss = S3::Zero();
+      sgrid.for_each_candidate(xk, [&](Index j) {
+        if (pk[j] != soil::kSoil) return;
+        const Real r2 = (xk - pxs[j]).squaredNorm();
+        if (r2 >= supp2) return;
+        const Real w = Kernel::value(sqrt(r2), h) * pm[j] / prho[j];
+        sw += w;
+        ss += w * pss[j];
+      });
+      psig[k] = sw > Real(0) ? S3(ss / sw) : S3(S3::Zero());
+    });
+    // Pass 2: force on each DEM particle from the soil around it.
+    Exec::for_each(nd, SPHDEM_LAMBDA(int k) {
+      const V3 xk = pxd[k];
+      const S3 sk = psig[k];
+      V3 f = V3::Zero();
+      sgrid.for_each_candidate(xk, [&](Index j) {
+        if (pk[j] != soil::kSoil) return;
+        const V3 d = xk - pxs[j];
+        const Real r2 = d.squaredNorm();
+        if (r2 >= supp2 || r2 == Real(0)) return;
+        const Real gf = Kernel::grad_factor(sqrt(r2), h);
+        const Real vj = pm[j] / prho[j];
+        const Real visc = detail::viscous_term(pm[j] * rho0 * pvol[k], rho0, V3(pvd[k] - pvs[j]), d, r2, h, alpha, c);
+        f += detail::pair_force(pvol[k] * vj * sscale, sk, pss[j], d, gf, visc);
+        const Real r = sqrt(r2);
+        if (r < d0) f += d * (kp * (d0 - r) / r);
+      });
+      pext[k] = f;
+    });
+    // Pass 3: the reaction on each soil particle.
+    Exec::for_each(ns, SPHDEM_LAMBDA(int i) {
+      if (pk[i] != soil::kSoil) return;
+      const V3 xi = pxs[i];
+      const Real vi = pm[i] / prho[i];
+      V3 f = V3::Zero();
+      dgrid.for_each_candidate(xi, [&](Index k) {
+        const V3 d = xi - pxd[k];
+        const Real r2 = d.squaredNorm();
+        if (r2 >= supp2 || r2 == Real(0)) return;
+        const Real r = sqrt(r2);
+        const Real gf = Kernel::grad_factor(r, h);
+        const Real visc = detail::viscous_term(pm[i] * rho0 * pvol[k], rho0, V3(pvs[i] - pvd[k]), d, r2, h, alpha, c);
+        f += detail::pair_force(pvol[k] * vi * sscale, psig[k], pss[i], d, gf, visc);
+        if (r < d0) f += d * (kp * (d0 - r) / r);
+      });
+      pa[i] += f / pm[i];
+    });
+  }
+
+  /// Interpolated stress of every DEM particle from the last apply().
+  const vector<S3>& dem_stress() const { return sigma_; }
+
+ private:
+  StressCouplingParams<Real> params_;
+  neighbor::CellGrid<Exec, Real, 3> dem_grid_;
+  vector<S3> sigma_;
+};
+
+}  // namespace sphdem::coupling
