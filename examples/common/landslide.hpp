@@ -1,0 +1,171 @@
+#pragma once
+// Shared by the landslide study drivers (slope_house, terrain_landslide): the
+// coupled solver type, soil and contact settings from the scene, particle
+// frames (VTU + CSV snapshots for the pictures) and the run loop with
+// progress, impact-force recording and flushed output.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "sphdem/coupling/solver.hpp"
+#include "sphdem/dem/hertz_mindlin.hpp"
+#include "sphdem/dem/impact_recorder.hpp"
+#include "sphdem/exec/tbb.hpp"
+#include "sphdem/io/csv.hpp"
+#include "sphdem/io/progress.hpp"
+#include "sphdem/io/scene.hpp"
+#include "sphdem/io/summary.hpp"
+#include "sphdem/io/vtk_series.hpp"
+#include "sphdem/kernel/kernels.hpp"
+#include "sphdem/soil/drucker_prager.hpp"
+#include "sphdem/soil/initial_stress.hpp"
+#include "sphdem/soil/softening.hpp"
+
+namespace landslide {
+
+using namespace sphdem;
+using Real = double;
+using Exec = exec::Tbb;
+using Kernel = kernel::WendlandC2<3, Real>;
+using Material = soil::DruckerPrager<soil::softening::Exponential>;
+using Contact = dem::HertzMindlin<dem::damping::Tsuji>;
+using Sim = sphdem::Solver<Kernel, Material, Contact, Exec, Real, 3>;
+using Point = Vec<Real, 3>;
+
+/// Soil defaults of one study (the paper prints no Table 2; docs/results.md says why each).
+struct SoilDefaults {
+  double density, young, poisson, cohesion, friction_deg, dilatancy_deg;
+  double cohesion_residual, friction_residual_deg, eta_c, eta_phi;
+};
+
+inline Sim::Soil::Params soil_params(const io::Scene& s, const SoilDefaults& d, double dx) {
+  Sim::Soil::Params p;
+  p.density = s.get<double>("material.density", d.density);
+  p.dx = dx;
+  p.material.young = s.get<double>("material.young", d.young);
+  p.material.poisson = s.get<double>("material.poisson", d.poisson);
+  p.material.cohesion = s.get<double>("material.cohesion", d.cohesion);
+  p.material.friction_deg = s.get<double>("material.friction_deg", d.friction_deg);
+  p.material.dilatancy_deg = s.get<double>("material.dilatancy_deg", d.dilatancy_deg);
+  p.material.softening.cohesion_residual = s.get<double>("material.cohesion_residual", d.cohesion_residual);
+  p.material.softening.friction_residual_deg = s.get<double>("material.friction_residual_deg", d.friction_residual_deg);
+  p.material.softening.eta_c = s.get<double>("material.softening_eta_c", d.eta_c);
+  p.material.softening.eta_phi = s.get<double>("material.softening_eta_phi", d.eta_phi);
+  p.visc_alpha = s.get<double>("numerics.visc_alpha", 0.1);
+  p.cfl = s.get<double>("numerics.cfl", 0.2);
+  p.h_over_dx = s.get<double>("numerics.h_over_dx", 1.5);
+  return p;
+}
+
+inline dem::ContactSettings contact_settings(const io::Scene& s) {
+  dem::ContactSettings c;
+  c.restitution = s.get<double>("contact.restitution", 0.5);
+  c.friction = s.get<double>("contact.friction", 0.35);
+  c.validate();
+  return c;
+}
+
+inline std::array<double, 3> arr(const Point& p) { return {p[0], p[1], p[2]}; }
+
+/// Writes the soil and DEM particles of the current state as VTU frames, and a
+/// CSV snapshot (x, y, z, speed, kappa) the picture scripts read.
+class Frames {
+ public:
+  Frames(const io::Scene& scene, std::vector<std::string> body_names)
+      : soil_(scene.out_dir(), "soil"), dem_(scene.out_dir(), "dem"), dir_(scene.out_dir()),
+        names_(std::move(body_names)) {
+    std::filesystem::create_directories(std::filesystem::path(dir_) / "snapshots");
+  }
+
+  void write(Sim& sim, double t) {
+    auto& s = sim.soil();
+    const auto x = Exec::to_host(s.x());
+    const auto v = Exec::to_host(s.v());
+    const auto rho = Exec::to_host(s.rho());
+    const auto sig = Exec::to_host(s.stress());
+    const auto kind = Exec::to_host(s.kind());
+    const auto kappa = s.kappa_host();
+    io::PointFields f;
+    std::vector<std::array<double, 3>> pts;
+    std::vector<double> speed, kap, dens, pressure, mises;
+    std::vector<std::array<double, 3>> vel;
+    char name[64];
+    std::snprintf(name, sizeof name, "snapshots/soil_%04zu.csv", soil_.frames());
+    io::CsvWriter snap((std::filesystem::path(dir_) / name).string(), {"t", "x", "y", "z", "speed", "kappa"});
+    for (std::size_t i = 0; i < x.size(); ++i) {
+      if (kind[i] != soil::kSoil) continue;
+      pts.push_back(arr(x[i]));
+      vel.push_back(arr(v[i]));
+      speed.push_back(v[i].norm());
+      kap.push_back(kappa.empty() ? 0.0 : kappa[i]);
+      dens.push_back(rho[i]);
+      const double p = -(sig[i](0, 0) + sig[i](1, 1) + sig[i](2, 2)) / 3;
+      pressure.push_back(p);
+      Eigen::Matrix3d dev = sig[i].template cast<double>();
+      dev.diagonal().array() += p;
+      mises.push_back(std::sqrt(1.5 * dev.cwiseProduct(dev).sum()));
+      snap.row({t, x[i][0], x[i][1], x[i][2], speed.back(), kap.back()});
+    }
+    f.vectors["velocity"] = vel;
+    f.scalars["speed"] = speed;
+    f.scalars["plastic_strain"] = kap;
+    f.scalars["density"] = dens;
+    f.scalars["pressure"] = pressure;
+    f.scalars["von_mises"] = mises;
+    soil_.write(t, pts, f);
+
+    auto& d = sim.dem();
+    const auto dx = Exec::to_host(d.x());
+    const auto dv = Exec::to_host(d.v());
+    const auto body = Exec::to_host(d.body_of());
+    io::PointFields g;
+    std::vector<std::array<double, 3>> dp, dvel;
+    std::vector<std::int32_t> ids;
+    for (std::size_t i = 0; i < dx.size(); ++i) {
+      dp.push_back(arr(dx[i]));
+      dvel.push_back(arr(dv[i]));
+      ids.push_back(body[i]);
+    }
+    g.vectors["velocity"] = dvel;
+    g.integers["body"] = ids;
+    dem_.write(t, dp, g);
+  }
+
+ private:
+  io::VtuSeries soil_, dem_;
+  std::string dir_;
+  std::vector<std::string> names_;
+};
+
+/// Largest speed of soil particles and free bodies now.
+inline double max_speed(Sim& sim) {
+  auto& s = sim.soil();
+  const auto* v = Exec::ptr(s.v());
+  const auto* k = Exec::ptr(s.kind());
+  const double soil_max = Exec::reduce(s.size(), 0.0, [=](int i) { return k[i] == soil::kSoil ? v[i].norm() : 0.0; },
+                                       exec::Max{});
+  double body_max = 0;
+  for (const auto& b : sim.dem().bodies_host())
+    if (!b.fixed) body_max = std::max(body_max, static_cast<double>(b.v.norm()));
+  return std::max(soil_max, body_max);
+}
+
+/// Front of the soil along +x: the largest x reached by at least `min_count`
+/// soil particles (so one stray particle does not set the runout).
+inline double soil_front(Sim& sim, int min_count = 5) {
+  auto& s = sim.soil();
+  const auto x = Exec::to_host(s.x());
+  const auto kind = Exec::to_host(s.kind());
+  std::vector<double> xs;
+  for (std::size_t i = 0; i < x.size(); ++i)
+    if (kind[i] == soil::kSoil) xs.push_back(x[i][0]);
+  if (xs.empty()) return 0;
+  const std::size_t k = std::min<std::size_t>(xs.size() - 1, static_cast<std::size_t>(min_count - 1));
+  std::nth_element(xs.begin(), xs.begin() + k, xs.end(), std::greater<double>());
+  return xs[k];
+}
+
+}  // namespace landslide

@@ -1,0 +1,328 @@
+// Study 1 of Su et al. 2026: a 3D soil(-rock) slope slides along its Bishop
+// critical slip surface and hits a free concrete house 4 m beyond the toe.
+//
+// Model: model::default_paper_slope() (FS 1.00, sliding body 334.84 m3) filled
+// by model::build_mixture (rocks at rocks.content); soil = SPH Drucker-Prager
+// with exponential softening; rocks and house = rigid DEM clumps with Hertz
+// contact (Tsuji damping, tanh friction); bedrock under the body and the
+// ground = fixed SPH boundary particles for the soil and planar DEM walls for
+// the bodies. Observables and their definitions: docs/results.md.
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "../common/landslide.hpp"
+#include "sphdem/io/driver.hpp"
+#include "sphdem/io/plot.hpp"
+#include "sphdem/model/mixture.hpp"
+#include "sphdem/model/rock_library.hpp"
+#include "sphdem/model/slope3d.hpp"
+
+using namespace landslide;
+
+namespace {
+
+const char* kDefaultScene = R"(
+# Coarse default: about ten minutes on a 2-core machine. The paper's
+# resolution (particle radius 0.15 m) is resolution.dx = 0.3.
+[resolution]
+dx = 0.6
+[time]
+end = 10.0
+settle = 0.5
+[rocks]
+content = 0.10
+seed = 1
+size_min = 1.5
+size_max = 2.5
+)";
+
+// Soil of study 1: density, c and phi from the paper; E, nu, psi and the
+// softening law are our documented choices (docs/results.md).
+const SoilDefaults kSoil{2000.0, 20e6, 0.3, 10e3, 21.3, 0.0, 3e3, 16.0, 20.0, 20.0};
+
+const char* kPlot = R"PY(
+import csv, glob, os, sys
+import matplotlib
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt
+out = sys.argv[1]
+toe = float(sys.argv[2])
+def load(path):
+    rows = list(csv.DictReader(open(path)))
+    return rows
+snaps = sorted(glob.glob(os.path.join(out, "snapshots", "soil_*.csv")))
+if snaps:
+    pick = [snaps[int(round(k * (len(snaps) - 1) / 3.0))] for k in range(4)]
+    fig, axes = plt.subplots(4, 1, figsize=(9, 10), sharex=True)
+    vmax = max(max(float(r["speed"]) for r in load(p)) for p in pick) or 1.0
+    for ax, path in zip(axes, pick):
+        rows = load(path)
+        x = [float(r["x"]) for r in rows]; z = [float(r["z"]) for r in rows]
+        s = [float(r["speed"]) for r in rows]
+        sc = ax.scatter(x, z, c=s, s=2, cmap="jet", vmin=0, vmax=vmax)
+        ax.set_title("t = %.2f s" % float(rows[0]["t"]) if rows else path, fontsize=9)
+        ax.set_aspect("equal"); ax.set_ylabel("z (m)")
+        ax.axvline(toe, color="gray", lw=0.5)
+    axes[-1].set_xlabel("x (m)")
+    fig.colorbar(sc, ax=axes, label="speed (m/s)", shrink=0.6)
+    fig.savefig(os.path.join(out, "velocity_field.png"), dpi=120)
+    rows = load(snaps[-1])
+    fig, ax = plt.subplots(figsize=(9, 3.2))
+    sc = ax.scatter([float(r["x"]) for r in rows], [float(r["z"]) for r in rows],
+                    c=[float(r["kappa"]) for r in rows], s=2, cmap="inferno_r")
+    ax.set_aspect("equal"); ax.set_xlabel("x (m)"); ax.set_ylabel("z (m)")
+    ax.set_title("accumulated plastic shear strain at the end")
+    fig.colorbar(sc, ax=ax, label="kappa")
+    fig.tight_layout(); fig.savefig(os.path.join(out, "plastic_strain.png"), dpi=120)
+f = os.path.join(out, "impact_force.csv")
+if os.path.exists(f):
+    rows = load(f)
+    fig, ax = plt.subplots(figsize=(6, 3.4))
+    ax.plot([float(r["t"]) for r in rows], [float(r["f"]) / 1e3 for r in rows], label="|F|")
+    ax.plot([float(r["t"]) for r in rows], [float(r["fx"]) / 1e3 for r in rows], lw=0.7, label="Fx")
+    ax.axhline(3290, ls="--", color="gray", lw=1, label="paper, homogeneous peak")
+    ax.set_xlabel("t (s)"); ax.set_ylabel("impact force on the house (kN)")
+    ax.legend(fontsize=8); ax.grid(alpha=0.3)
+    fig.tight_layout(); fig.savefig(os.path.join(out, "impact_force.png"), dpi=130)
+)PY";
+
+// The bedrock surface the bodies meet: ground, with the slip circle under the body.
+std::vector<Eigen::Vector2d> base_polyline(const model::Slope3D& slope, const model::SlidingBody& body) {
+  std::vector<Eigen::Vector2d> pts;
+  const auto& ground = slope.section.surface.points();
+  for (const auto& p : ground)
+    if (p.x() < body.x_entry()) pts.push_back(p);
+  const int n = 48;
+  for (int i = 0; i <= n; ++i) {
+    const double x = body.x_entry() + (body.x_exit() - body.x_entry()) * i / n;
+    pts.emplace_back(x, i == 0 || i == n ? slope.section.surface(x) : body.arc(x));
+  }
+  for (const auto& p : ground)
+    if (p.x() > body.x_exit()) pts.push_back(p);
+  return pts;
+}
+
+// Unit normal (x-z plane, pointing up into the soil) of the base segment nearest to p.
+Eigen::Vector3d base_normal(const std::vector<Eigen::Vector2d>& base, const Eigen::Vector3d& p) {
+  double best = 1e300;
+  Eigen::Vector3d n(0, 0, 1);
+  const Eigen::Vector2d q(p.x(), p.z());
+  for (std::size_t i = 0; i + 1 < base.size(); ++i) {
+    const Eigen::Vector2d a = base[i], b = base[i + 1], t = (b - a).normalized();
+    const double s = std::clamp((q - a).dot(b - a) / (b - a).squaredNorm(), 0.0, 1.0);
+    const double d = (q - (a + s * (b - a))).norm();
+    if (d < best) {
+      best = d;
+      n = Eigen::Vector3d(-t.y(), 0, t.x());
+    }
+  }
+  return n;
+}
+
+double tilt_deg(const Sim::Dem::Body& b) {
+  const auto r = dem::to_matrix(b.q);
+  const double c = std::clamp(static_cast<double>(r(2, 2)), -1.0, 1.0);
+  return std::acos(c) * 180.0 / M_PI;
+}
+
+int run(int argc, char** argv) {
+  auto scene = io::Scene::from_args(argc, argv, "slope_house", kDefaultScene);
+  const double dx = scene.get<double>("resolution.dx", 0.6);
+  const double t_end = scene.get<double>("time.end", 10.0);
+  const double t_settle = scene.get<double>("time.settle", 0.5);
+  const double settle_xi = scene.get<double>("time.settle_damping", 0.05);
+  const int frames = scene.get<int>("output.frames", 10);
+  const double force_interval = scene.get<double>("output.force_interval", 0.02);
+  model::RockOptions ro;
+  ro.content = scene.get<double>("rocks.content", 0.10);
+  ro.seed = static_cast<std::uint64_t>(scene.get<int>("rocks.seed", 1));
+  ro.size_min = scene.get<double>("rocks.size_min", 1.5);
+  ro.size_max = scene.get<double>("rocks.size_max", 2.5);
+  ro.density = scene.get<double>("rocks.density", 2731.7);
+  const double rock_young = scene.get<double>("rocks.young", 10e9);
+  const double rock_poisson = scene.get<double>("rocks.poisson", 0.25);
+  const std::string library = scene.get<std::string>("rocks.library", model::default_rock_dir().string());
+  const double house_density = scene.get<double>("house.density", 2400.0);
+  const double house_young = scene.get<double>("house.young", 30e9);
+  const double house_poisson = scene.get<double>("house.poisson", 0.2);
+  auto soil_p = soil_params(scene, kSoil, dx);
+  const auto contact = contact_settings(scene);
+  scene.reject_unknown();
+  if (!(dx > 0)) throw std::invalid_argument("resolution.dx must be > 0, got " + std::to_string(dx));
+  if (!(t_end > 0)) throw std::invalid_argument("time.end must be > 0");
+  if (!(ro.content >= 0 && ro.content <= 0.3))
+    throw std::invalid_argument("rocks.content must be in [0, 0.3] (a fraction), got " + std::to_string(ro.content));
+  if (frames < 1) throw std::invalid_argument("output.frames must be >= 1");
+
+  // ---- model ------------------------------------------------------------------------------
+  model::Slope3D slope = model::default_paper_slope();
+  slope.house->density = house_density;
+  slope.soil_density = soil_p.density;
+  model::ParticleOptions po;
+  po.dx = dx;
+  const model::RockLibrary lib = ro.content > 0 ? model::load_rock_library(library) : model::RockLibrary{};
+  std::fprintf(stderr, "[slope_house] building the model (dx = %g m, rock content %g)\n", dx, ro.content);
+  const model::MixtureModel M = model::build_mixture(slope, lib, ro, po);
+  const auto base = base_polyline(slope, M.body);
+
+  Sim sim(soil_p, contact);
+  auto& soil = sim.soil();
+  std::vector<Point> pts, normals;
+  for (const auto& p : M.soil) pts.push_back(p);
+  soil.add_soil(pts);
+  pts.clear();
+  for (const auto& p : M.boundary) {
+    pts.push_back(p);
+    normals.push_back(base_normal(base, p));
+  }
+  soil.add_wall(pts, soil::kNoSlipWall, normals);
+  pts.clear();
+  normals.clear();
+  for (const auto& p : M.walls) {
+    pts.push_back(p);
+    normals.push_back(Point(0, p.y() < 0 ? 1 : -1, 0));
+  }
+  if (!pts.empty()) soil.add_wall(pts, soil::kFreeSlipWall, normals);
+
+  auto& dem = sim.dem();
+  const double r = 0.5 * dx;
+  std::vector<std::string> names;
+  auto add_part = [&](const model::RigidPart& part, double young, double poisson, bool building, const std::string& name) {
+    dem::BodySpec b;
+    b.name = name;
+    b.particles = part.fill;
+    b.particle_radius = r;
+    b.mass = part.props.mass;
+    b.com = part.props.centroid;
+    b.inertia = part.props.inertia;
+    b.young = young;
+    b.poisson = poisson;
+    b.building = building;
+    names.push_back(name);
+    return dem.add_body(b);
+  };
+  double rock_mass_min = 1e300;
+  for (std::size_t k = 0; k < M.rocks.size(); ++k) {
+    add_part(M.rocks[k].part, rock_young, rock_poisson, false, "rock_" + std::to_string(k));
+    rock_mass_min = std::min(rock_mass_min, M.rocks[k].part.props.mass);
+  }
+  const int house_id = add_part(*M.house, house_young, house_poisson, true, "house");
+  for (std::size_t i = 0; i + 1 < base.size(); ++i) {
+    const Eigen::Vector2d a = base[i], b = base[i + 1];
+    const Eigen::Vector2d t = (b - a).normalized();
+    const Eigen::Vector3d mid(0.5 * (a.x() + b.x()), 0.5 * M.width, 0.5 * (a.y() + b.y()));
+    dem.add_wall(Sim::Dem::Wall::make(mid, Eigen::Vector3d(-t.y(), 0, t.x()), 0.5 * (b - a).norm() + r,
+                                      0.5 * M.width + 4 * dx, Eigen::Vector3d(t.x(), 0, t.y())));
+  }
+  dem.add_wall(Sim::Dem::Wall::make(Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(0, 1, 0)));
+  dem.add_wall(Sim::Dem::Wall::make(Eigen::Vector3d(0, M.width, 0), Eigen::Vector3d(0, -1, 0)));
+
+  // DEM sub-step: t_c / 50 of the stiffest likely contact (a light rock on
+  // the house at 10 m/s, particle against particle: R* = r / 2).
+  const double e_house = 1.0 / ((1 - rock_poisson * rock_poisson) / rock_young +
+                                (1 - house_poisson * house_poisson) / house_young);
+  const double m_light = std::min(rock_mass_min, M.house->props.mass);
+  const double tc = Contact::contact_time(e_house, 0.5 * r, 0.5 * m_light, 10.0);
+  sim.set_dem_dt(tc / 50);
+
+  // ---- initial state: K0 stress, damped settling with the bodies held -----------------------
+  const double k0 = soil::k0_jaky<double>(soil_p.material.friction_deg);
+  soil::set_geostatic_stress(soil, [&](const Point& p) { return slope.section.surface(p.x()); }, k0);
+  const auto bodies0 = dem.bodies_host();
+  const double xi_rate = settle_xi;
+  soil.params().damping = xi_rate;
+  long settle_steps = 0;
+  while (soil.time() < t_settle) {
+    sim.step(sim.stable_dt());
+    dem.set_bodies_host(bodies0);  // rocks and house held in place while the soil settles
+    ++settle_steps;
+  }
+  soil.params().damping = 0;
+  Exec::fill(soil.v(), Point(Point::Zero()));
+  soil.invalidate_grid();
+  const double t0 = soil.time();
+  std::fprintf(stderr, "[slope_house] settled in %ld steps; %d soil + %d boundary particles, %d bodies (%zu rocks)\n",
+               settle_steps, soil.soil_count(), soil.size() - soil.soil_count(), dem.n_bodies(), M.rocks.size());
+
+  // ---- run ----------------------------------------------------------------------------------
+  io::Summary summary(scene);
+  Frames out(scene, names);
+  out.write(sim, 0.0);
+  dem::ImpactRecorder<Sim::Dem> recorder(dem, force_interval);
+  io::CsvWriter force_csv(scene.path("impact_force.csv"), {"t", "fx", "fy", "fz", "f"});
+  io::CsvWriter series(scene.path("time_series.csv"), {"t", "front_x", "max_speed", "house_x", "house_tilt_deg"});
+  io::Progress progress(t_end, "slope_house");
+  std::size_t written = 0;
+  double vmax = 0, next_frame = t_end / frames, next_series = 0;
+  const Eigen::Vector3d house_x0 = bodies0[house_id].x.template cast<double>();
+  long steps = 0;
+  while (soil.time() - t0 < t_end * (1 - 1e-9)) {
+    const double dt = std::min<double>(sim.stable_dt(), t0 + t_end - soil.time());
+    sim.step(dt);
+    ++steps;
+    const double t = soil.time() - t0;
+    recorder.sample(static_cast<double>(dem.time()));
+    for (; written < recorder.history().size(); ++written) {
+      const auto& h = recorder.history()[written];
+      force_csv.row({h[0] - t0, h[2], h[3], h[4], h[5]});
+    }
+    if (steps % 10 == 0 || t >= next_series) {
+      vmax = std::max(vmax, max_speed(sim));
+    }
+    if (t >= next_series) {
+      const auto b = dem.bodies_host()[house_id];
+      series.row({t, soil_front(sim), max_speed(sim), static_cast<double>(b.x.x()), tilt_deg(b)});
+      next_series += force_interval * 5;
+    }
+    if (t >= next_frame * (1 - 1e-9)) {
+      out.write(sim, t);
+      next_frame += t_end / frames;
+      summary["simulated_s"] = t;
+      summary["steps"] = steps;
+      summary.write();  // partial results survive a killed run
+    }
+    progress.update(t, steps);
+    if (!std::isfinite(vmax)) throw std::runtime_error("the run became unstable (non-finite speed) at t = " + std::to_string(t));
+  }
+  progress.update(t_end, steps, true);
+
+  const auto bodies = dem.bodies_host();
+  const auto peak = recorder.peak();
+  summary["peak_impact_force_n"] = peak.force;
+  summary["peak_impact_time_s"] = peak.time - t0;
+  summary["runout_m"] = soil_front(sim) - slope.toe_x;
+  summary["front_x_m"] = soil_front(sim);
+  summary["toe_x_m"] = slope.toe_x;
+  summary["max_speed_mps"] = vmax;
+  summary["house_displacement_m"] = (bodies[house_id].x.template cast<double>() - house_x0).norm();
+  summary["house_tilt_deg"] = tilt_deg(bodies[house_id]);
+  summary["house_mass_kg"] = M.house->props.mass;
+  summary["rock_content_target"] = ro.content;
+  summary["rock_content_achieved"] = M.content_mesh;
+  summary["rock_content_particles"] = M.content_particles;
+  summary["rocks"] = M.rocks.size();
+  summary["body_volume_m3"] = M.body_volume;
+  summary["factor_of_safety"] = slope.factor_of_safety();
+  summary["particles"] = soil.size() + dem.n_particles();
+  summary["soil_particles"] = soil.soil_count();
+  summary["dem_particles"] = dem.n_particles();
+  summary["steps"] = steps;
+  summary["settle_steps"] = settle_steps;
+  summary["dem_substep_s"] = sim.dem_dt();
+  summary["simulated_s"] = t_end;
+  summary["backend"] = Exec::name;
+  summary["scalar"] = "double";
+  summary["wall_s"] = summary.elapsed_s();
+  summary.write();
+  io::run_python_code(kPlot, scene.path("plot_slope_house.py"), {scene.out_dir(), std::to_string(slope.toe_x)});
+  std::printf("slope_house: peak impact force %.4g kN at t = %.3g s, runout %.3g m beyond the toe, max speed %.3g m/s\n",
+              peak.force / 1e3, peak.time - t0, soil_front(sim) - slope.toe_x, vmax);
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) { return io::run_driver("slope_house", argc, argv, run); }
