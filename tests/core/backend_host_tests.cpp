@@ -116,3 +116,25 @@ TEST_CASE("serial sort_by_key is a stable sort") { check_host_sorts<exec::Serial
 #if defined(SPHDEM_HAVE_TBB)
 TEST_CASE("tbb sort_by_key is a stable sort") { check_host_sorts<exec::Tbb>(); }
 #endif
+
+TEST_CASE("cell grid visitors: f(j, xj) and slots see the same candidates as f(j)") {
+  const auto pts = suite::random_cloud<double, 3>(3000, 1.0, 31);
+  neighbor::CellGrid<exec::Serial, double, 3> grid;
+  grid.build(pts, 0.1);
+  const auto v = grid.view();
+  bool same = true;
+  for (int i = 0; i < 3000; i += 13) {
+    std::vector<Index> a, b, c;
+    v.for_each_candidate(pts[i], [&](Index j) { a.push_back(j); });
+    v.for_each_candidate(pts[i], [&](Index j, const Vec<double, 3>& xj) {
+      b.push_back(j);
+      same = same && xj == pts[j];
+    });
+    v.for_each_candidate_slot(pts[i], [&](Index k) {
+      c.push_back(v.sorted_ids[k]);
+      same = same && v.sorted_x[k] == pts[v.sorted_ids[k]];
+    });
+    same = same && !a.empty() && a == b && a == c;
+  }
+  CHECK(same);
+}

@@ -13,7 +13,9 @@
 /// Sweeps are fastest when they run in sorted order (particle `sorted_ids[s]`
 /// at loop index s, so neighbouring threads share cells) and read candidate
 /// positions from `sorted_x` (contiguous per cell row): a visitor f(j, xj)
-/// passed to for_each_candidate gets both. See sph/density_summation.hpp.
+/// passed to for_each_candidate gets both; for_each_candidate_slot gives the
+/// sorted slot, for data the caller also keeps in cell order. See
+/// sph/density_summation.hpp.
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -80,6 +82,19 @@ struct CellGridView {
   /// point x (candidates: the caller checks the distance).
   template <class P, class F>
   SPHDEM_INLINE void for_each_candidate(const P& x, F&& f) const {
+    for_each_candidate_slot(x, [&](Index k) {
+      if constexpr (std::is_invocable_v<F&, Index, const Point&>)
+        f(sorted_ids[k], sorted_x[k]);
+      else
+        f(sorted_ids[k]);
+    });
+  }
+
+  /// Calls f(k) for the sorted slot k of every candidate around x: particle
+  /// sorted_ids[k] at sorted_x[k]. For sweeps over data the caller keeps in
+  /// cell order too (contiguous reads, no gathers by id).
+  template <class P, class F>
+  SPHDEM_INLINE void for_each_candidate_slot(const P& x, F&& f) const {
     if (n == 0) return;
     std::int64_t c[Dim];
     for (int d = 0; d < Dim; ++d) c[d] = coord(x[d], d);
@@ -99,12 +114,7 @@ struct CellGridView {
         cell_range(key_of(cc), b0, e0);
         cc[0] = hi[0];
         cell_range(key_of(cc), b1, e1);
-        for (Index k = b0; k < e1; ++k) {
-          if constexpr (std::is_invocable_v<F&, Index, const Point&>)
-            f(sorted_ids[k], sorted_x[k]);
-          else
-            f(sorted_ids[k]);
-        }
+        for (Index k = b0; k < e1; ++k) f(k);
       }
   }
 };
