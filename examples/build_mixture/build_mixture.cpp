@@ -163,6 +163,7 @@ int run(int argc, char** argv) {
   scene.reject_unknown();
   if (scene.get<int>("rocks.seed", 1) < 0) throw std::invalid_argument("rocks.seed must be >= 0");
 
+  io::Summary sum(scene);  // its clock gives wall_s: start it before the work
   const model::RockLibrary lib = model::load_rock_library(lib_dir);
   const model::Slope3D slope = model::default_paper_slope();
   const auto t0 = std::chrono::steady_clock::now();
@@ -225,7 +226,6 @@ int run(int argc, char** argv) {
   std::ofstream(scene.path("model.json")) << mj.dump(1) << "\n";
 
   std::size_t n_rock = rp.size();
-  io::Summary sum(scene);
   sum["rock_content_target"] = M.content_target;
   sum["rock_content_achieved"] = M.content_mesh;
   sum["rock_content_particles"] = M.content_particles;
