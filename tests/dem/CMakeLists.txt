@@ -5,7 +5,7 @@ sphdem_add_test(NAME sphdem_dem_tests
 
 # SPH-DEM coupling: seconds to a minute, so verification.
 sphdem_add_test(NAME sphdem_coupling_tests
-  SOURCES main.cpp coupling_tests.cpp
+  SOURCES main.cpp coupling_tests.cpp subcycling_tests.cpp
   LABELS verification)
 
 if(TARGET sphdem::thrust_tbb)

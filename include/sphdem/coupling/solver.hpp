@@ -72,12 +72,24 @@ class Solver {
   long steps() const { return soil_.steps(); }
 
   void step(Real dt) {
+    step(dt, [](auto&) {});
+  }
+
+  /// One step; `on_dem_step(dem())` runs after every DEM sub-step (e.g. an ImpactRecorder's
+  /// sample, or a peak-force probe). Not called without DEM.
+  template <class OnDemStep>
+  void step(Real dt, OnDemStep&& on_dem_step) {
     if constexpr (has_dem) {
       auto& dem = dem_;
       auto& cpl = coupling_;
       soil_.step(dt, [&dem, &cpl](Soil& s) { cpl.apply(s, dem); });
-      dem_.substeps(dt, dem_substeps(dt));
+      const int n = dem_substeps(dt);
+      for (int k = 0; k < n; ++k) {
+        dem_.step(dt / static_cast<Real>(n));
+        on_dem_step(dem_);
+      }
     } else {
+      (void)on_dem_step;
       soil_.step(dt);
     }
   }

@@ -30,6 +30,9 @@ struct StressCouplingParams {
   Real interface_stiffness = Real(-1);
   Real interface_distance = Real(0);  ///< d0 (m); 0: the soil spacing dx
   Real stress_scale = Real(1);        ///< weight of the stress term (1: method.md; 0: off, for studies)
+  /// false: particles of fixed non-building bodies (e.g. a terrain the rocks stand on, whose
+  /// soil side is already SPH boundary particles) neither feel nor exert soil forces.
+  bool couple_fixed = true;
 };
 
 namespace detail {
@@ -107,6 +110,13 @@ class StressCoupling {
     const Real c = soil.wave_speed();
     const Real alpha = params_.visc_alpha;
     const Real sscale = params_.stress_scale;
+    const bool couple_fixed = params_.couple_fixed;
+    const Index* bof = Exec::ptr(dem.body_of());
+    const auto* pbody = Exec::ptr(dem.bodies());
+    // A DEM particle left out of the coupling (fixed terrain when couple_fixed is false).
+    auto skip = [=] SPHDEM_HOST_DEVICE(Index k) {
+      return !couple_fixed && pbody[bof[k]].fixed && !pbody[bof[k]].building;
+    };
     // Interface spring: soil particle (diameter dx) against DEM particle, k = E_soil dx.
     const Real d0 = params_.interface_distance > Real(0) ? params_.interface_distance : soil.dx();
     const Real kp = params_.interface_stiffness >= Real(0) ? params_.interface_stiffness
@@ -115,6 +125,10 @@ class StressCoupling {
     // Pass 1: Shepard-interpolated soil stress at each DEM particle (0 with no soil around).
     Exec::for_each(nd, SPHDEM_LAMBDA(int k) {
       const V3 xk = pxd[k];
+      if (skip(k)) {
+        psig[k] = S3::Zero();
+        return;
+      }
       Real sw = 0;
       S3 ss = S3::Zero();
       sgrid.for_each_candidate(xk, [&](Index j) {
@@ -132,6 +146,10 @@ class StressCoupling {
       const V3 xk = pxd[k];
       const S3 sk = psig[k];
       V3 f = V3::Zero();
+      if (skip(k)) {
+        pext[k] = f;
+        return;
+      }
       sgrid.for_each_candidate(xk, [&](Index j) {
         if (pk[j] != soil::kSoil) return;
         const V3 d = xk - pxs[j];
@@ -153,6 +171,7 @@ class StressCoupling {
       const Real vi = pm[i] / prho[i];
       V3 f = V3::Zero();
       dgrid.for_each_candidate(xi, [&](Index k) {
+        if (skip(k)) return;
         const V3 d = xi - pxd[k];
         const Real r2 = d.squaredNorm();
         if (r2 >= supp2 || r2 == Real(0)) return;
