@@ -53,6 +53,7 @@ namespace detail {
 template <class Real, int Dim>
 struct NeighbourRecord {
   Mat<Real, Dim> s;    ///< sigma / rho^2 (in-plane block), walls: extrapolated
+  Vec<Real, Dim> x;    ///< position
   Vec<Real, Dim> v;    ///< velocity; walls: the ghost velocity of the slip condition
   Real m;              ///< mass
   Real rho;            ///< density
@@ -150,24 +151,19 @@ class SoilSolver {
 
   // ---- particles -------------------------------------------------------
   /// Adds soil particles at rest, mass rho0 dx^Dim, zero stress.
-  void add_soil(const std::vector<Point>& pts) { append(pts, kSoil, std::vector<Point>(pts.size(), Point::Zero())); }
+  void add_soil(const std::vector<Point>& pts) {
+    std::vector<Point> n(pts.size());
+    for (auto& ni : n) ni.setZero();
+    append(pts, kSoil, n);
+  }
 
   /// Adds fixed wall particles of one kind; `normal` points from the wall into the soil.
   void add_wall(const std::vector<Point>& pts, ParticleKind kind, const Point& normal) {
-    add_wall(pts, kind, std::vector<Point>(pts.size(), normal));
+    add_wall_impl(pts, kind, [&](std::size_t) { return normal; });
   }
   void add_wall(const std::vector<Point>& pts, ParticleKind kind, const std::vector<Point>& normals) {
-    if (kind == kSoil) throw std::invalid_argument("SoilSolver::add_wall: kind must be kNoSlipWall or kFreeSlipWall");
     if (normals.size() != pts.size()) throw std::invalid_argument("SoilSolver::add_wall: one normal per point needed");
-    std::vector<Point> n(normals.size());
-    for (std::size_t i = 0; i < n.size(); ++i) {
-      const Real len = normals[i].norm();
-      if (kind == kFreeSlipWall && !(len > Real(0)))
-        throw std::invalid_argument("SoilSolver::add_wall: a free-slip wall needs a nonzero normal (point " +
-                                    std::to_string(i) + ")");
-      n[i] = len > Real(0) ? Point(normals[i] / len) : Point::Zero();
-    }
-    append(pts, kind, n);
+    add_wall_impl(pts, kind, [&](std::size_t i) { return normals[i]; });
   }
 
   // ---- state (backend vectors, mutable: the coupled solver works on them) --
@@ -291,6 +287,7 @@ class SoilSolver {
       if (pk[i] == kSoil) {
         const Real inv2 = Real(1) / (prho[i] * prho[i]);
         r.s = ps[i].template topLeftCorner<Dim, Dim>() * inv2;
+        r.x = px[i];
         r.v = pv[i];
         r.m = pm[i];
         r.rho = prho[i];
@@ -337,6 +334,7 @@ class SoilSolver {
       ps[i] = sb;
       const Real inv2 = Real(1) / (rb * rb);
       r.s = sb.template topLeftCorner<Dim, Dim>() * inv2;
+      r.x = xb;
       r.v = pvg[i];
       r.m = pm[i];
       r.rho = rb;
@@ -362,20 +360,19 @@ class SoilSolver {
         pmu[i] = Real(0);
         return;
       }
-      const Point xi = px[i];
       const Record ri = rec[i];
+      const Point xi = ri.x;
       Point acc = Point::Zero();
       Real mu_max = 0;
       Tensor Ri = Tensor::Zero();
       if constexpr (has_artificial_stress) Ri = pR[i];
       for (Index k = off[i]; k < off[i + 1]; ++k) {
-        const Index j = nb[k];
-        const Point xij = xi - px[j];
+        const Record& rj = rec[nb[k]];
+        const Point xij = xi - rj.x;
         const Real r2 = xij.squaredNorm();
         if (r2 >= supp2) continue;
         const Real r = std::sqrt(r2);
         const Point gw = xij * Kernel::grad_factor(r, h);
-        const Record& rj = rec[j];
         Tensor T = ri.s + rj.s;
         const Real vx = (ri.v - rj.v).dot(xij);
         const Real mu = h * vx / (r2 + eta2);
@@ -387,7 +384,7 @@ class SoilSolver {
         mu_max = amu > mu_max ? amu : mu_max;
         if constexpr (has_artificial_stress) {
           const Real f = Kernel::value(r, h) * inv_wdx;
-          T += (Ri + pR[j]) * std::pow(f, as_n);
+          T += (Ri + pR[nb[k]]) * std::pow(f, as_n);
         }
         acc.noalias() += rj.m * (T * gw);
       }
@@ -416,6 +413,7 @@ class SoilSolver {
     const Index n = size();
     Point* px = Exec::ptr(x_);
     Point* pv = Exec::ptr(v_);
+    Point* pvg = Exec::ptr(vg_);
     const int* pk = Exec::ptr(kind_);
     const Point* pa = Exec::ptr(accel_);
     const Point* pxs = nullptr;
@@ -427,6 +425,7 @@ class SoilSolver {
       if (damp > Real(0)) a -= damp * pv[i];
       const Point vn = pv[i] + dt * a;
       pv[i] = vn;
+      pvg[i] = vn;
       if constexpr (has_xsph) px[i] += dt * (vn + pxs[i]);
       else px[i] += dt * vn;
     });
@@ -446,7 +445,10 @@ class SoilSolver {
     const Index* nb = Exec::ptr(nbr_);
     const Real h = h_, supp2 = support_ * support_;
     Exec::for_each(n, SPHDEM_LAMBDA(int i) {
-      if (pk[i] == kSoil) return;
+      if (pk[i] == kSoil) {
+        pvg[i] = pv[i];
+        return;
+      }
       const Point xb = px[i];
       Real sw = 0;
       Point sv = Point::Zero();
@@ -510,8 +512,7 @@ class SoilSolver {
         const Point gw = xij * fw;
         const Record& rj = rec[j];
         const bool soil_j = rj.kind == kSoil;
-        const Point vj = soil_j ? pv[j] : pvg[j];
-        const Point vij = vi - vj;
+        const Point vij = vi - pvg[j];  // soil: v; walls: the ghost velocity
         // Continuity with the wall's own (zero) velocity; the gradient with the ghost velocity.
         drho += rj.m * (soil_j ? vij : vi).dot(gw);
         L.noalias() -= rj.vol * vij * gw.transpose();
@@ -610,6 +611,21 @@ class SoilSolver {
   }
 
  private:
+  template <class NormalOf>
+  void add_wall_impl(const std::vector<Point>& pts, ParticleKind kind, NormalOf&& normal_of) {
+    if (kind == kSoil) throw std::invalid_argument("SoilSolver::add_wall: kind must be kNoSlipWall or kFreeSlipWall");
+    std::vector<Point> n(pts.size());
+    for (std::size_t i = 0; i < n.size(); ++i) {
+      const Point ni = normal_of(i);
+      const Real len = ni.norm();
+      if (kind == kFreeSlipWall && !(len > Real(0)))
+        throw std::invalid_argument("SoilSolver::add_wall: a free-slip wall needs a nonzero normal (point " +
+                                    std::to_string(i) + ")");
+      n[i] = len > Real(0) ? Point(ni / len) : Point(Point::Zero());
+    }
+    append(pts, kind, n);
+  }
+
   static std::string num(double v) {
     std::ostringstream os;
     os.precision(6);
@@ -693,7 +709,8 @@ class SoilSolver {
   bool rebuild_ = true;
   bool ghost_dirty_ = true;
 
-  vector<Point> x_, v_, accel_, normal_, x_build_, vg_;
+  vector<Point> x_, v_, accel_, normal_, x_build_;
+  vector<Point> vg_;  ///< velocity seen by the gradient: soil v, walls the ghost velocity
   vector<Real> rho_, mass_, mu_max_;
   vector<StressT> stress_;
   vector<int> kind_;

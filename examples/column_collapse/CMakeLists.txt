@@ -1,0 +1,11 @@
+if(TARGET sphdem::io AND TARGET sphdem::tbb)
+  add_executable(column_collapse column_collapse.cpp)
+  target_link_libraries(column_collapse PRIVATE sphdem::io sphdem::tbb sphdem_project_options)
+endif()
+
+if(COMMAND sphdem_add_smoke_test)
+  sphdem_add_smoke_test(NAME column_collapse DRIVER column_collapse
+    ARGS --set resolution.dx=0.01 --set time.end=0.05 --set time.frames=2
+    KEYS runout_m final_height_m particles steps simulated_s wall_s backend scalar
+    FILES summary.json time_series.csv profile.csv soil.pvd walls.pvd)
+endif()

@@ -1,0 +1,329 @@
+// Granular column collapse (Bui et al. 2008), plane strain or 3D, with the SPH soil solver.
+// Default scene: the aluminium-bar column, L0 = 0.2 m, H0 = 0.1 m, Feng et al. 2021's
+// parameters, dx = 4 mm, 1 s, on TBB. Writes summary.json, time_series.csv, profile.csv,
+// soil/wall VTU series and profile.png (final surface over the references).
+#include <tbb/global_control.h>
+
+#include <array>
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "sphdem/exec/tbb.hpp"
+#include "sphdem/io/csv.hpp"
+#include "sphdem/io/driver.hpp"
+#include "sphdem/io/plot.hpp"
+#include "sphdem/io/progress.hpp"
+#include "sphdem/io/scene.hpp"
+#include "sphdem/io/summary.hpp"
+#include "sphdem/io/vtk_series.hpp"
+#include "sphdem/kernel/kernels.hpp"
+#include "sphdem/soil.hpp"
+
+namespace {
+
+const char* kDefaultScene = R"(# Bui et al. 2008 aluminium-bar collapse, a = 0.5 (benchmarks.md C, parameter set of Feng et al. 2021)
+dim = 2
+[column]
+width = 0.2        # L0 [m]
+height = 0.1       # H0 [m]
+depth = 0.05       # 3D only [m]
+[material]
+density = 2040.0
+young = 5.84e6
+poisson = 0.3
+friction_deg = 21.9
+cohesion = 0.0
+dilatancy_deg = 0.0
+softening = "none"   # none | exponential
+[resolution]
+dx = 0.004
+h_over_dx = 1.5
+kernel = "wendland_c2"   # wendland_c2 | cubic_spline
+[time]
+end = 1.0
+frames = 20
+[numerics]
+cfl = 0.2
+visc_alpha = 0.1
+scalar = "double"   # double | float
+threads = 0         # 0: all
+)";
+
+const char* kPlot = R"PY(import json, sys, csv
+import matplotlib
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt
+import numpy as np
+out = sys.argv[1]
+s = json.load(open(out + "/summary.json"))
+x, h = [], []
+with open(out + "/profile.csv") as f:
+    r = csv.DictReader(f)
+    for row in r:
+        x.append(float(row["x"])); h.append(float(row["h"]))
+L0, H0, phi = s["inputs"]["column.width"], s["inputs"]["column.height"], s["inputs"]["material.friction_deg"]
+fig, ax = plt.subplots(figsize=(9, 3.6))
+ax.fill_between(x, 0, h, step="mid", color="tan", alpha=0.8, label="SPH final surface (t = %.2f s)" % s["simulated_s"])
+ax.plot([0, L0, L0], [H0, H0, 0], "k--", lw=1, label="initial column")
+lo, la = s["reference_runout_lube_m"], s["reference_runout_lajeunesse_m"]
+ax.axvspan(lo, la, color="steelblue", alpha=0.25, label="runout: Lube 2005 - Lajeunesse 2005 (%.3f-%.3f m)" % (lo, la))
+t = np.tan(np.radians(45 + phi / 2))
+xf = np.array([max(L0 - H0 / t, 0), L0])
+ax.plot(xf, (L0 - xf) * t, "r-", lw=1.2, label="Rankine failure line 45+phi/2 from the foot")
+ax.axvline(s["runout_m"], color="k", lw=0.8, ls=":")
+ax.text(s["runout_m"], H0 * 0.9, " runout %.3f m" % s["runout_m"], fontsize=8)
+ax.set_xlim(0, max(la * 1.2, s["runout_m"] * 1.1))
+ax.set_ylim(0, H0 * 1.3)
+ax.set_aspect("equal")
+ax.set_xlabel("x (m)"); ax.set_ylabel("y (m)")
+ax.legend(fontsize=7, loc="upper right")
+ax.set_title("Column collapse a = %.2f, phi = %.1f deg: final height %.3f m, failure angle %.1f deg"
+             % (H0 / L0, phi, s["final_height_m"], s["failure_angle_deg"]), fontsize=9)
+fig.tight_layout()
+fig.savefig(out + "/profile.png", dpi=130)
+)PY";
+
+struct Inputs {
+  int dim = 2;
+  double width = 0.2, height = 0.1, depth = 0.05;
+  double density = 2040, young = 5.84e6, poisson = 0.3, friction = 21.9, cohesion = 0, dilatancy = 0;
+  std::string softening = "none";
+  double c_res = 0, phi_res = 0, eta_c = 0, eta_phi = 0;
+  double dx = 0.004, h_over_dx = 1.5;
+  std::string kernel = "wendland_c2";
+  double t_end = 1.0;
+  int frames = 20;
+  double cfl = 0.2, visc_alpha = 0.1;
+  std::string scalar = "double";
+};
+
+template <class Real, int Dim>
+std::array<double, 3> p3(const sphdem::Vec<Real, Dim>& p) {
+  std::array<double, 3> out{double(p[0]), double(p[1]), 0.0};
+  if constexpr (Dim == 3) out[2] = double(p[2]);
+  return out;
+}
+
+template <class Kernel, class Model, class Real, int Dim>
+int simulate(const Inputs& in, sphdem::io::Scene& scene) {
+  using namespace sphdem;
+  using Exec = exec::Tbb;
+  using S = soil::SoilSolver<Kernel, Model, Exec, Real, Dim>;
+  typename S::Params p;
+  p.material.young = Real(in.young);
+  p.material.poisson = Real(in.poisson);
+  p.material.friction_deg = Real(in.friction);
+  p.material.cohesion = Real(in.cohesion);
+  p.material.dilatancy_deg = Real(in.dilatancy);
+  if constexpr (Model::needs_plastic_strain)
+    p.material.softening = {Real(in.c_res), Real(in.phi_res), Real(in.eta_c), Real(in.eta_phi)};
+  p.density = Real(in.density);
+  p.dx = Real(in.dx);
+  p.h_over_dx = Real(in.h_over_dx);
+  p.cfl = Real(in.cfl);
+  p.visc_alpha = Real(in.visc_alpha);
+  S s(p);
+  soil::ColumnGeometry<Real> g;
+  g.width = Real(in.width);
+  g.height = Real(in.height);
+  g.depth = Real(in.depth);
+  g.dx = Real(in.dx);
+  // The floor reaches past the longest runout the planar laws allow, with margin.
+  g.floor_length = Real(std::max(2.0 * in.width, in.width * (1 + 2.3 * std::pow(in.height / in.width, 2.0 / 3.0)) * 1.5));
+  g.wall_layers = static_cast<int>(std::ceil(Kernel::support * in.h_over_dx));
+  const auto x0 = soil::build_column(s, g);
+  soil::set_geostatic_stress(s, [&](const typename S::Point&) { return Real(in.height); }, soil::k0_elastic(Real(in.poisson)));
+  const std::size_t ns = x0.size();
+
+  const std::string out = scene.out_dir();
+  io::VtuSeries soil_series(out, "soil");
+  {
+    io::VtuSeries walls(out, "walls");
+    const auto x = Exec::to_host(s.x());
+    const auto k = Exec::to_host(s.kind());
+    std::vector<std::array<double, 3>> pts;
+    io::PointFields f;
+    for (std::size_t i = ns; i < x.size(); ++i) {
+      pts.push_back(p3<Real, Dim>(x[i]));
+      f.integers["kind"].push_back(k[i]);
+    }
+    walls.write(0.0, pts, f);
+  }
+  auto write_frame = [&]() {
+    const auto x = Exec::to_host(s.x());
+    const auto v = Exec::to_host(s.v());
+    const auto st = Exec::to_host(s.stress());
+    const auto rho = Exec::to_host(s.rho());
+    std::vector<std::array<double, 3>> pts(ns);
+    io::PointFields f;
+    auto& vel = f.vectors["velocity"];
+    auto& disp = f.vectors["displacement"];
+    auto& syy = f.scalars["sigma_v"];
+    auto& mean = f.scalars["mean_stress"];
+    auto& q = f.scalars["sqrt_J2"];
+    auto& dens = f.scalars["density"];
+    for (std::size_t i = 0; i < ns; ++i) {
+      pts[i] = p3<Real, Dim>(x[i]);
+      std::array<double, 3> vv{}, dd{};
+      for (int d = 0; d < Dim; ++d) {
+        vv[d] = v[i][d];
+        dd[d] = x[i][d] - x0[i][d];
+      }
+      vel.push_back(vv);
+      disp.push_back(dd);
+      syy.push_back(st[i](1, 1));
+      mean.push_back(soil::first_invariant(st[i]) / 3);
+      q.push_back(std::sqrt(soil::second_invariant_dev(st[i])));
+      dens.push_back(rho[i]);
+    }
+    if constexpr (Model::needs_plastic_strain) {
+      const auto kap = s.kappa_host();
+      f.scalars["kappa"].assign(kap.begin(), kap.begin() + ns);
+    }
+    soil_series.write(double(s.time()), pts, f);
+  };
+  auto observe = [&]() {
+    auto x = Exec::to_host(s.x());
+    x.resize(ns);
+    return soil::ColumnObservables<Real, Dim>::measure(x, Real(in.dx));
+  };
+
+  io::CsvWriter csv(scene.path("time_series.csv"), {"t", "runout_m", "height_m", "kinetic_J", "vmax_m_s", "dt_s"});
+  io::Progress progress(in.t_end, "column_collapse");
+  write_frame();
+  const double frame_dt = in.t_end / std::max(1, in.frames);
+  double next_frame = frame_dt, next_row = 0;
+  const auto t_wall0 = std::chrono::steady_clock::now();
+  while (double(s.time()) < in.t_end * (1 - 1e-9)) {
+    s.step(s.stable_dt());
+    if (double(s.time()) >= next_row) {
+      const auto o = observe();
+      const auto v = Exec::to_host(s.v());
+      const auto m = Exec::to_host(s.mass());
+      double ke = 0, vmax = 0;
+      for (std::size_t i = 0; i < ns; ++i) {
+        const double v2 = double(v[i].squaredNorm());
+        ke += 0.5 * double(m[i]) * v2;
+        vmax = std::max(vmax, std::sqrt(v2));
+      }
+      csv.row({double(s.time()), double(o.runout), double(o.final_height), ke, vmax, double(s.stable_dt())});
+      next_row += in.t_end / 200;
+    }
+    if (double(s.time()) >= next_frame) {
+      write_frame();
+      next_frame += frame_dt;
+    }
+    progress.update(double(s.time()), s.steps());
+  }
+  const double run_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_wall0).count();
+  progress.update(double(s.time()), s.steps(), true);
+
+  auto xf = Exec::to_host(s.x());
+  xf.resize(ns);
+  const auto obs = soil::ColumnObservables<Real, Dim>::measure(xf, Real(in.dx));
+  const double angle = double(soil::failure_angle_deg<Real, Dim>(x0, xf, Real(in.dx), Real(0.5 * in.dx)));
+  {
+    io::CsvWriter prof(scene.path("profile.csv"), {"x", "h"});
+    for (std::size_t b = 0; b < obs.profile_x.size(); ++b) prof.row({double(obs.profile_x[b]), double(obs.profile_h[b])});
+  }
+  const double a = in.height / in.width;
+  io::Summary sum(scene);
+  sum["runout_m"] = double(obs.runout);
+  sum["final_height_m"] = double(obs.final_height);
+  sum["failure_angle_deg"] = std::isfinite(angle) ? nlohmann::json(angle) : nlohmann::json(nullptr);
+  sum["rankine_angle_deg"] = 45 + in.friction / 2;
+  sum["reference_runout_lube_m"] = in.width * (1 + (a < 1.8 ? 1.2 * a : 1.9 * std::pow(a, 2.0 / 3.0)));
+  sum["reference_runout_lajeunesse_m"] = in.width * (1 + (a < 3.0 ? 1.8 * a : 2.3 * std::pow(a, 2.0 / 3.0)));
+  sum["particles"] = s.size();
+  sum["soil_particles"] = s.soil_count();
+  sum["steps"] = s.steps();
+  sum["simulated_s"] = double(s.time());
+  sum["run_s"] = run_s;
+  sum["soil_particle_steps_per_s"] = double(s.steps()) * double(ns) / run_s;
+  sum["backend"] = Exec::name;
+  sum["threads"] = tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism);
+  sum["scalar"] = sizeof(Real) == 4 ? "float" : "double";
+  sum["kernel"] = Kernel::name;
+  sum["h_m"] = double(s.h());
+  sum["wave_speed_m_s"] = double(s.wave_speed());
+  sum.write();
+  std::printf("column_collapse: runout %.4f m, final height %.4f m, failure angle %.1f deg, %ld steps, %.1f s (%.3g soil particle-steps/s)\n",
+              double(obs.runout), double(obs.final_height), angle, s.steps(), run_s, double(s.steps()) * double(ns) / run_s);
+  io::run_python_code(kPlot, scene.path("plot_profile.py"), {out});
+  return 0;
+}
+
+template <class Real, int Dim>
+int pick_model(const Inputs& in, sphdem::io::Scene& scene) {
+  using namespace sphdem;
+  const bool cubic = in.kernel == "cubic_spline";
+  if constexpr (Dim == 3) {
+    // 3D: Wendland C2 only (keeps the number of instantiations, hence build time, small).
+    if (cubic) throw std::invalid_argument("resolution.kernel = \"cubic_spline\" is offered for dim = 2 only");
+    if (in.softening == "exponential")
+      return simulate<kernel::WendlandC2<Dim, Real>, soil::DruckerPrager<soil::softening::Exponential>, Real, Dim>(in, scene);
+    return simulate<kernel::WendlandC2<Dim, Real>, soil::DruckerPrager<>, Real, Dim>(in, scene);
+  } else {
+    if (in.softening == "exponential") {
+      if (cubic) return simulate<kernel::CubicSpline<Dim, Real>, soil::DruckerPrager<soil::softening::Exponential>, Real, Dim>(in, scene);
+      return simulate<kernel::WendlandC2<Dim, Real>, soil::DruckerPrager<soil::softening::Exponential>, Real, Dim>(in, scene);
+    }
+    if (cubic) return simulate<kernel::CubicSpline<Dim, Real>, soil::DruckerPrager<>, Real, Dim>(in, scene);
+    return simulate<kernel::WendlandC2<Dim, Real>, soil::DruckerPrager<>, Real, Dim>(in, scene);
+  }
+}
+
+int run(int argc, char** argv) {
+  auto scene = sphdem::io::Scene::from_args(argc, argv, "column_collapse", kDefaultScene);
+  Inputs in;
+  in.dim = scene.get<int>("dim", 2);
+  in.width = scene.get<double>("column.width", in.width);
+  in.height = scene.get<double>("column.height", in.height);
+  if (in.dim == 3) in.depth = scene.get<double>("column.depth", in.depth);
+  in.density = scene.get<double>("material.density", in.density);
+  in.young = scene.get<double>("material.young", in.young);
+  in.poisson = scene.get<double>("material.poisson", in.poisson);
+  in.friction = scene.get<double>("material.friction_deg", in.friction);
+  in.cohesion = scene.get<double>("material.cohesion", in.cohesion);
+  in.dilatancy = scene.get<double>("material.dilatancy_deg", in.dilatancy);
+  in.softening = scene.get<std::string>("material.softening", in.softening);
+  if (in.softening == "exponential") {
+    in.c_res = scene.get<double>("material.cohesion_residual", 0.0);
+    in.phi_res = scene.get<double>("material.friction_residual_deg", in.friction);
+    in.eta_c = scene.get<double>("material.eta_c", 0.0);
+    in.eta_phi = scene.get<double>("material.eta_phi", 0.0);
+  } else if (in.softening != "none") {
+    throw std::invalid_argument("material.softening must be \"none\" or \"exponential\", got \"" + in.softening + "\"");
+  }
+  in.dx = scene.get<double>("resolution.dx", in.dx);
+  in.h_over_dx = scene.get<double>("resolution.h_over_dx", in.h_over_dx);
+  in.kernel = scene.get<std::string>("resolution.kernel", in.kernel);
+  if (in.kernel != "wendland_c2" && in.kernel != "cubic_spline")
+    throw std::invalid_argument("resolution.kernel must be \"wendland_c2\" or \"cubic_spline\", got \"" + in.kernel + "\"");
+  in.t_end = scene.get<double>("time.end", in.t_end);
+  in.frames = scene.get<int>("time.frames", in.frames);
+  in.cfl = scene.get<double>("numerics.cfl", in.cfl);
+  in.visc_alpha = scene.get<double>("numerics.visc_alpha", in.visc_alpha);
+  in.scalar = scene.get<std::string>("numerics.scalar", in.scalar);
+  const int threads = scene.get<int>("numerics.threads", 0);
+  scene.reject_unknown();
+  if (in.dim != 2 && in.dim != 3) throw std::invalid_argument("dim must be 2 or 3, got " + std::to_string(in.dim));
+  if (in.scalar != "double" && in.scalar != "float")
+    throw std::invalid_argument("numerics.scalar must be \"double\" or \"float\", got \"" + in.scalar + "\"");
+  if (!(in.t_end > 0)) throw std::invalid_argument("time.end must be > 0");
+  if (threads < 0) throw std::invalid_argument("numerics.threads must be >= 0");
+  std::unique_ptr<tbb::global_control> gc;
+  if (threads > 0) gc = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism, threads);
+  if (in.dim == 2) return in.scalar == "float" ? pick_model<float, 2>(in, scene) : pick_model<double, 2>(in, scene);
+  if (in.scalar == "float") return pick_model<float, 3>(in, scene);
+  return pick_model<double, 3>(in, scene);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) { return sphdem::io::run_driver("column_collapse", argc, argv, run); }
