@@ -1,12 +1,14 @@
 #!/usr/bin/env bash
-# Set up, build the example drivers and run the main example (default scene).
+# Set up, build one example driver and run it (default: slope_house, the main
+# example, with its built-in coarse scene). Extra arguments go to the driver:
+#   ./scripts/run_example.sh column_collapse --set resolution.dx=0.004 --out out/cc
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 "$root/scripts/setup.sh"
 build=${SPHDEM_BUILD_DIR:-$root/build/release}
-cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release -DSPHDEM_BUILD_TESTS=OFF -DSPHDEM_BUILD_BENCHMARKS=OFF
-cmake --build "$build" -j "$(nproc)"
-example=${1:-column_collapse}
+example=${1:-slope_house}
 shift || true
+cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release -DSPHDEM_BUILD_TESTS=OFF -DSPHDEM_BUILD_BENCHMARKS=OFF > /dev/null
+cmake --build "$build" --target "$example" -j "$(nproc)"
 cd "$root"
 "$build/examples/$example/$example" "$@"

@@ -140,13 +140,26 @@ class Frames {
   std::vector<std::string> names_;
 };
 
-/// Largest speed of soil particles and free bodies now.
-inline double max_speed(Sim& sim) {
+/// Soil particles below `z_floor` went through the bedrock (the SPH boundary
+/// leaks at coarse resolution): they are counted, and left out of the speed
+/// and runout so that a few falling particles do not set the observables.
+inline int escaped_count(Sim& sim, double z_floor) {
+  auto& s = sim.soil();
+  const auto* x = Exec::ptr(s.x());
+  const auto* k = Exec::ptr(s.kind());
+  return Exec::reduce(s.size(), 0, [=](int i) { return k[i] == soil::kSoil && x[i][2] < z_floor ? 1 : 0; },
+                      exec::Plus{});
+}
+
+/// Largest speed of the soil particles above `z_floor` and of the free bodies now.
+inline double max_speed(Sim& sim, double z_floor = -1e300) {
   auto& s = sim.soil();
   const auto* v = Exec::ptr(s.v());
+  const auto* x = Exec::ptr(s.x());
   const auto* k = Exec::ptr(s.kind());
-  const double soil_max = Exec::reduce(s.size(), 0.0, [=](int i) { return k[i] == soil::kSoil ? v[i].norm() : 0.0; },
-                                       exec::Max{});
+  const double soil_max = Exec::reduce(
+      s.size(), 0.0, [=](int i) { return k[i] == soil::kSoil && x[i][2] >= z_floor ? v[i].norm() : 0.0; },
+      exec::Max{});
   double body_max = 0;
   for (const auto& b : sim.dem().bodies_host())
     if (!b.fixed) body_max = std::max(body_max, static_cast<double>(b.v.norm()));
@@ -154,18 +167,26 @@ inline double max_speed(Sim& sim) {
 }
 
 /// Front of the soil along +x: the largest x reached by at least `min_count`
-/// soil particles (so one stray particle does not set the runout).
-inline double soil_front(Sim& sim, int min_count = 5) {
+/// soil particles above `z_floor` (so one stray particle does not set the runout).
+inline double soil_front(Sim& sim, double z_floor = -1e300, int min_count = 5) {
   auto& s = sim.soil();
   const auto x = Exec::to_host(s.x());
   const auto kind = Exec::to_host(s.kind());
   std::vector<double> xs;
   for (std::size_t i = 0; i < x.size(); ++i)
-    if (kind[i] == soil::kSoil) xs.push_back(x[i][0]);
+    if (kind[i] == soil::kSoil && x[i][2] >= z_floor) xs.push_back(x[i][0]);
   if (xs.empty()) return 0;
   const std::size_t k = std::min<std::size_t>(xs.size() - 1, static_cast<std::size_t>(min_count - 1));
   std::nth_element(xs.begin(), xs.begin() + k, xs.end(), std::greater<double>());
   return xs[k];
+}
+
+/// Lowest z of the fixed boundary particles: soil below it has left the domain.
+inline double bedrock_floor(Sim& sim) {
+  auto& s = sim.soil();
+  const auto* x = Exec::ptr(s.x());
+  const auto* k = Exec::ptr(s.kind());
+  return Exec::reduce(s.size(), 1e300, [=](int i) { return k[i] != soil::kSoil ? x[i][2] : 1e300; }, exec::Min{});
 }
 
 }  // namespace landslide

@@ -131,6 +131,8 @@ double tilt_deg(const Sim::Dem::Body& b) {
 int run(int argc, char** argv) {
   auto scene = io::Scene::from_args(argc, argv, "slope_house", kDefaultScene);
   const double dx = scene.get<double>("resolution.dx", 0.6);
+  // Layers deep enough to cover the kernel support (2h = 3 dx) below the base.
+  const int boundary_layers = scene.get<int>("resolution.boundary_layers", 4);
   const double t_end = scene.get<double>("time.end", 10.0);
   const double t_settle = scene.get<double>("time.settle", 0.5);
   const double settle_xi = scene.get<double>("time.settle_damping", 0.05);
@@ -163,6 +165,7 @@ int run(int argc, char** argv) {
   slope.soil_density = soil_p.density;
   model::ParticleOptions po;
   po.dx = dx;
+  po.boundary_layers = boundary_layers;
   const model::RockLibrary lib = ro.content > 0 ? model::load_rock_library(library) : model::RockLibrary{};
   std::fprintf(stderr, "[slope_house] building the model (dx = %g m, rock content %g)\n", dx, ro.content);
   const model::MixtureModel M = model::build_mixture(slope, lib, ro, po);
@@ -244,6 +247,7 @@ int run(int argc, char** argv) {
   Exec::fill(soil.v(), Point(Point::Zero()));
   soil.invalidate_grid();
   const double t0 = soil.time();
+  const double z_floor = bedrock_floor(sim);
   std::fprintf(stderr, "[slope_house] settled in %ld steps; %d soil + %d boundary particles, %d bodies (%zu rocks)\n",
                settle_steps, soil.soil_count(), soil.size() - soil.soil_count(), dem.n_bodies(), M.rocks.size());
 
@@ -253,7 +257,7 @@ int run(int argc, char** argv) {
   out.write(sim, 0.0);
   dem::ImpactRecorder<Sim::Dem> recorder(dem, force_interval);
   io::CsvWriter force_csv(scene.path("impact_force.csv"), {"t", "fx", "fy", "fz", "f"});
-  io::CsvWriter series(scene.path("time_series.csv"), {"t", "front_x", "max_speed", "house_x", "house_tilt_deg"});
+  io::CsvWriter series(scene.path("time_series.csv"), {"t", "front_x", "max_speed", "house_x", "house_tilt_deg", "escaped"});
   io::Progress progress(t_end, "slope_house");
   std::size_t written = 0;
   double vmax = 0, next_frame = t_end / frames, next_series = 0;
@@ -270,11 +274,12 @@ int run(int argc, char** argv) {
       force_csv.row({h[0] - t0, h[2], h[3], h[4], h[5]});
     }
     if (steps % 10 == 0 || t >= next_series) {
-      vmax = std::max(vmax, max_speed(sim));
+      vmax = std::max(vmax, max_speed(sim, z_floor));
     }
     if (t >= next_series) {
       const auto b = dem.bodies_host()[house_id];
-      series.row({t, soil_front(sim), max_speed(sim), static_cast<double>(b.x.x()), tilt_deg(b)});
+      series.row({t, soil_front(sim, z_floor), max_speed(sim, z_floor), static_cast<double>(b.x.x()), tilt_deg(b),
+                  static_cast<double>(escaped_count(sim, z_floor))});
       next_series += force_interval * 5;
     }
     if (t >= next_frame * (1 - 1e-9)) {
@@ -293,8 +298,10 @@ int run(int argc, char** argv) {
   const auto peak = recorder.peak();
   summary["peak_impact_force_n"] = peak.force;
   summary["peak_impact_time_s"] = peak.time - t0;
-  summary["runout_m"] = soil_front(sim) - slope.toe_x;
-  summary["front_x_m"] = soil_front(sim);
+  const double front = soil_front(sim, z_floor);
+  summary["runout_m"] = front - slope.toe_x;
+  summary["front_x_m"] = front;
+  summary["escaped_particles"] = escaped_count(sim, z_floor);
   summary["toe_x_m"] = slope.toe_x;
   summary["max_speed_mps"] = vmax;
   summary["house_displacement_m"] = (bodies[house_id].x.template cast<double>() - house_x0).norm();
@@ -319,7 +326,7 @@ int run(int argc, char** argv) {
   summary.write();
   io::run_python_code(kPlot, scene.path("plot_slope_house.py"), {scene.out_dir(), std::to_string(slope.toe_x)});
   std::printf("slope_house: peak impact force %.4g kN at t = %.3g s, runout %.3g m beyond the toe, max speed %.3g m/s\n",
-              peak.force / 1e3, peak.time - t0, soil_front(sim) - slope.toe_x, vmax);
+              peak.force / 1e3, peak.time - t0, front - slope.toe_x, vmax);
   return 0;
 }
 
