@@ -1,0 +1,424 @@
+// A soil mass with rocks slides down a ramp and hits a free house-like block (method.md
+// sections 4 and 5.1, at laboratory scale). Soil: Drucker-Prager SPH; rocks and house: rigid
+// DEM clumps with Hertz-Mindlin contact; soil-rock coupling by stress interpolation.
+// Writes summary.json (peak_impact_force_n, peak_impact_time_s, ...), impact_force.csv,
+// impact_force.png, and VTU series soil / dem_particles / bodies / boundary.
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "sphdem/coupling/solver.hpp"
+#include "sphdem/dem/hertz_mindlin.hpp"
+#include "sphdem/dem/impact_recorder.hpp"
+#include "sphdem/dem/primitives.hpp"
+#include "sphdem/io/csv.hpp"
+#include "sphdem/io/driver.hpp"
+#include "sphdem/io/plot.hpp"
+#include "sphdem/io/progress.hpp"
+#include "sphdem/io/scene.hpp"
+#include "sphdem/io/summary.hpp"
+#include "sphdem/io/vtk_series.hpp"
+#include "sphdem/kernel/kernels.hpp"
+#include "sphdem/soil/drucker_prager.hpp"
+#include "sphdem/soil/initial_stress.hpp"
+#if defined(SPHDEM_HAVE_TBB)
+#include <tbb/global_control.h>
+#include <tbb/info.h>
+
+#include "sphdem/exec/tbb.hpp"
+using Exec = sphdem::exec::Tbb;
+#else
+#include "sphdem/exec/serial.hpp"
+using Exec = sphdem::exec::Serial;
+#endif
+
+namespace {
+
+const char* kDefaultScene = R"(# Soil and rocks slide down a 35 deg ramp onto a floor and hit a free block (the "house")
+[ramp]
+angle_deg = 35.0
+length = 1.6          # m along the slope, foot at x = 0
+floor_length = 1.6    # m
+width = 0.5           # m, the channel between free-slip side walls
+side_height = 0.5     # m, height of the side walls
+[soil]
+length = 0.7          # m along the slope
+height = 0.3          # m normal to the slope
+start = 0.1           # m from the top of the ramp
+density = 2000.0
+young = 2.0e6
+poisson = 0.3
+friction_deg = 25.0
+cohesion = 0.0
+[rocks]
+count = 3
+radius = 0.1          # m
+density = 2700.0
+young = 1.0e9         # Pa (softer than granite, for the DEM step; contact forces scale as E^(2/5))
+poisson = 0.25
+seed = 3
+[house]
+distance = 0.35       # m from the ramp foot to its upslope face
+size = [0.3, 0.4, 0.3]
+density = 2000.0
+young = 1.0e9
+poisson = 0.25
+[contact]
+restitution = 0.5     # rock-house, Chau et al. 2002 (method.md 5.1)
+friction = 0.35
+damping = "tsuji"     # tsuji | kuwabara_kono
+[resolution]
+dx = 0.05
+[time]
+end = 1.5
+frames = 15
+force_interval = 0.01
+dem_steps_per_contact = 40
+[numerics]
+threads = 0
+)";
+
+const char* kPlot = R"PY(import csv, json, sys
+import matplotlib
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt
+out = sys.argv[1]
+s = json.load(open(out + "/summary.json"))
+t, fx, fy, fz, f = [], [], [], [], []
+for r in csv.DictReader(open(out + "/impact_force.csv")):
+    t.append(float(r["t"])); fx.append(float(r["fx"]) / 1e3); fy.append(float(r["fy"]) / 1e3)
+    fz.append(float(r["fz"]) / 1e3); f.append(float(r["f"]) / 1e3)
+fig, ax = plt.subplots(figsize=(7.5, 4))
+ax.plot(t, f, "k-", lw=1.5, label="|F|")
+ax.plot(t, fx, "r-", lw=0.8, label="Fx (downslope)")
+ax.plot(t, fy, "g-", lw=0.8, label="Fy")
+ax.plot(t, fz, "b-", lw=0.8, label="Fz")
+ax.plot([s["peak_impact_time_s"]], [s["peak_impact_force_n"] / 1e3], "ko", ms=5)
+ax.annotate(" peak %.3g kN at %.3f s" % (s["peak_impact_force_n"] / 1e3, s["peak_impact_time_s"]),
+            (s["peak_impact_time_s"], s["peak_impact_force_n"] / 1e3), fontsize=8)
+ax.set_xlabel("t (s)"); ax.set_ylabel("impact force on the house (kN)")
+ax.set_title("F = sum m_k dv_k/dt, mean over %.3g s intervals" % s["inputs"]["time.force_interval"], fontsize=9)
+ax.legend(fontsize=8); ax.grid(alpha=0.3)
+fig.tight_layout(); fig.savefig(out + "/impact_force.png", dpi=120)
+)PY";
+
+using Real = double;
+using Kernel = sphdem::kernel::WendlandC2<3, Real>;
+using V3 = Eigen::Vector3d;
+
+struct Inputs {
+  double angle = 35, ramp_len = 1.6, floor_len = 1.6, width = 0.5, side_height = 0.5;
+  double soil_len = 0.7, soil_h = 0.3, soil_start = 0.1, rho = 2000, young = 2e6, nu = 0.3, phi = 25, coh = 0;
+  int rocks = 3;
+  double rock_r = 0.1, rock_rho = 2700, rock_e = 1e9, rock_nu = 0.25;
+  int seed = 3;
+  double house_dist = 0.35;
+  std::vector<double> house_size{0.3, 0.4, 0.3};
+  double house_rho = 2000, house_e = 1e9, house_nu = 0.25;
+  double restitution = 0.5, friction = 0.35;
+  std::string damping = "tsuji";
+  double dx = 0.05, t_end = 1.5, force_interval = 0.01, dem_spc = 40;
+  int frames = 15, threads = 0;
+};
+
+std::array<double, 3> arr(const V3& v) { return {v.x(), v.y(), v.z()}; }
+
+template <class Contact>
+int simulate(const Inputs& in, sphdem::io::Scene& scene) {
+  using namespace sphdem;
+  using Coupled = Solver<Kernel, soil::DruckerPrager<>, Contact, Exec, Real, 3>;
+  typename Coupled::Soil::Params sp;
+  sp.material.young = in.young;
+  sp.material.poisson = in.nu;
+  sp.material.friction_deg = in.phi;
+  sp.material.cohesion = in.coh;
+  sp.density = in.rho;
+  sp.dx = in.dx;
+  dem::ContactSettings cs;
+  cs.restitution = in.restitution;
+  cs.friction = in.friction;
+  Coupled s(sp, cs);
+
+  const double th = in.angle * M_PI / 180.0, dx = in.dx;
+  const V3 down(std::cos(th), 0, -std::sin(th)), nrm(std::sin(th), 0, std::cos(th)), across(0, 1, 0);
+  const V3 top = -in.ramp_len * down;  // ramp top; the foot is the origin
+  auto ramp_point = [&](double a, double b, double c) { return V3(top + a * down + b * across + c * nrm); };
+
+  // Rocks: random non-overlapping spheres inside the soil block (ramp frame).
+  std::mt19937 rng(static_cast<unsigned>(in.seed));
+  std::vector<V3> rock_c;
+  const double margin = in.rock_r + 0.5 * dx;
+  for (int tries = 0; static_cast<int>(rock_c.size()) < in.rocks && tries < 10000; ++tries) {
+    std::uniform_real_distribution<double> ua(in.soil_start + margin, in.soil_start + in.soil_len - margin);
+    std::uniform_real_distribution<double> ub(margin, in.width - margin);
+    std::uniform_real_distribution<double> uc(margin, std::max(margin, in.soil_h - margin));
+    const V3 c = ramp_point(ua(rng), ub(rng), uc(rng));
+    bool ok = true;
+    for (const auto& o : rock_c) ok = ok && (o - c).norm() > 2 * in.rock_r + dx;
+    if (ok) rock_c.push_back(c);
+  }
+  if (static_cast<int>(rock_c.size()) < in.rocks)
+    throw std::invalid_argument("rocks.count = " + std::to_string(in.rocks) + " rocks of radius " +
+                                std::to_string(in.rock_r) + " m do not fit in the soil block");
+
+  // Soil particles on the ramp-frame lattice, minus those inside rocks.
+  std::vector<V3> soil_pts;
+  const int na = static_cast<int>(std::lround(in.soil_len / dx)), nb = static_cast<int>(std::lround(in.width / dx));
+  const int nc = static_cast<int>(std::lround(in.soil_h / dx));
+  for (int k = 0; k < nc; ++k)
+    for (int j = 0; j < nb; ++j)
+      for (int i = 0; i < na; ++i) {
+        const V3 p = ramp_point(in.soil_start + (i + 0.5) * dx, (j + 0.5) * dx, (k + 0.5) * dx);
+        bool inside = false;
+        for (const auto& c : rock_c) inside = inside || (p - c).norm() < in.rock_r + 0.5 * dx;
+        if (!inside) soil_pts.push_back(p);
+      }
+  s.soil().add_soil(soil_pts);
+  // Soil boundary particles: 3 layers under the ramp and the floor (overlapping at the foot so
+  // the kink has no hole), and free-slip side walls: the flow runs in a channel of `width`.
+  std::vector<V3> ramp_wall, floor_wall, side_lo, side_hi;
+  const int layers = 3;
+  const int nr = static_cast<int>(std::lround(in.ramp_len / dx)), nf = static_cast<int>(std::lround(in.floor_len / dx));
+  const int nside = static_cast<int>(std::lround(in.side_height / dx));
+  for (int l = 0; l < layers; ++l) {
+    for (int j = -layers; j < nb + layers; ++j) {
+      for (int i = -layers; i < nr + layers; ++i) ramp_wall.push_back(ramp_point((i + 0.5) * dx, (j + 0.5) * dx, -(l + 0.5) * dx));
+      for (int i = -layers; i < nf; ++i) floor_wall.push_back(V3((i + 0.5) * dx, (j + 0.5) * dx, -(l + 0.5) * dx));
+    }
+    for (int k = 0; k < nside; ++k) {
+      for (int i = -layers; i < nr; ++i) {
+        side_lo.push_back(ramp_point((i + 0.5) * dx, -(l + 0.5) * dx, (k + 0.5) * dx));
+        side_hi.push_back(ramp_point((i + 0.5) * dx, in.width + (l + 0.5) * dx, (k + 0.5) * dx));
+      }
+      for (int i = 0; i < nf; ++i) {
+        side_lo.push_back(V3((i + 0.5) * dx, -(l + 0.5) * dx, (k + 0.5) * dx));
+        side_hi.push_back(V3((i + 0.5) * dx, in.width + (l + 0.5) * dx, (k + 0.5) * dx));
+      }
+    }
+  }
+  s.soil().add_wall(ramp_wall, soil::kNoSlipWall, nrm);
+  s.soil().add_wall(floor_wall, soil::kNoSlipWall, V3(0, 0, 1));
+  s.soil().add_wall(side_lo, soil::kFreeSlipWall, V3(0, 1, 0));
+  s.soil().add_wall(side_hi, soil::kFreeSlipWall, V3(0, -1, 0));
+  // Geostatic start on the slope: depth measured along the ramp normal.
+  {
+    auto st = Exec::to_host(s.soil().stress());
+    const auto x = Exec::to_host(s.soil().x());
+    const auto kind = Exec::to_host(s.soil().kind());
+    const double k0 = 1 - std::sin(in.phi * M_PI / 180);
+    for (std::size_t i = 0; i < x.size(); ++i) {
+      if (kind[i] != soil::kSoil) continue;
+      const double depth = in.soil_h - (x[i] - top).dot(nrm);
+      const double sv = -in.rho * 9.81 * std::cos(th) * std::max(depth, 0.0);
+      st[i] = soil::Stress<Real>::Identity() * (k0 * sv);
+      // Normal stress along the ramp normal: sigma = k0 sv I + (1 - k0) sv n n^T.
+      st[i] += (1 - k0) * sv * nrm * nrm.transpose();
+    }
+    Exec::from_host(s.soil().stress(), st);
+  }
+
+  // DEM: ramp and floor as rigid planar walls, rocks, the house.
+  auto& dem = s.dem();
+  dem.add_wall(dem::PlanarWall<Real>::make(ramp_point(0.5 * in.ramp_len, 0, 0), nrm, 0.5 * in.ramp_len, 50.0, down));
+  dem.add_wall(dem::PlanarWall<Real>::make(V3(0.5 * in.floor_len, 0, 0), V3(0, 0, 1), 0.5 * in.floor_len, 50.0, V3(1, 0, 0)));
+  dem.add_wall(dem::PlanarWall<Real>::make(V3(0, 0, 0), V3(0, 1, 0)));
+  dem.add_wall(dem::PlanarWall<Real>::make(V3(0, in.width, 0), V3(0, -1, 0)));
+  double min_share = 1e300;
+  for (std::size_t r = 0; r < rock_c.size(); ++r) {
+    auto b = dem::sphere_body(rock_c[r], in.rock_r, dx, in.rock_rho, "rock" + std::to_string(r));
+    b.young = in.rock_e;
+    b.poisson = in.rock_nu;
+    min_share = std::min(min_share, b.mass / b.particles.size());
+    dem.add_body(b);
+  }
+  const V3 hs(in.house_size[0], in.house_size[1], in.house_size[2]);
+  auto house = dem::box_body(V3(in.house_dist + 0.5 * hs.x(), 0.5 * in.width, 0.5 * hs.z() + 1e-4), 0.5 * hs, dx,
+                             in.house_rho, Eigen::Matrix3d::Identity(), "house");
+  house.young = in.house_e;
+  house.poisson = in.house_nu;
+  house.building = true;
+  min_share = std::min(min_share, house.mass / house.particles.size());
+  const int house_id = dem.add_body(house);
+  // DEM step: the Hertz time of one particle's share of the lightest body at 2 m/s, / steps per contact.
+  const double e_star = 1.0 / ((1 - in.rock_nu * in.rock_nu) / in.rock_e + (1 - in.house_nu * in.house_nu) / in.house_e);
+  const double tc = dem::HertzMindlin<>::contact_time(e_star, 0.25 * dx, 0.5 * min_share, 2.0);
+  s.set_dem_dt(tc / in.dem_spc);
+
+  const std::string out = scene.out_dir();
+  io::VtuSeries soil_series(out, "soil"), dem_series(out, "dem_particles"), body_series(out, "bodies");
+  {
+    io::VtuSeries bnd(out, "boundary");
+    std::vector<std::array<double, 3>> pts;
+    for (const auto& p : ramp_wall) pts.push_back(arr(p));
+    for (const auto& p : floor_wall) pts.push_back(arr(p));
+    for (const auto& p : side_lo) pts.push_back(arr(p));
+    for (const auto& p : side_hi) pts.push_back(arr(p));
+    bnd.write(0.0, pts);
+  }
+  auto write_frame = [&]() {
+    const auto x = Exec::to_host(s.soil().x());
+    const auto v = Exec::to_host(s.soil().v());
+    const auto kind = Exec::to_host(s.soil().kind());
+    const auto st = Exec::to_host(s.soil().stress());
+    const auto kap = s.soil().kappa_host();
+    io::PointFields f;
+    std::vector<std::array<double, 3>> pts;
+    for (std::size_t i = 0; i < x.size(); ++i) {
+      if (kind[i] != soil::kSoil) continue;
+      pts.push_back(arr(x[i]));
+      f.vectors["velocity"].push_back(arr(v[i]));
+      f.scalars["pressure"].push_back(-st[i].trace() / 3);
+      f.scalars["plastic_strain"].push_back(kap[i]);
+    }
+    soil_series.write(s.time(), pts, f);
+    const auto xd = Exec::to_host(dem.x());
+    const auto vd = Exec::to_host(dem.v());
+    const auto bo = Exec::to_host(dem.body_of());
+    io::PointFields fd;
+    std::vector<std::array<double, 3>> pd;
+    for (std::size_t k = 0; k < xd.size(); ++k) {
+      pd.push_back(arr(xd[k]));
+      fd.vectors["velocity"].push_back(arr(vd[k]));
+      fd.integers["body"].push_back(bo[k]);
+    }
+    dem_series.write(s.time(), pd, fd);
+    const auto bodies = dem.bodies_host();
+    io::PointFields fb;
+    std::vector<std::array<double, 3>> pb;
+    for (std::size_t b = 0; b < bodies.size(); ++b) {
+      pb.push_back(arr(bodies[b].x));
+      fb.vectors["velocity"].push_back(arr(bodies[b].v));
+      fb.vectors["angular_velocity"].push_back(arr(bodies[b].omega));
+      fb.vectors["contact_force"].push_back(arr(bodies[b].f_contact));
+      fb.vectors["soil_force"].push_back(arr(bodies[b].f_ext));
+      fb.integers["building"].push_back(bodies[b].building);
+    }
+    body_series.write(s.time(), pb, fb);
+  };
+
+  dem::ImpactRecorder<typename Coupled::Dem> recorder(dem, in.force_interval, scene.path("impact_force.csv"));
+  io::Summary sum(scene);
+  io::Progress progress(in.t_end, "rock_impact");
+  const double frame_dt = in.t_end / std::max(1, in.frames);
+  double next_frame = 0;
+  long dem_steps = 0;
+  double vmax_soil = 0;
+  const V3 house0 = dem.bodies_host()[house_id].x.template cast<double>();
+  while (s.time() < in.t_end) {
+    if (s.time() >= next_frame - 1e-12) {
+      write_frame();
+      next_frame += frame_dt;
+    }
+    const double dt = std::min<double>(s.stable_dt(), in.t_end - s.time() + 1e-9);
+    s.step(dt, [&](auto& d) {
+      ++dem_steps;
+      recorder.sample(d.time());
+    });
+    const auto v = Exec::to_host(s.soil().v());
+    for (const auto& vi : v) vmax_soil = std::max(vmax_soil, vi.norm());
+    if (!std::isfinite(vmax_soil)) throw std::runtime_error("soil velocity is not finite at t = " + std::to_string(s.time()));
+    progress.update(s.time(), s.steps());
+  }
+  write_frame();
+  const auto peak = recorder.peak();
+  const auto hb = dem.bodies_host()[house_id];
+  sum["peak_impact_force_n"] = peak.force;
+  sum["peak_impact_time_s"] = peak.time;
+  sum["peak_impact_force_vector_n"] = {peak.vector.x(), peak.vector.y(), peak.vector.z()};
+  sum["house_displacement_m"] = (hb.x.template cast<double>() - house0).norm();
+  sum["house_tilt_rad"] = 2 * std::acos(std::min(1.0, std::abs(static_cast<double>(hb.q.w))));
+  sum["house_mass_kg"] = static_cast<double>(hb.mass);
+  sum["rocks"] = static_cast<int>(rock_c.size());
+  sum["soil_particles"] = s.soil().soil_count();
+  sum["dem_particles"] = dem.n_particles();
+  sum["particles"] = s.soil().size() + dem.n_particles();
+  sum["steps"] = s.steps();
+  sum["dem_steps"] = dem_steps;
+  sum["dem_dt_s"] = static_cast<double>(s.dem_dt());
+  sum["max_soil_speed_m_s"] = vmax_soil;
+  sum["slot_overflows"] = dem.slot_overflows();
+  sum["simulated_s"] = static_cast<double>(s.time());
+  sum["backend"] = Exec::name;
+  sum["scalar"] = "double";
+  sum["wall_s"] = sum.elapsed_s();
+  sum.write();
+  std::printf("rock_impact: peak impact force %.4g N at t = %.3f s; house moved %.3f m; %ld soil steps, %ld DEM steps, %.1f s\n",
+              peak.force, peak.time, sum["house_displacement_m"].template get<double>(), s.steps(), dem_steps,
+              sum.elapsed_s());
+  io::run_python_code(kPlot, scene.path("plot_impact_force.py"), {out});
+  return 0;
+}
+
+int run(int argc, char** argv) {
+  auto scene = sphdem::io::Scene::from_args(argc, argv, "rock_impact", kDefaultScene);
+  Inputs in;
+  in.angle = scene.get<double>("ramp.angle_deg", in.angle);
+  in.ramp_len = scene.get<double>("ramp.length", in.ramp_len);
+  in.floor_len = scene.get<double>("ramp.floor_length", in.floor_len);
+  in.width = scene.get<double>("ramp.width", in.width);
+  in.side_height = scene.get<double>("ramp.side_height", in.side_height);
+  in.soil_len = scene.get<double>("soil.length", in.soil_len);
+  in.soil_h = scene.get<double>("soil.height", in.soil_h);
+  in.soil_start = scene.get<double>("soil.start", in.soil_start);
+  in.rho = scene.get<double>("soil.density", in.rho);
+  in.young = scene.get<double>("soil.young", in.young);
+  in.nu = scene.get<double>("soil.poisson", in.nu);
+  in.phi = scene.get<double>("soil.friction_deg", in.phi);
+  in.coh = scene.get<double>("soil.cohesion", in.coh);
+  in.rocks = scene.get<int>("rocks.count", in.rocks);
+  in.rock_r = scene.get<double>("rocks.radius", in.rock_r);
+  in.rock_rho = scene.get<double>("rocks.density", in.rock_rho);
+  in.rock_e = scene.get<double>("rocks.young", in.rock_e);
+  in.rock_nu = scene.get<double>("rocks.poisson", in.rock_nu);
+  in.seed = scene.get<int>("rocks.seed", in.seed);
+  in.house_dist = scene.get<double>("house.distance", in.house_dist);
+  in.house_size = scene.get_array("house.size", in.house_size);
+  in.house_rho = scene.get<double>("house.density", in.house_rho);
+  in.house_e = scene.get<double>("house.young", in.house_e);
+  in.house_nu = scene.get<double>("house.poisson", in.house_nu);
+  in.restitution = scene.get<double>("contact.restitution", in.restitution);
+  in.friction = scene.get<double>("contact.friction", in.friction);
+  in.damping = scene.get<std::string>("contact.damping", in.damping);
+  in.dx = scene.get<double>("resolution.dx", in.dx);
+  in.t_end = scene.get<double>("time.end", in.t_end);
+  in.frames = scene.get<int>("time.frames", in.frames);
+  in.force_interval = scene.get<double>("time.force_interval", in.force_interval);
+  in.dem_spc = scene.get<double>("time.dem_steps_per_contact", in.dem_spc);
+  in.threads = scene.get<int>("numerics.threads", in.threads);
+  scene.reject_unknown();
+  auto positive = [](const char* key, double v) {
+    if (!(v > 0) || !std::isfinite(v)) throw std::invalid_argument(std::string(key) + " must be > 0, got " + std::to_string(v));
+  };
+  positive("ramp.length", in.ramp_len);
+  positive("ramp.floor_length", in.floor_len);
+  positive("ramp.width", in.width);
+  positive("ramp.side_height", in.side_height);
+  positive("soil.length", in.soil_len);
+  positive("soil.height", in.soil_h);
+  positive("rocks.radius", in.rock_r);
+  positive("resolution.dx", in.dx);
+  positive("time.end", in.t_end);
+  positive("time.force_interval", in.force_interval);
+  positive("time.dem_steps_per_contact", in.dem_spc);
+  if (!(in.angle > 0 && in.angle < 90)) throw std::invalid_argument("ramp.angle_deg must be in (0, 90), got " + std::to_string(in.angle));
+  if (in.rocks < 0) throw std::invalid_argument("rocks.count must be >= 0");
+  if (in.house_size.size() != 3) throw std::invalid_argument("house.size must be an array of 3 lengths (m)");
+  for (double v : in.house_size) positive("house.size", v);
+  if (in.soil_start + in.soil_len > in.ramp_len)
+    throw std::invalid_argument("soil.start + soil.length must not exceed ramp.length");
+#if defined(SPHDEM_HAVE_TBB)
+  tbb::global_control gc(tbb::global_control::max_allowed_parallelism,
+                         in.threads > 0 ? static_cast<std::size_t>(in.threads) : tbb::info::default_concurrency());
+#endif
+  if (in.damping == "tsuji") return simulate<sphdem::dem::HertzMindlin<sphdem::dem::damping::Tsuji>>(in, scene);
+  if (in.damping == "kuwabara_kono") return simulate<sphdem::dem::HertzMindlin<sphdem::dem::damping::KuwabaraKono>>(in, scene);
+  throw std::invalid_argument("contact.damping must be \"tsuji\" or \"kuwabara_kono\", got \"" + in.damping + "\"");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) { return sphdem::io::run_driver("rock_impact", argc, argv, run); }
