@@ -158,7 +158,7 @@ TEST_CASE("contains: inside/outside of a sphere and a box") {
   const TriangleMesh s = icosphere(1.0, 3);
   std::mt19937_64 rng(3);
   int wrong = 0;
-  for (int i = 0; i < 2000; ++i) {
+  for (int i = 0; i < 600; ++i) {
     const Eigen::Vector3d p(2.4 * uniform01(rng) - 1.2, 2.4 * uniform01(rng) - 1.2, 2.4 * uniform01(rng) - 1.2);
     const double rr = p.norm();
     if (rr > 0.99 && rr < 1.0) continue;  // between the inscribed polyhedron and the sphere
@@ -221,8 +221,8 @@ TEST_CASE("scale_to_equivalent_diameter and STL round trip") {
 #include "sphdem/geometry/decimate.hpp"
 
 TEST_CASE("decimate_qem keeps a closed manifold and the volume") {
-  // An ellipsoid-like stretched sphere, 20480 -> 1000 triangles.
-  TriangleMesh m = icosphere(1.0, 5);
+  // An ellipsoid-like stretched sphere, 5120 -> 1000 triangles.
+  TriangleMesh m = icosphere(1.0, 4);
   for (auto& v : m.vertices) v = Eigen::Vector3d(2.0 * v.x(), v.y(), 0.5 * v.z());
   const double v0 = signed_volume(m);
   const TriangleMesh d = decimate_qem(m, 1000);

@@ -2,12 +2,54 @@
 // the paper reaches errors under 1 %, the goal here is under 0.5 % for every seed).
 #include <doctest/doctest.h>
 
+#include "sphdem/model/bishop.hpp"
 #include "sphdem/model/mixture.hpp"
 
 #include <cstdio>
 
 using namespace sphdem;
 using namespace sphdem::model;
+
+namespace {
+double rel_err(double a, double b) { return std::abs(a - b) / std::abs(b); }
+SlopeSection acads_1a() {
+  // ACADS 1(a) (Giam & Donald 1989): 2:1 slope, 10 m high, c' = 3 kPa, phi' = 19.6 deg,
+  // gamma = 20 kN/m3, dry.
+  SlopeSection s;
+  s.surface = Polyline::from_pairs({{20, 25}, {30, 25}, {50, 35}, {70, 35}}, "acads surface");
+  s.layers.push_back({Polyline::horizontal(0.0, 20, 70), 3.0e3, 19.6, 20.0e3, "soil"});
+  return s;
+}
+}  // namespace
+
+TEST_CASE("ACADS 1(a): critical-circle search FS within 1.5 % of 0.993 (benchmarks.md D)") {
+  const SlopeSection s = acads_1a();
+  CircleSearch g;
+  g.nx = g.ny = g.nr = 15;
+  const SearchResult r = search_critical_circle(s, g);
+  REQUIRE(r.best.valid);
+  MESSAGE("ACADS 1(a) critical FS = " << r.best.fs << " at (" << r.best.circle.xc << ", " << r.best.circle.yc
+                                      << ") R = " << r.best.circle.r << ", " << r.circles_tried << " circles");
+  CHECK(rel_err(r.best.fs, 0.993) < 0.015);
+  CHECK(r.best.direction == -1);
+  // The critical circle passes near the toe (30, 25) and exits on the crest.
+  CHECK(r.best.x_entry < 31.0);
+  CHECK(r.best.x_exit > 50.0);
+}
+
+TEST_CASE("default paper slope: the stored circle is the critical one (search to 0.5 %)") {
+  const Slope3D s = default_paper_slope();
+  const double fs = s.factor_of_safety();
+  CircleSearch g;
+  g.nx = g.ny = g.nr = 11;
+  const SearchResult r = search_critical_circle(s.section, g);
+  REQUIRE(r.best.valid);
+  MESSAGE("paper slope search: FS = " << r.best.fs << " at (" << r.best.circle.xc << ", " << r.best.circle.yc
+                                      << ") R " << r.best.circle.r << "; stored circle FS = " << fs);
+  CHECK(rel_err(r.best.fs, fs) < 0.005);
+  CHECK(std::abs(r.best.fs - 1.0) <= 0.02);
+}
+
 
 TEST_CASE("rock content 5/10/15 % with sizes [1.5, 2.5] m: error < 0.5 % for seeds 1-10") {
   const RockLibrary lib = load_rock_library();
