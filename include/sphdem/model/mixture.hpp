@@ -140,8 +140,11 @@ inline double bounding_radius(const geometry::TriangleMesh& m, const Eigen::Vect
 /// valid shift (of 32 drawn) whose lattice particle count keeps the running particle volume
 /// of all rocks closest to their running mesh volume: the particle content then matches the
 /// mesh content to about one particle.
-inline std::vector<RockInstance> place_rocks(const SlidingBody& body, const RockLibrary& lib, const RockOptions& o,
-                                             double gap, double dx = 0) {
+/// `Body` is SlidingBody or any type with volume(), box() (geometry::Aabb) and the signed
+/// clearance(p) (> 0 inside), e.g. a landslide mass on a terrain.
+template <class Body = SlidingBody>
+std::vector<RockInstance> place_rocks(const Body& body, const RockLibrary& lib, const RockOptions& o,
+                                      double gap, double dx = 0) {
   if (lib.shapes.empty()) throw std::invalid_argument("rocks: empty rock library");
   if (o.content < 0 || o.content > 0.3) throw std::invalid_argument("rocks.content must be in [0, 0.3] (a fraction)");
   if (!(o.size_min > 0) || o.size_max < o.size_min)
