@@ -133,6 +133,7 @@ int run(int argc, char** argv) {
   const double dx = scene.get<double>("resolution.dx", 0.6);
   // Layers deep enough to cover the kernel support (2h = 3 dx) below the base.
   const int boundary_layers = scene.get<int>("resolution.boundary_layers", 4);
+  const double side_wall_height = scene.get<double>("resolution.side_wall_height", 3.0);
   const double t_end = scene.get<double>("time.end", 10.0);
   const double t_settle = scene.get<double>("time.settle", 0.5);
   const double settle_xi = scene.get<double>("time.settle_damping", 0.05);
@@ -144,6 +145,10 @@ int run(int argc, char** argv) {
   ro.size_min = scene.get<double>("rocks.size_min", 1.5);
   ro.size_max = scene.get<double>("rocks.size_max", 2.5);
   ro.density = scene.get<double>("rocks.density", 2731.7);
+  // Clearance between rocks and to the body's surfaces; < 0: half a particle spacing.
+  // The default body is thin (about 3 m deep) for 1.5-2.5 m rocks: a clearance of half a
+  // coarse spacing leaves no room for 15 %, so the default is 0.1 m.
+  ro.gap = scene.get<double>("rocks.gap", 0.1);
   const double rock_young = scene.get<double>("rocks.young", 10e9);
   const double rock_poisson = scene.get<double>("rocks.poisson", 0.25);
   const std::string library = scene.get<std::string>("rocks.library", model::default_rock_dir().string());
@@ -166,6 +171,12 @@ int run(int argc, char** argv) {
   model::ParticleOptions po;
   po.dx = dx;
   po.boundary_layers = boundary_layers;
+  // Bedrock only where soil can go: from just behind the body to past the house.
+  {
+    const auto body = slope.body();
+    po.x_min = std::max(slope.section.surface.x_min(), body.x_entry() - 4 * dx);
+    po.x_max = std::min(slope.section.surface.x_max(), slope.house_box().hi.x() + 10.0);
+  }
   const model::RockLibrary lib = ro.content > 0 ? model::load_rock_library(library) : model::RockLibrary{};
   std::fprintf(stderr, "[slope_house] building the model (dx = %g m, rock content %g)\n", dx, ro.content);
   const model::MixtureModel M = model::build_mixture(slope, lib, ro, po);
@@ -185,6 +196,7 @@ int run(int argc, char** argv) {
   pts.clear();
   normals.clear();
   for (const auto& p : M.walls) {
+    if (p.z() > slope.section.surface(p.x()) + side_wall_height) continue;  // soil never gets there
     pts.push_back(p);
     normals.push_back(Point(0, p.y() < 0 ? 1 : -1, 0));
   }
