@@ -1,5 +1,5 @@
 sphdem_add_test(NAME sphdem_dem_tests
-  SOURCES main.cpp contact_tests.cpp body_tests.cpp backend_tests.cpp
+  SOURCES main.cpp contact_tests.cpp body_tests.cpp backend_tests.cpp mesh_body_tests.cpp
   LINK $<TARGET_NAME_IF_EXISTS:sphdem::tbb>
   LABELS unit)
 
