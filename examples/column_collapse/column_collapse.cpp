@@ -1,6 +1,6 @@
 // Granular column collapse (Bui et al. 2008), plane strain or 3D, with the SPH soil solver.
 // Default scene: the aluminium-bar column, L0 = 0.2 m, H0 = 0.1 m, Feng et al. 2021's
-// parameters, dx = 4 mm, 1 s, on TBB. Writes summary.json, time_series.csv, profile.csv,
+// parameters, dx = 5 mm (20 particles over H0), 1 s, on TBB (about 30 s on 2 cores). Writes summary.json, time_series.csv, profile.csv,
 // soil/wall VTU series and profile.png (final surface over the references).
 #include <tbb/global_control.h>
 
@@ -41,7 +41,7 @@ cohesion = 0.0
 dilatancy_deg = 0.0
 softening = "none"   # none | exponential
 [resolution]
-dx = 0.004
+dx = 0.005
 h_over_dx = 1.5
 kernel = "wendland_c2"   # wendland_c2 | cubic_spline
 [time]
@@ -76,12 +76,12 @@ t = np.tan(np.radians(45 + phi / 2))
 xf = np.array([max(L0 - H0 / t, 0), L0])
 ax.plot(xf, (L0 - xf) * t, "r-", lw=1.2, label="Rankine failure line 45+phi/2 from the foot")
 ax.axvline(s["runout_m"], color="k", lw=0.8, ls=":")
-ax.text(s["runout_m"], H0 * 0.9, " runout %.3f m" % s["runout_m"], fontsize=8)
+ax.text(s["runout_m"], H0 * 0.35, " runout %.3f m" % s["runout_m"], fontsize=8)
 ax.set_xlim(0, max(la * 1.2, s["runout_m"] * 1.1))
 ax.set_ylim(0, H0 * 1.3)
 ax.set_aspect("equal")
 ax.set_xlabel("x (m)"); ax.set_ylabel("y (m)")
-ax.legend(fontsize=7, loc="upper right")
+ax.legend(fontsize=7, loc="upper right", framealpha=0.9)
 ax.set_title("Column collapse a = %.2f, phi = %.1f deg: final height %.3f m, failure angle %.1f deg"
              % (H0 / L0, phi, s["final_height_m"], s["failure_angle_deg"]), fontsize=9)
 fig.tight_layout()
@@ -94,7 +94,7 @@ struct Inputs {
   double density = 2040, young = 5.84e6, poisson = 0.3, friction = 21.9, cohesion = 0, dilatancy = 0;
   std::string softening = "none";
   double c_res = 0, phi_res = 0, eta_c = 0, eta_phi = 0;
-  double dx = 0.004, h_over_dx = 1.5;
+  double dx = 0.005, h_over_dx = 1.5;
   std::string kernel = "wendland_c2";
   double t_end = 1.0;
   int frames = 20;
@@ -110,7 +110,7 @@ std::array<double, 3> p3(const sphdem::Vec<Real, Dim>& p) {
 }
 
 template <class Kernel, class Model, class Real, int Dim>
-int simulate(const Inputs& in, sphdem::io::Scene& scene) {
+int simulate(const Inputs& in, sphdem::io::Scene& scene, std::chrono::steady_clock::time_point t_start) {
   using namespace sphdem;
   using Exec = exec::Tbb;
   using S = soil::SoilSolver<Kernel, Model, Exec, Real, Dim>;
@@ -244,6 +244,7 @@ int simulate(const Inputs& in, sphdem::io::Scene& scene) {
   sum["steps"] = s.steps();
   sum["simulated_s"] = double(s.time());
   sum["run_s"] = run_s;
+  sum["wall_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
   sum["soil_particle_steps_per_s"] = double(s.steps()) * double(ns) / run_s;
   sum["backend"] = Exec::name;
   sum["threads"] = tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism);
@@ -259,32 +260,33 @@ int simulate(const Inputs& in, sphdem::io::Scene& scene) {
 }
 
 template <class Real, int Dim>
-int pick_model(const Inputs& in, sphdem::io::Scene& scene) {
+int pick_model(const Inputs& in, sphdem::io::Scene& scene, std::chrono::steady_clock::time_point t_start) {
   using namespace sphdem;
   const bool cubic = in.kernel == "cubic_spline";
   if constexpr (Dim == 3) {
     // 3D: Wendland C2 only (keeps the number of instantiations, hence build time, small).
     if (cubic) throw std::invalid_argument("resolution.kernel = \"cubic_spline\" is offered for dim = 2 only");
     if (in.softening == "exponential")
-      return simulate<kernel::WendlandC2<Dim, Real>, soil::DruckerPrager<soil::softening::Exponential>, Real, Dim>(in, scene);
-    return simulate<kernel::WendlandC2<Dim, Real>, soil::DruckerPrager<>, Real, Dim>(in, scene);
+      return simulate<kernel::WendlandC2<Dim, Real>, soil::DruckerPrager<soil::softening::Exponential>, Real, Dim>(in, scene, t_start);
+    return simulate<kernel::WendlandC2<Dim, Real>, soil::DruckerPrager<>, Real, Dim>(in, scene, t_start);
   } else {
     if (in.softening == "exponential") {
-      if (cubic) return simulate<kernel::CubicSpline<Dim, Real>, soil::DruckerPrager<soil::softening::Exponential>, Real, Dim>(in, scene);
-      return simulate<kernel::WendlandC2<Dim, Real>, soil::DruckerPrager<soil::softening::Exponential>, Real, Dim>(in, scene);
+      if (cubic) return simulate<kernel::CubicSpline<Dim, Real>, soil::DruckerPrager<soil::softening::Exponential>, Real, Dim>(in, scene, t_start);
+      return simulate<kernel::WendlandC2<Dim, Real>, soil::DruckerPrager<soil::softening::Exponential>, Real, Dim>(in, scene, t_start);
     }
-    if (cubic) return simulate<kernel::CubicSpline<Dim, Real>, soil::DruckerPrager<>, Real, Dim>(in, scene);
-    return simulate<kernel::WendlandC2<Dim, Real>, soil::DruckerPrager<>, Real, Dim>(in, scene);
+    if (cubic) return simulate<kernel::CubicSpline<Dim, Real>, soil::DruckerPrager<>, Real, Dim>(in, scene, t_start);
+    return simulate<kernel::WendlandC2<Dim, Real>, soil::DruckerPrager<>, Real, Dim>(in, scene, t_start);
   }
 }
 
 int run(int argc, char** argv) {
+  const auto t_start = std::chrono::steady_clock::now();
   auto scene = sphdem::io::Scene::from_args(argc, argv, "column_collapse", kDefaultScene);
   Inputs in;
   in.dim = scene.get<int>("dim", 2);
   in.width = scene.get<double>("column.width", in.width);
   in.height = scene.get<double>("column.height", in.height);
-  if (in.dim == 3) in.depth = scene.get<double>("column.depth", in.depth);
+  in.depth = scene.get<double>("column.depth", in.depth);  // used when dim = 3
   in.density = scene.get<double>("material.density", in.density);
   in.young = scene.get<double>("material.young", in.young);
   in.poisson = scene.get<double>("material.poisson", in.poisson);
@@ -319,9 +321,9 @@ int run(int argc, char** argv) {
   if (threads < 0) throw std::invalid_argument("numerics.threads must be >= 0");
   std::unique_ptr<tbb::global_control> gc;
   if (threads > 0) gc = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism, threads);
-  if (in.dim == 2) return in.scalar == "float" ? pick_model<float, 2>(in, scene) : pick_model<double, 2>(in, scene);
-  if (in.scalar == "float") return pick_model<float, 3>(in, scene);
-  return pick_model<double, 3>(in, scene);
+  if (in.dim == 2) return in.scalar == "float" ? pick_model<float, 2>(in, scene, t_start) : pick_model<double, 2>(in, scene, t_start);
+  if (in.scalar == "float") return pick_model<float, 3>(in, scene, t_start);
+  return pick_model<double, 3>(in, scene, t_start);
 }
 
 }  // namespace

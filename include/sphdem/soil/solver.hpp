@@ -283,6 +283,9 @@ class SoilSolver {
 
     // Pass 1: neighbour records; walls get Shepard-extrapolated soil stress and density.
     Exec::for_each(n, SPHDEM_LAMBDA(int i) {
+      // nvcc: a capture must not happen first inside `if constexpr`.
+      (void)pR;
+      (void)as_eps;
       Record r;
       if (pk[i] == kSoil) {
         const Real inv2 = Real(1) / (prho[i] * prho[i]);
@@ -355,6 +358,9 @@ class SoilSolver {
     const Real as_n = params_.art_stress_n;
     const Real inv_wdx = Real(1) / Kernel::value(params_.dx, h);
     Exec::for_each(n, SPHDEM_LAMBDA(int i) {
+      (void)pR;
+      (void)as_n;
+      (void)inv_wdx;
       if (pk[i] != kSoil) {
         pa[i] = Point::Zero();
         pmu[i] = Real(0);
@@ -420,6 +426,8 @@ class SoilSolver {
     if constexpr (has_xsph) pxs = Exec::ptr(xsph_);
     const Real damp = params_.damping * std::sqrt(params_.material.young / (params_.density * h_ * h_));
     Exec::for_each(n, SPHDEM_LAMBDA(int i) {
+      (void)pxs;
+      (void)px;
       if (pk[i] != kSoil) return;
       Point a = pa[i];
       if (damp > Real(0)) a -= damp * pv[i];
@@ -495,6 +503,10 @@ class SoilSolver {
     const Real xsph_eps = params_.xsph_eps;
     const Real diff = Real(2) * params_.diffusion_delta * h_ * c_;
     Exec::for_each(n, SPHDEM_LAMBDA(int i) {
+      (void)pxs;
+      (void)pkap;
+      (void)xsph_eps;
+      (void)diff;
       if (pk[i] != kSoil) return;
       const Point xi = px[i];
       const Point vi = pv[i];
