@@ -23,6 +23,9 @@ size_min = 1.5     # volume-equivalent sphere diameter (m)
 size_max = 2.5
 density = 2731.7   # kg/m3 (paper, Table 2)
 
+[slope]
+end_length = 0.0   # ellipsoidal end zones of the body (m); 0: full-width extrusion
+
 [particles]
 dx = 0.3           # lattice spacing = particle diameter (paper: radius 0.15 m)
 boundary_layers = 3
@@ -159,13 +162,14 @@ int run(int argc, char** argv) {
   po.boundary_layers = scene.get<int>("particles.boundary_layers", 3);
   po.side_walls = scene.get<bool>("particles.side_walls", true);
   po.wall_height = scene.get<double>("particles.wall_height", 3.0);
+  const double end_length = scene.get<double>("slope.end_length", 0.0);
   const bool render3d = scene.get<bool>("output.render_3d", true);
   scene.reject_unknown();
   if (scene.get<int>("rocks.seed", 1) < 0) throw std::invalid_argument("rocks.seed must be >= 0");
 
   io::Summary sum(scene);  // its clock gives wall_s: start it before the work
   const model::RockLibrary lib = model::load_rock_library(lib_dir);
-  const model::Slope3D slope = model::default_paper_slope();
+  const model::Slope3D slope = model::default_paper_slope(end_length);
   const auto t0 = std::chrono::steady_clock::now();
   const model::MixtureModel M = model::build_mixture(slope, lib, ro, po);
   const double build_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

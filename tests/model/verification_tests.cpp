@@ -78,3 +78,26 @@ TEST_CASE("rock content 5/10/15 % with sizes [1.5, 2.5] m: error < 0.5 % for see
       }
     }
 }
+
+TEST_CASE("rock content with ellipsoidal body ends (end_length 2 m): error < 0.5 % for seeds 1-3") {
+  const RockLibrary lib = load_rock_library();
+  const Slope3D s = default_paper_slope(2.0);
+  ParticleOptions po;
+  po.dx = 0.3;
+  po.side_walls = false;
+  for (double content : {0.05, 0.10, 0.15})
+    for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+      RockOptions ro;
+      ro.content = content;
+      ro.seed = seed;
+      CAPTURE(content);
+      CAPTURE(seed);
+      const MixtureModel M = build_mixture(s, lib, ro, po);
+      const double e_mesh = std::abs(M.content_mesh - content) / content;
+      const double e_part = std::abs(M.content_particles - content) / content;
+      std::printf("end cut: content %.2f seed %llu: %2zu rocks, mesh err %.3f %%, particles err %.3f %%\n", content,
+                  static_cast<unsigned long long>(seed), M.rocks.size(), 100 * e_mesh, 100 * e_part);
+      CHECK(e_mesh < 0.005);
+      CHECK(e_part < 0.005);
+    }
+}

@@ -139,12 +139,14 @@ inline double bounding_radius(const geometry::TriangleMesh& m, const Eigen::Vect
 /// With `dx > 0` each accepted rock is then shifted by less than half a lattice cell, to the
 /// valid shift (of 32 drawn) whose lattice particle count keeps the running particle volume
 /// of all rocks closest to their running mesh volume: the particle content then matches the
-/// mesh content to about one particle.
+/// mesh content to about one particle. `lattice_ratio` (body sites x dx^3 / body volume) makes
+/// the particles match the content of the body's lattice instead, where the lattice volume of
+/// the body differs from its geometric volume (thin ellipsoidal ends).
 /// `Body` is SlidingBody or any type with volume(), box() (geometry::Aabb) and the signed
 /// clearance(p) (> 0 inside), e.g. a landslide mass on a terrain.
 template <class Body = SlidingBody>
 std::vector<RockInstance> place_rocks(const Body& body, const RockLibrary& lib, const RockOptions& o,
-                                      double gap, double dx = 0) {
+                                      double gap, double dx = 0, double lattice_ratio = 1.0) {
   if (lib.shapes.empty()) throw std::invalid_argument("rocks: empty rock library");
   if (o.content < 0 || o.content > 0.3) throw std::invalid_argument("rocks.content must be in [0, 0.3] (a fraction)");
   if (!(o.size_min > 0) || o.size_max < o.size_min)
@@ -218,7 +220,7 @@ std::vector<RockInstance> place_rocks(const Body& body, const RockLibrary& lib, 
             geometry::TriangleMesh ms = m;
             geometry::translate(ms, sh3);
             const double vp = static_cast<double>(geometry::lattice_fill_mesh(ms, dx).size()) * dx * dx * dx;
-            cand.emplace_back(std::abs(v_part_sum + vp - (v_mesh_sum + v_mesh)), sh3);
+            cand.emplace_back(std::abs(v_part_sum + vp - lattice_ratio * (v_mesh_sum + v_mesh)), sh3);
           }
           std::stable_sort(cand.begin(), cand.end(),
                            [](const auto& a, const auto& b) { return a.first < b.first; });
@@ -301,7 +303,10 @@ inline MixtureModel build_mixture(const Slope3D& slope, const RockLibrary& lib, 
   const SlidingBody& B = M.body;
   M.body_volume = B.volume();
   const double gap = ro.gap >= 0 ? ro.gap : 0.5 * po.dx;
-  M.rocks = place_rocks(B, lib, ro, gap, po.dx);
+  std::size_t n_body_sites = 0;
+  geometry::for_each_lattice_point(B.box(), po.dx, [&](const Eigen::Vector3d& p) { n_body_sites += B.contains(p); });
+  const double lattice_ratio = static_cast<double>(n_body_sites) * po.dx * po.dx * po.dx / M.body_volume;
+  M.rocks = place_rocks(B, lib, ro, gap, po.dx, lattice_ratio);
   double v_rocks = 0;
   std::size_t n_rock_particles = 0;
   for (auto& r : M.rocks) {
@@ -333,19 +338,24 @@ inline MixtureModel build_mixture(const Slope3D& slope, const RockLibrary& lib, 
   const SlopeSection& S = slope.section;
   const double X0 = (po.x_min == 0 && po.x_max == 0) ? S.surface.x_min() : po.x_min;
   const double X1 = (po.x_min == 0 && po.x_max == 0) ? S.surface.x_max() : po.x_max;
-  auto base = [&](double x) { return (x > B.x_entry() && x < B.x_exit()) ? B.arc(x) : S.surface(x); };
+  // Base surface: the slip surface where the body is (it depends on y at ellipsoidal ends),
+  // the ground elsewhere.
+  auto base = [&](double x, double y) {
+    const double yy = std::clamp(y, 0.0, slope.width);
+    return (x > B.x_entry() && x < B.x_exit()) ? std::min(B.arc(x, yy), S.surface(x)) : S.surface(x);
+  };
   const double depth = po.boundary_layers * po.dx;
   double zlo = std::numeric_limits<double>::infinity(), zhi = -zlo;
   for (int i = 0; i <= 1000; ++i) {
     const double x = X0 + (X1 - X0) * i / 1000.0;
-    zlo = std::min(zlo, base(x));
+    zlo = std::min(zlo, base(x, 0.5 * slope.width));
     zhi = std::max(zhi, S.surface(x));
   }
   geometry::Aabb bb;
   bb.extend(Eigen::Vector3d(X0, 0, zlo - depth));
   bb.extend(Eigen::Vector3d(X1, slope.width, zhi));
   geometry::for_each_lattice_point(bb, po.dx, [&](const Eigen::Vector3d& p) {
-    const double zb = base(p.x());
+    const double zb = base(p.x(), p.y());
     if (p.z() < zb && p.z() >= zb - depth) M.boundary.push_back(p);
   });
   if (po.side_walls) {
@@ -354,7 +364,7 @@ inline MixtureModel build_mixture(const Slope3D& slope, const RockLibrary& lib, 
     wb.extend(Eigen::Vector3d(X1, slope.width + depth, zhi + po.wall_height));
     geometry::for_each_lattice_point(wb, po.dx, [&](const Eigen::Vector3d& p) {
       if (p.y() > 0 && p.y() < slope.width) return;
-      if (p.z() >= base(p.x()) - depth) M.walls.push_back(p);
+      if (p.z() >= base(p.x(), p.y()) - depth) M.walls.push_back(p);
     });
   }
   if (slope.house) {

@@ -13,40 +13,56 @@
 
 namespace sphdem::model {
 
-/// \brief The soil above a slip circle, extruded over y in [0, width].
+/// \brief The soil above a slip circle, extruded over y in [0, width], optionally with
+/// ellipsoidal ends: within `end_length` of a side the slip circle is replaced by a concentric
+/// circle whose radius falls along a quarter ellipse from R to the radius that just touches the
+/// ground, so the body thins to nothing at y = 0 and y = width (a cylinder with ellipsoidal
+/// ends, the usual 3D extension of a circular slip).
 class SlidingBody {
  public:
   SlidingBody() = default;
-  SlidingBody(Polyline ground, Circle circle, double x_entry, double x_exit, double width)
-      : ground_(std::move(ground)), c_(circle), xa_(x_entry), xb_(x_exit), w_(width) {
+  SlidingBody(Polyline ground, Circle circle, double x_entry, double x_exit, double width, double end_length = 0)
+      : ground_(std::move(ground)), c_(circle), xa_(x_entry), xb_(x_exit), w_(width), L_(end_length) {
     if (!(width > 0)) throw std::invalid_argument("SlidingBody: width must be > 0");
     if (!(x_exit > x_entry)) throw std::invalid_argument("SlidingBody: x_exit must exceed x_entry");
+    if (L_ < 0 || 2 * L_ > w_) throw std::invalid_argument("SlidingBody: end_length must be in [0, width / 2]");
+    r_touch_ = ground_distance(c_.xc, c_.yc);
+    if (ground_(c_.xc) > c_.yc) r_touch_ = 0;  // centre below the ground: ends close at the centre
   }
 
-  /// Cross-section area between ground and arc (composite Simpson, 4000 intervals).
-  double area() const {
-    const int n = 4000;
-    const double h = (xb_ - xa_) / n;
-    double s = 0;
-    for (int i = 0; i <= n; ++i) {
-      const double x = xa_ + i * h;
-      const double t = std::max(0.0, ground_(x) - arc(x));
-      s += t * (i == 0 || i == n ? 1.0 : (i % 2 ? 4.0 : 2.0));
+  /// Cross-section area between the ground and the full-radius arc (composite Simpson).
+  double area() const { return area_at_radius(c_.r); }
+  /// Volume: the full section over width - 2 end_length plus the two ends (Simpson in y).
+  double volume() const {
+    double v = area() * (w_ - 2 * L_);
+    if (L_ > 0) {
+      const int n = 200;
+      const double h = L_ / n;
+      double e = 0;
+      for (int i = 0; i <= n; ++i) e += area_at_radius(radius_at(i * h)) * (i == 0 || i == n ? 1.0 : (i % 2 ? 4.0 : 2.0));
+      v += 2 * e * h / 3.0;
     }
-    return s * h / 3.0;
+    return v;
   }
-  double volume() const { return area() * w_; }
 
-  /// Signed clearance: distance to the nearest bounding surface (slip circle, ground, side
-  /// planes) inside the body, negative outside.
+  /// Signed clearance: distance to the nearest bounding surface (slip surface, ground, side
+  /// planes) inside the body, negative outside. At the ellipsoidal ends the circle term is
+  /// divided by |grad| of r(y) - |(x, z) - centre| (a first-order distance, conservative).
   double clearance(const Eigen::Vector3d& p) const {
     const double x = p.x(), z = p.z();
-    const double d_circle = c_.r - std::hypot(x - c_.xc, z - c_.yc);
+    const double s = std::min(p.y(), w_ - p.y());
+    double d_circle = radius_at(s) - std::hypot(x - c_.xc, z - c_.yc);
+    if (L_ > 0 && s < L_) {
+      const double dr = radius_slope(s);
+      d_circle /= std::sqrt(1.0 + dr * dr);
+    }
     const double d_ground = ground_signed_distance(x, z);
     return std::min({d_circle, d_ground, p.y(), w_ - p.y()});
   }
   bool contains(const Eigen::Vector3d& p) const {
-    return p.y() >= 0 && p.y() <= w_ && p.x() >= xa_ && p.x() <= xb_ && p.z() <= ground_(p.x()) && p.z() >= arc(p.x());
+    if (p.y() < 0 || p.y() > w_ || p.x() < xa_ || p.x() > xb_ || p.z() > ground_(p.x())) return false;
+    const double r = radius_at(std::min(p.y(), w_ - p.y()));
+    return std::abs(p.x() - c_.xc) < r && p.z() >= arc_at_radius(p.x(), r);
   }
   geometry::Aabb box() const {
     geometry::Aabb b;
@@ -62,20 +78,45 @@ class SlidingBody {
     b.extend(Eigen::Vector3d(xb_, w_, zhi));
     return b;
   }
-  /// Lower bound of the body at x: the slip circle (clamped to the circle's extent).
-  double arc(double x) const {
-    const double d = c_.r * c_.r - (x - c_.xc) * (x - c_.xc);
-    return c_.yc - std::sqrt(std::max(0.0, d));
+  /// Lower arc of the full-radius circle at x.
+  double arc(double x) const { return arc_at_radius(x, c_.r); }
+  /// Lower bound of the body at (x, y) (the circle's centre height where there is none).
+  double arc(double x, double y) const { return arc_at_radius(x, radius_at(std::min(y, w_ - y))); }
+  /// Slip-circle radius at distance s from the nearer side.
+  double radius_at(double s) const {
+    if (L_ <= 0 || s >= L_) return c_.r;
+    if (s <= 0) return r_touch_;
+    const double t = (L_ - s) / L_;
+    return r_touch_ + (c_.r - r_touch_) * std::sqrt(std::max(0.0, 1.0 - t * t));
   }
   const Circle& circle() const { return c_; }
   const Polyline& ground() const { return ground_; }
   double x_entry() const { return xa_; }
   double x_exit() const { return xb_; }
   double width() const { return w_; }
+  double end_length() const { return L_; }
 
  private:
-  /// Distance from (x, z) to the ground polyline, positive below it.
-  double ground_signed_distance(double x, double z) const {
+  double arc_at_radius(double x, double r) const {
+    const double d = r * r - (x - c_.xc) * (x - c_.xc);
+    return d <= 0 ? c_.yc : c_.yc - std::sqrt(d);
+  }
+  double area_at_radius(double r) const {
+    const int n = 4000;
+    const double h = (xb_ - xa_) / n;
+    double s = 0;
+    for (int i = 0; i <= n; ++i) {
+      const double x = xa_ + i * h;
+      const double t = std::max(0.0, ground_(x) - arc_at_radius(x, r));
+      s += t * (i == 0 || i == n ? 1.0 : (i % 2 ? 4.0 : 2.0));
+    }
+    return s * h / 3.0;
+  }
+  double radius_slope(double s) const {  // |d r / d s| in the end zone
+    const double t = std::min((L_ - s) / L_, 1.0 - 1e-9);
+    return (c_.r - r_touch_) * t / (L_ * std::sqrt(1.0 - t * t));
+  }
+  double ground_distance(double x, double z) const {
     const auto& P = ground_.points();
     double d = std::numeric_limits<double>::infinity();
     const Eigen::Vector2d q(x, z);
@@ -84,12 +125,17 @@ class SlidingBody {
       const double t = std::clamp((q - a).dot(b - a) / (b - a).squaredNorm(), 0.0, 1.0);
       d = std::min(d, (q - (a + t * (b - a))).norm());
     }
+    return d;
+  }
+  /// Distance from (x, z) to the ground polyline, positive below it.
+  double ground_signed_distance(double x, double z) const {
+    const double d = ground_distance(x, z);
     return z <= ground_(x) ? d : -d;
   }
 
   Polyline ground_;
   Circle c_;
-  double xa_ = 0, xb_ = 0, w_ = 0;
+  double xa_ = 0, xb_ = 0, w_ = 0, L_ = 0, r_touch_ = 0;
 };
 
 /// \brief A concrete block (the house) standing on the ground.
@@ -109,12 +155,13 @@ struct Slope3D {
   double toe_x = 0;             ///< x of the toe
   std::optional<HouseSpec> house;
   double soil_density = 2000;   ///< kg/m^3
+  double end_length = 0;        ///< ellipsoidal end zones of the sliding body (m); 0: full extrusion
 
   /// The body above `circle` (entry/exit from Bishop's geometry routine).
   SlidingBody body() const {
     const BishopResult r = bishop_fs(section, circle);
     if (!r.valid) throw std::runtime_error("Slope3D: slip circle is not valid: " + r.reason);
-    return SlidingBody(section.surface, circle, r.x_entry, r.x_exit, width);
+    return SlidingBody(section.surface, circle, r.x_entry, r.x_exit, width, end_length);
   }
   /// Bishop FS of `circle`.
   double factor_of_safety() const { return bishop_fs(section, circle).fs; }
@@ -159,14 +206,21 @@ inline SlopeSection paper_slope_section(const PaperSlopeParams& p = {}) {
 /// H = 11.35 m at 40 deg, Bishop critical circle stored below (FS 1.00, found by
 /// `search_critical_circle`; tests/model re-run the search), width chosen so that the
 /// sliding body is 334.84 m3, and a 3 x 4 x 3 m concrete house 4 m beyond the toe.
-inline Slope3D default_paper_slope() {
+/// `end_length` > 0 gives the body ellipsoidal ends of that length (the width grows so that
+/// the volume stays 334.84 m3).
+inline Slope3D default_paper_slope(double end_length = 0) {
   const PaperSlopeParams p;
   Slope3D s;
   s.section = paper_slope_section(p);
   s.toe_x = p.crest_length + p.height / std::tan(p.angle_deg * kPi / 180.0);
   s.circle = {36.2236, 16.8873, 16.8873};  // critical circle of the search (xc, yc, R), m
-  s.width = 1.0;
-  s.width = p.body_volume / s.body().area();
+  if (end_length < 0) throw std::invalid_argument("default_paper_slope: end_length must be >= 0");
+  // V = A (W - 2 L) + 2 E with E the volume of one end: W = (V - 2 E) / A + 2 L.
+  s.end_length = end_length;
+  s.width = 2 * end_length + 1.0;
+  const SlidingBody probe = s.body();
+  const double ends = probe.volume() - probe.area() * (s.width - 2 * end_length);
+  s.width = (p.body_volume - ends) / probe.area() + 2 * end_length;
   s.house = HouseSpec{};
   s.soil_density = 2000;
   return s;
