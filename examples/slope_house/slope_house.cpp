@@ -177,7 +177,7 @@ int run(int argc, char** argv) {
     po.x_min = std::max(slope.section.surface.x_min(), body.x_entry() - 4 * dx);
     po.x_max = std::min(slope.section.surface.x_max(), slope.house_box().hi.x() + 10.0);
   }
-  const model::RockLibrary lib = ro.content > 0 ? model::load_rock_library(library) : model::RockLibrary{};
+  const model::RockLibrary lib = model::load_rock_library(library);
   std::fprintf(stderr, "[slope_house] building the model (dx = %g m, rock content %g)\n", dx, ro.content);
   const model::MixtureModel M = model::build_mixture(slope, lib, ro, po);
   const auto base = base_polyline(slope, M.body);

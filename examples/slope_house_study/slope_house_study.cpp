@@ -109,7 +109,7 @@ int run(int argc, char** argv) {
   table << "content,seed,peak_impact_force_n,peak_impact_time_s,rock_content_achieved,dir\n";
   const int total = static_cast<int>(contents.size()) * seeds;
   sphdem::io::Progress progress(total, "slope_house_study", 0.0);
-  int done = 0;
+  int done = 0, failed = 0;
   nlohmann::json per_content = nlohmann::json::object();
   for (double c : contents) {
     std::vector<double> values;
@@ -127,6 +127,7 @@ int run(int argc, char** argv) {
         const int rc = std::system(cmd.str().c_str());
         if (rc != 0) {
           std::fprintf(stderr, "run %s failed (exit %d); see %s.log\n", name, rc, (out / "runs" / name).c_str());
+          ++failed;
           continue;
         }
       }
@@ -151,9 +152,10 @@ int run(int argc, char** argv) {
   table.close();
   summary["per_content"] = per_content;
   summary["runs"] = done;
+  summary["failed_runs"] = failed;
   summary.write();
   sphdem::io::run_python_code(kPlot, scene.path("plot_study.py"), {out.string()});
-  return 0;
+  return failed ? 1 : 0;
 }
 
 }  // namespace
