@@ -167,17 +167,15 @@ std::vector<RockInstance> place_rocks(const Body& body, const RockLibrary& lib, 
     for (std::size_t j = 0; j < rocks.size(); ++j) {
       const double dist = (rocks[j].position - c).norm();
       if (dist >= rb + bound_r[j] + gap) continue;
+      // Only vertices within the other rock's bounding sphere (+ gap) can be inside or near it.
       const geometry::MeshInside in_j(rocks[j].part.mesh);
-      for (const auto& v : m.vertices)
-        if (in_j(v)) return false;
+      for (const auto& v : m.vertices) {
+        if ((v - rocks[j].position).norm() >= bound_r[j] + gap) continue;
+        if (in_j(v) || (gap > 0 && geometry::distance_to_surface(rocks[j].part.mesh, v) < gap)) return false;
+      }
       const geometry::MeshInside in_m(m);
       for (const auto& v : rocks[j].part.mesh.vertices)
-        if (in_m(v)) return false;
-      if (gap > 0)
-        for (const auto& v : m.vertices)
-          if ((v - rocks[j].position).norm() < bound_r[j] + gap &&
-              geometry::distance_to_surface(rocks[j].part.mesh, v) < gap)
-            return false;
+        if ((v - c).norm() < rb && in_m(v)) return false;
     }
     return true;
   };
