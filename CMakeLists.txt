@@ -49,6 +49,12 @@ if(TBB_FOUND AND EXISTS "${SPHDEM_CCCL_INCLUDE}/thrust/version.h")
   target_compile_definitions(sphdem_thrust_tbb INTERFACE THRUST_DEVICE_SYSTEM=THRUST_DEVICE_SYSTEM_TBB)
   target_link_libraries(sphdem_thrust_tbb INTERFACE sphdem_tbb)
   set_target_properties(sphdem_thrust_tbb PROPERTIES EXPORT_NAME thrust_tbb)
+  if(SPHDEM_SANITIZE)
+    # Thrust's own TBB-system code binds null references (thrust/detail/reference.h),
+    # which UBSan's null check stops on: not ours to fix. Comes after the flags of
+    # sphdem_project_options in sphdem_add_test (LINK targets are listed last).
+    target_compile_options(sphdem_thrust_tbb INTERFACE $<$<COMPILE_LANGUAGE:CXX>:-fno-sanitize=null>)
+  endif()
   list(APPEND SPHDEM_EXPORTED sphdem_thrust_tbb)
 endif()
 

@@ -151,6 +151,14 @@ inline int escaped_count(Sim& sim, double z_floor) {
                       exec::Plus{});
 }
 
+/// Largest speed of the free bodies now.
+inline double body_max_speed(Sim& sim) {
+  double body_max = 0;
+  for (const auto& b : sim.dem().bodies_host())
+    if (!b.fixed) body_max = std::max(body_max, static_cast<double>(b.v.norm()));
+  return body_max;
+}
+
 /// Largest speed of the soil particles above `z_floor` and of the free bodies now.
 inline double max_speed(Sim& sim, double z_floor = -1e300) {
   auto& s = sim.soil();
@@ -160,10 +168,7 @@ inline double max_speed(Sim& sim, double z_floor = -1e300) {
   const double soil_max = Exec::reduce(
       s.size(), 0.0, [=](int i) { return k[i] == soil::kSoil && x[i][2] >= z_floor ? v[i].norm() : 0.0; },
       exec::Max{});
-  double body_max = 0;
-  for (const auto& b : sim.dem().bodies_host())
-    if (!b.fixed) body_max = std::max(body_max, static_cast<double>(b.v.norm()));
-  return std::max(soil_max, body_max);
+  return std::max(soil_max, body_max_speed(sim));
 }
 
 /// Front of the soil along +x: the largest x reached by at least `min_count`

@@ -171,11 +171,11 @@ int run(int argc, char** argv) {
   model::ParticleOptions po;
   po.dx = dx;
   po.boundary_layers = boundary_layers;
-  // Bedrock only where soil can go: from just behind the body to past the house.
+  // Bedrock only where soil can go: from just behind the body to the end of the section.
   {
     const auto body = slope.body();
     po.x_min = std::max(slope.section.surface.x_min(), body.x_entry() - 4 * dx);
-    po.x_max = std::min(slope.section.surface.x_max(), slope.house_box().hi.x() + 10.0);
+    po.x_max = slope.section.surface.x_max();
   }
   const model::RockLibrary lib = model::load_rock_library(library);
   std::fprintf(stderr, "[slope_house] building the model (dx = %g m, rock content %g)\n", dx, ro.content);
@@ -269,7 +269,7 @@ int run(int argc, char** argv) {
   out.write(sim, 0.0);
   dem::ImpactRecorder<Sim::Dem> recorder(dem, force_interval);
   io::CsvWriter force_csv(scene.path("impact_force.csv"), {"t", "fx", "fy", "fz", "f"});
-  io::CsvWriter series(scene.path("time_series.csv"), {"t", "front_x", "max_speed", "house_x", "house_tilt_deg", "escaped"});
+  io::CsvWriter series(scene.path("time_series.csv"), {"t", "front_x", "max_speed", "house_x", "house_tilt_deg", "escaped", "body_max_speed"});
   io::Progress progress(t_end, "slope_house");
   std::size_t written = 0;
   double vmax = 0, next_frame = t_end / frames, next_series = 0;
@@ -291,7 +291,7 @@ int run(int argc, char** argv) {
     if (t >= next_series) {
       const auto b = dem.bodies_host()[house_id];
       series.row({t, soil_front(sim, z_floor), max_speed(sim, z_floor), static_cast<double>(b.x.x()), tilt_deg(b),
-                  static_cast<double>(escaped_count(sim, z_floor))});
+                  static_cast<double>(escaped_count(sim, z_floor)), body_max_speed(sim)});
       next_series += force_interval * 5;
     }
     if (t >= next_frame * (1 - 1e-9)) {
