@@ -16,6 +16,7 @@ if(TARGET sphdem::vtk)
     SOURCES main.cpp mesh_io_tests.cpp
     LINK sphdem::vtk
     LABELS unit)
+  target_compile_definitions(sphdem_mesh_io_tests PRIVATE SPHDEM_DATA_DIR="${SPHDEM_MODEL_DATA_DIR}")
 endif()
 
 # GeoTIFF reading through GDAL (Debian libgdal-dev): the terrain tests then also check GDAL.

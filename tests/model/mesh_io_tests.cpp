@@ -33,3 +33,45 @@ TEST_CASE("read_mesh: OBJ and PLY round trip, errors name the file") {
   std::filesystem::remove(obj);
   std::filesystem::remove(ply);
 }
+
+TEST_CASE("read_mesh through VTK agrees with the plain STL reader on a carried rock") {
+  const std::string path = std::string(SPHDEM_DATA_DIR) + "/rocks/eesd_scan_01.stl";
+  const MeshReport vtk = read_mesh_report(path);
+  const MeshReport plain = prepare_solid(read_stl_soup(path), path);
+  CHECK(vtk.mesh.triangles.size() == plain.mesh.triangles.size());
+  CHECK(vtk.topology.closed());
+  CHECK(vtk.volume == doctest::Approx(plain.volume).scale(0).epsilon(1e-9));
+  CHECK(vtk.flipped == 0);  // the carried copies are stored outward
+}
+
+TEST_CASE("decimate (VTK quadric, QEM fallback) keeps a closed solid and its volume within 1 %") {
+  // A bumpy closed surface: a sphere with radial noise, ~20k triangles -> 2000.
+  TriangleMesh m;
+  const int nu = 100, nv = 100;
+  m.vertices.emplace_back(0, 0, 1);
+  for (int i = 1; i < nv; ++i)
+    for (int j = 0; j < nu; ++j) {
+      const double th = 3.14159265358979 * i / nv, ph = 2 * 3.14159265358979 * j / nu;
+      const double r = 1.0 + 0.05 * std::sin(5 * ph) * std::sin(4 * th);
+      m.vertices.emplace_back(r * std::sin(th) * std::cos(ph), r * std::sin(th) * std::sin(ph), r * std::cos(th));
+    }
+  m.vertices.emplace_back(0, 0, -1);
+  auto id = [&](int i, int j) { return 1 + (i - 1) * nu + (j % nu); };
+  const int south = static_cast<int>(m.vertices.size()) - 1;
+  for (int j = 0; j < nu; ++j) m.triangles.push_back({0, id(1, j), id(1, j + 1)});
+  for (int i = 1; i < nv - 1; ++i)
+    for (int j = 0; j < nu; ++j) {
+      m.triangles.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1)});
+      m.triangles.push_back({id(i, j), id(i + 1, j + 1), id(i, j + 1)});
+    }
+  for (int j = 0; j < nu; ++j) m.triangles.push_back({south, id(nv - 1, j + 1), id(nv - 1, j)});
+  const MeshReport in = prepare_solid(m, "bumpy sphere");
+  std::string method;
+  const TriangleMesh d = decimate(in.mesh, 2000, &method);
+  const MeshReport out = prepare_solid(d, "decimated bumpy sphere");
+  MESSAGE("decimated with " << method << ": " << out.mesh.triangles.size() << " triangles, volume change "
+                            << 100 * (out.volume - in.volume) / in.volume << " %");
+  CHECK(out.topology.closed());
+  CHECK(out.mesh.triangles.size() <= 2200);
+  CHECK(std::abs(out.volume - in.volume) / in.volume < 0.01);
+}
