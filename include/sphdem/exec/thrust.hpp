@@ -14,6 +14,7 @@
 #include <thrust/sort.h>
 #include <thrust/transform_reduce.h>
 
+#include <algorithm>
 #include <vector>
 
 #include "sphdem/core/macros.hpp"
@@ -34,6 +35,11 @@ struct IndexTransform {
 }  // namespace detail
 
 /// \brief Loops and memory on Thrust's device system (CUDA under nvcc).
+///
+/// On the TBB system, copies go through raw pointers and algorithms take raw
+/// pointers with the `thrust::device` policy rather than device_vector
+/// iterators, which keeps our calls off Thrust's device_reference path (it binds
+/// a null reference: undefined behaviour that UBSan stops on).
 struct Thrust {
   template <class T>
   using vector = thrust::device_vector<T>;
@@ -52,17 +58,34 @@ struct Thrust {
   template <class T>
   static std::vector<T> to_host(const vector<T>& v) {
     std::vector<T> h(v.size());
+#if THRUST_DEVICE_SYSTEM == THRUST_DEVICE_SYSTEM_CUDA
     thrust::copy(v.begin(), v.end(), h.begin());
+#else
+    // Host memory: copy through raw pointers. Thrust's element-wise
+    // device_reference copy of non-trivial types (Eigen) binds a null
+    // execution-policy reference, which UBSan rejects.
+    std::copy(ptr(v), ptr(v) + v.size(), h.begin());
+#endif
     return h;
   }
   template <class T>
   static void from_host(vector<T>& dst, const std::vector<T>& src) {
     dst.resize(src.size());
+#if THRUST_DEVICE_SYSTEM == THRUST_DEVICE_SYSTEM_CUDA
     thrust::copy(src.begin(), src.end(), dst.begin());
+#else
+    std::copy(src.begin(), src.end(), ptr(dst));
+#endif
   }
 
   template <class T>
-  static void fill(vector<T>& v, const T& value) { thrust::fill(thrust::device, v.begin(), v.end(), value); }
+  static void fill(vector<T>& v, const T& value) {
+#if THRUST_DEVICE_SYSTEM == THRUST_DEVICE_SYSTEM_CUDA
+    thrust::fill(thrust::device, v.begin(), v.end(), value);
+#else
+    thrust::fill(thrust::device, ptr(v), ptr(v) + v.size(), value);
+#endif
+  }
 
   template <class F>
   static void for_each(std::size_t n, F f) {
@@ -82,12 +105,20 @@ struct Thrust {
   template <class T>
   static void exclusive_scan(const vector<T>& in, vector<T>& out, T init) {
     out.resize(in.size());
+#if THRUST_DEVICE_SYSTEM == THRUST_DEVICE_SYSTEM_CUDA
     thrust::exclusive_scan(thrust::device, in.begin(), in.end(), out.begin(), init);
+#else
+    thrust::exclusive_scan(thrust::device, ptr(in), ptr(in) + in.size(), ptr(out), init);
+#endif
   }
 
   template <class K, class V>
   static void sort_by_key(vector<K>& keys, vector<V>& values) {
+#if THRUST_DEVICE_SYSTEM == THRUST_DEVICE_SYSTEM_CUDA
     thrust::stable_sort_by_key(thrust::device, keys.begin(), keys.end(), values.begin());
+#else
+    thrust::stable_sort_by_key(thrust::device, ptr(keys), ptr(keys) + keys.size(), ptr(values));
+#endif
   }
 };
 
