@@ -101,3 +101,35 @@ TEST_CASE("rock content with ellipsoidal body ends (end_length 2 m): error < 0.5
       CHECK(e_part < 0.005);
     }
 }
+
+TEST_CASE("sliding body with ellipsoidal ends: lattice volume, clearance sign, a 10 % mixture") {
+  const Slope3D full = default_paper_slope();
+  const Slope3D cut = default_paper_slope(2.0);
+  const SlidingBody b = cut.body();
+  CHECK(cut.width > full.width);
+  CHECK(rel_err(b.volume(), 334.84) < 1e-6);
+  // The ends thin out: no body at the side planes, full section beyond end_length.
+  CHECK(b.radius_at(0.0) < b.circle().r);
+  CHECK(b.radius_at(2.0) == doctest::Approx(b.circle().r));
+  CHECK_FALSE(b.contains(Eigen::Vector3d(28.0, 0.01, 4.0)));
+  CHECK(b.contains(Eigen::Vector3d(28.0, 0.5 * cut.width, 4.0)));
+  const double dx = 0.25;
+  const auto pts = geometry::lattice_fill(b.box(), dx, [&](const Eigen::Vector3d& p) { return b.contains(p); });
+  CHECK(rel_err(static_cast<double>(pts.size()) * dx * dx * dx, b.volume()) < 0.01);
+  // Clearance is positive exactly inside.
+  int wrong = 0;
+  for (std::size_t i = 0; i < pts.size(); i += 50)
+    if (!(b.clearance(pts[i]) > -1e-9)) ++wrong;
+  CHECK(wrong == 0);
+  CHECK(b.clearance(Eigen::Vector3d(28.0, 0.5 * cut.width, 20.0)) < 0);
+  RockOptions ro;
+  ro.content = 0.10;
+  ro.seed = 3;
+  ParticleOptions po;
+  po.dx = 0.5;
+  po.side_walls = false;
+  const MixtureModel M = build_mixture(cut, load_rock_library(), ro, po);
+  CHECK(std::abs(M.content_mesh - 0.10) / 0.10 < 0.005);
+  for (const auto& r : M.rocks)
+    for (const auto& v : r.part.mesh.vertices) CHECK_MESSAGE(b.clearance(v) >= 0, "rock vertex outside the body");
+}
