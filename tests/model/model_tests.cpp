@@ -144,3 +144,20 @@ TEST_CASE("sliding body with ellipsoidal ends: volume kept at 334.84 m3, ends th
   CHECK(b.clearance(Eigen::Vector3d(28.0, 0.5 * cut.width, 20.0)) < 0);
   // Lattice volume and clearance sign in sphdem_model_verification (dx = 0.25 m).
 }
+
+TEST_CASE("rock sizes: sum to the target exactly, all within the size range") {
+  std::mt19937_64 rng(42);
+  for (int trial = 0; trial < 200; ++trial) {
+    const double target = 2.0 + 60.0 * geometry::uniform01(rng);
+    const auto d = model::detail::draw_rock_sizes_in_range(target, 1.5, 2.5, rng);
+    double v = 0;
+    for (double x : d) {
+      CHECK(x >= 1.5 - 1e-9);
+      CHECK(x <= 2.5 + 1e-9);
+      v += geometry::sphere_volume(x);
+    }
+    CHECK(rel_err(v, target) < 1e-12);
+  }
+  std::mt19937_64 r2(1);
+  CHECK_THROWS_AS(model::detail::draw_rock_sizes(1.0, 1.5, 2.5, r2), std::invalid_argument);  // below one rock
+}

@@ -8,6 +8,7 @@
 #include "sphdem/model/rock_library.hpp"
 #include "sphdem/model/slope3d.hpp"
 
+#include <algorithm>
 #include <cstdint>
 #include <random>
 #include <sstream>
@@ -124,6 +125,18 @@ inline std::vector<double> draw_rock_sizes(double target, double dmin, double dm
   return d;
 }
 
+/// draw_rock_sizes until every size lies in [dmin, dmax] (the spreading step can push a size
+/// just outside); the draws continue the same random sequence, so the seed still decides.
+inline std::vector<double> draw_rock_sizes_in_range(double target, double dmin, double dmax, std::mt19937_64& rng) {
+  for (int attempt = 0; attempt < 1000; ++attempt) {
+    std::vector<double> d = draw_rock_sizes(target, dmin, dmax, rng);
+    const double tol = 1e-12 * dmax;
+    if (std::all_of(d.begin(), d.end(), [&](double x) { return x >= dmin - tol && x <= dmax + tol; })) return d;
+  }
+  throw std::invalid_argument("rocks: no set of sizes in [size_min, size_max] adds up to the target volume " +
+                              std::to_string(target) + " m3");
+}
+
 inline double bounding_radius(const geometry::TriangleMesh& m, const Eigen::Vector3d& c) {
   double r = 0;
   for (const auto& v : m.vertices) r = std::max(r, (v - c).norm());
@@ -153,7 +166,7 @@ std::vector<RockInstance> place_rocks(const Body& body, const RockLibrary& lib, 
     throw std::invalid_argument("rocks.size_min/size_max: need 0 < size_min <= size_max");
   std::mt19937_64 rng(o.seed);
   const double vb = body.volume();
-  const std::vector<double> sizes = detail::draw_rock_sizes(o.content * vb, o.size_min, o.size_max, rng);
+  const std::vector<double> sizes = detail::draw_rock_sizes_in_range(o.content * vb, o.size_min, o.size_max, rng);
   const geometry::Aabb box = body.box();
   std::vector<RockInstance> rocks;
   std::vector<double> bound_r;  // bounding radius of each placed mesh about its centroid
