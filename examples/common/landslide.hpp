@@ -10,6 +10,11 @@
 #include <string>
 #include <vector>
 
+#include <tbb/global_control.h>
+
+#include <cstdlib>
+#include <memory>
+
 #include "sphdem/coupling/solver.hpp"
 #include "sphdem/dem/hertz_mindlin.hpp"
 #include "sphdem/dem/impact_recorder.hpp"
@@ -40,6 +45,16 @@ struct SoilDefaults {
   double density, young, poisson, cohesion, friction_deg, dilatancy_deg;
   double cohesion_residual, friction_residual_deg, eta_c, eta_phi;
 };
+
+/// SPHDEM_THREADS=n caps the TBB worker threads (several runs side by side on one
+/// machine); the returned control must stay alive for the run.
+inline std::unique_ptr<tbb::global_control> limit_threads_from_env() {
+  const char* env = std::getenv("SPHDEM_THREADS");
+  if (!env) return nullptr;
+  const int n = std::atoi(env);
+  if (n < 1) throw std::invalid_argument(std::string("SPHDEM_THREADS must be a positive integer, got '") + env + "'");
+  return std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism, n);
+}
 
 inline Sim::Soil::Params soil_params(const io::Scene& s, const SoilDefaults& d, double dx) {
   Sim::Soil::Params p;

@@ -130,6 +130,7 @@ double tilt_deg(const Sim::Dem::Body& b) {
 
 int run(int argc, char** argv) {
   auto scene = io::Scene::from_args(argc, argv, "slope_house", kDefaultScene);
+  const auto threads = limit_threads_from_env();
   const double dx = scene.get<double>("resolution.dx", 0.6);
   // Layers deep enough to cover the kernel support (2h = 3 dx) below the base.
   const int boundary_layers = scene.get<int>("resolution.boundary_layers", 4);
