@@ -242,6 +242,7 @@ int simulate(const Inputs& in, sphdem::io::Scene& scene, std::chrono::steady_clo
   sum["particles"] = s.size();
   sum["soil_particles"] = s.soil_count();
   sum["steps"] = s.steps();
+  sum["neighbour_rebuilds"] = s.rebuilds();
   sum["simulated_s"] = double(s.time());
   sum["run_s"] = run_s;
   sum["wall_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();

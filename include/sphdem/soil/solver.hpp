@@ -202,6 +202,8 @@ class SoilSolver {
   Real wave_speed() const { return c_; }
   Real time() const { return time_; }
   long steps() const { return steps_; }
+  /// Neighbour-list rebuilds so far (one per skin/2 of motion).
+  long rebuilds() const { return rebuilds_; }
   void set_time(Real t) { time_ = t; }
   Params& params() { return params_; }
   const Params& params() const { return params_; }
@@ -573,6 +575,7 @@ class SoilSolver {
   void prepare_neighbours() {
     if (!rebuild_) return;
     rebuild_ = false;
+    ++rebuilds_;
     const Index n = size();
     const Real radius = support_ * (Real(1) + params_.skin);
     grid_.build(x_, radius);
@@ -716,7 +719,7 @@ class SoilSolver {
   Params params_;
   Real h_ = 0, support_ = 0, c_ = 0;
   Real stable_dt_ = 0, dt_ = 0, time_ = 0;
-  long steps_ = 0;
+  long steps_ = 0, rebuilds_ = 0;
   Index n_soil_ = 0;
   bool rebuild_ = true;
   bool ghost_dirty_ = true;
