@@ -19,7 +19,8 @@ const char* kDefaultScene = R"(# The paper's default slope body (334.84 m3) with
 [rocks]
 content = 0.10     # volume fraction of the sliding body
 seed = 1
-size_min = 1.5     # volume-equivalent sphere diameter (m)
+size_min = 1.5     # m, see size_definition
+size_definition = "equivalent"  # size = volume-equivalent sphere diameter; "longest": longest principal extent
 size_max = 2.5
 density = 2731.7   # kg/m3 (paper, Table 2)
 
@@ -156,6 +157,10 @@ int run(int argc, char** argv) {
   ro.size_min = scene.get<double>("rocks.size_min", 1.5);
   ro.size_max = scene.get<double>("rocks.size_max", 2.5);
   ro.density = scene.get<double>("rocks.density", 2731.7);
+  const std::string size_def = scene.get<std::string>("rocks.size_definition", "equivalent");
+  if (size_def == "equivalent") ro.size_definition = model::SizeDefinition::Equivalent;
+  else if (size_def == "longest") ro.size_definition = model::SizeDefinition::Longest;
+  else throw std::invalid_argument("rocks.size_definition must be \"equivalent\" or \"longest\", not \"" + size_def + "\"");
   const std::string lib_dir = scene.get<std::string>("rocks.library", model::default_rock_dir().string());
   model::ParticleOptions po;
   po.dx = scene.get<double>("particles.dx", 0.3);
@@ -210,6 +215,7 @@ int run(int argc, char** argv) {
     const auto& p = r.part.props;
     mj["rocks"].push_back({{"shape", r.shape_name},
                            {"diameter", r.diameter},
+                           {"size", r.size},
                            {"scale", r.scale},
                            {"rotation_wxyz", {r.rotation.w(), r.rotation.x(), r.rotation.y(), r.rotation.z()}},
                            {"position", {r.position.x(), r.position.y(), r.position.z()}},

@@ -161,3 +161,32 @@ TEST_CASE("rock sizes: sum to the target exactly, all within the size range") {
   std::mt19937_64 r2(1);
   CHECK_THROWS_AS(model::detail::draw_rock_sizes(1.0, 1.5, 2.5, r2), std::invalid_argument);  // below one rock
 }
+
+TEST_CASE("rock size as the longest principal extent: sizes in range, content exact, more rocks") {
+  const Slope3D s = default_paper_slope();
+  RockOptions ro;
+  ro.content = 0.05;
+  ro.seed = 2;
+  ro.size_definition = SizeDefinition::Longest;
+  ParticleOptions po;
+  po.dx = 0.5;
+  po.side_walls = false;
+  const MixtureModel M = build_mixture(s, library(), ro, po);
+  CHECK(rel_err(M.content_mesh, 0.05) < 1e-9);
+  RockOptions eq = ro;
+  eq.size_definition = SizeDefinition::Equivalent;
+  const auto n_eq = place_rocks(M.body, library(), eq, 0.25).size();
+  CHECK(M.rocks.size() > n_eq);  // same range, smaller rocks by volume
+  for (const auto& r : M.rocks) {
+    // Longest extent along the principal axes of the placed (scaled, rotated) rock.
+    Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e300), hi = -lo;
+    for (const auto& v : r.part.mesh.vertices) {
+      const Eigen::Vector3d q = r.part.props.principal_axes.transpose() * (v - r.part.props.centroid);
+      lo = lo.cwiseMin(q);
+      hi = hi.cwiseMax(q);
+    }
+    CHECK((hi - lo).maxCoeff() == doctest::Approx(r.size).scale(0).epsilon(1e-6));
+    CHECK(r.size >= 1.5 - 1e-9);
+    CHECK(r.size <= 2.5 + 1e-9);
+  }
+}

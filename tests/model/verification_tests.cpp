@@ -133,3 +133,25 @@ TEST_CASE("sliding body with ellipsoidal ends: lattice volume, clearance sign, a
   for (const auto& r : M.rocks)
     for (const auto& v : r.part.mesh.vertices) CHECK_MESSAGE(b.clearance(v) >= 0, "rock vertex outside the body");
 }
+
+TEST_CASE("rock size as the longest principal extent: 5/10/15 %, content error < 0.5 %") {
+  const RockLibrary lib = load_rock_library();
+  const Slope3D s = default_paper_slope();
+  ParticleOptions po;
+  po.dx = 0.3;
+  po.side_walls = false;
+  for (double content : {0.05, 0.10, 0.15}) {
+    RockOptions ro;
+    ro.content = content;
+    ro.seed = 1;
+    ro.size_definition = SizeDefinition::Longest;
+    CAPTURE(content);
+    const MixtureModel M = build_mixture(s, lib, ro, po);
+    const double e_mesh = std::abs(M.content_mesh - content) / content;
+    const double e_part = std::abs(M.content_particles - content) / content;
+    std::printf("longest-extent sizes: content %.2f: %2zu rocks, mesh err %.3f %%, particles err %.3f %%\n", content,
+                M.rocks.size(), 100 * e_mesh, 100 * e_part);
+    CHECK(e_mesh < 0.005);
+    CHECK(e_part < 0.005);
+  }
+}

@@ -9,7 +9,9 @@
 #include "sphdem/model/slope3d.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
+#include <limits>
 #include <random>
 #include <sstream>
 #include <stdexcept>
@@ -18,11 +20,18 @@
 
 namespace sphdem::model {
 
+/// \brief What a rock's "size" means.
+enum class SizeDefinition {
+  Equivalent,  ///< diameter of the sphere of equal volume (default)
+  Longest      ///< longest extent along the rock's principal axes of inertia
+};
+
 /// \brief Options of the rock placement.
 struct RockOptions {
   double content = 0.10;       ///< target rock volume / body volume (fraction, 0..0.3)
-  double size_min = 1.5;       ///< volume-equivalent sphere diameter range (m)
+  double size_min = 1.5;       ///< size range (m), see size_definition
   double size_max = 2.5;
+  SizeDefinition size_definition = SizeDefinition::Equivalent;
   std::uint64_t seed = 1;
   double density = 2731.7;     ///< kg/m^3 (paper, Table 2)
   double gap = -1;             ///< minimum gap between rock meshes, and body clearance; < 0: dx / 2
@@ -53,6 +62,7 @@ struct RockInstance {
   int shape = -1;                 ///< index into the rock library
   std::string shape_name;
   double diameter = 0;            ///< volume-equivalent sphere diameter (m)
+  double size = 0;                ///< size by RockOptions::size_definition (m)
   double scale = 0;               ///< factor applied to the library mesh
   Eigen::Quaterniond rotation = Eigen::Quaterniond::Identity();  ///< applied to the library mesh
   Eigen::Vector3d position = Eigen::Vector3d::Zero();            ///< centroid
@@ -137,6 +147,77 @@ inline std::vector<double> draw_rock_sizes_in_range(double target, double dmin, 
                               std::to_string(target) + " m3");
 }
 
+/// Longest extent of a shape along its principal axes of inertia.
+inline double longest_extent(const RockShape& sh) {
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
+  for (const auto& v : sh.mesh.vertices) {
+    const Eigen::Vector3d q = sh.props.principal_axes.transpose() * (v - sh.props.centroid);
+    lo = lo.cwiseMin(q);
+    hi = hi.cwiseMax(q);
+  }
+  return (hi - lo).maxCoeff();
+}
+
+/// \brief A drawn rock: library shape and size by the longest-extent definition.
+struct DrawnRock {
+  int shape;
+  double size;    ///< longest extent (m)
+  double volume;  ///< m^3
+};
+
+/// Rocks by longest extent: (shape, size) pairs with volume k_shape size^3 (k_shape = volume /
+/// longest^3 of the library shape) drawn until the target is passed; the last size takes the
+/// rest, or all volumes are spread as in draw_rock_sizes; redrawn until every size is in range.
+inline std::vector<DrawnRock> draw_rocks_longest(double target, double dmin, double dmax, const RockLibrary& lib,
+                                                 std::mt19937_64& rng) {
+  std::vector<double> k(lib.shapes.size());
+  for (std::size_t i = 0; i < k.size(); ++i) k[i] = lib.shapes[i].props.volume / std::pow(longest_extent(lib.shapes[i]), 3);
+  const auto pick = [&]() {
+    return std::min(static_cast<int>(geometry::uniform01(rng) * k.size()), static_cast<int>(k.size()) - 1);
+  };
+  for (int attempt = 0; attempt < 1000; ++attempt) {
+    std::vector<DrawnRock> r;
+    double total = 0;
+    for (;;) {
+      const int sh = pick();
+      const double L = dmin + (dmax - dmin) * geometry::uniform01(rng);
+      const double v = k[sh] * L * L * L;
+      if (total + v < target) {
+        r.push_back({sh, L, v});
+        total += v;
+        continue;
+      }
+      const double rest = target - total;
+      const double L_rest = std::cbrt(rest / k[sh]);
+      if (L_rest >= dmin) {
+        r.push_back({sh, L_rest, rest});
+      } else if (!r.empty()) {
+        double f = target / total;
+        bool fits = true;
+        for (const auto& q : r) fits = fits && q.size * std::cbrt(f) <= dmax;
+        if (!fits) {
+          const double vmin = k[sh] * dmin * dmin * dmin;
+          f = (target - vmin) / total;
+          for (auto& q : r) q.volume *= f, q.size *= std::cbrt(f);
+          r.push_back({sh, dmin, vmin});
+        } else {
+          for (auto& q : r) q.volume *= f, q.size *= std::cbrt(f);
+        }
+      } else {
+        r.push_back({sh, L_rest, rest});
+      }
+      break;
+    }
+    const double tol = 1e-12 * dmax;
+    if (std::all_of(r.begin(), r.end(), [&](const DrawnRock& q) { return q.size >= dmin - tol && q.size <= dmax + tol; })) {
+      std::stable_sort(r.begin(), r.end(), [](const DrawnRock& a, const DrawnRock& b) { return a.volume > b.volume; });
+      return r;
+    }
+  }
+  throw std::invalid_argument("rocks: no set of sizes in [size_min, size_max] adds up to the target volume " +
+                              std::to_string(target) + " m3");
+}
+
 inline double bounding_radius(const geometry::TriangleMesh& m, const Eigen::Vector3d& c) {
   double r = 0;
   for (const auto& v : m.vertices) r = std::max(r, (v - c).norm());
@@ -166,7 +247,20 @@ std::vector<RockInstance> place_rocks(const Body& body, const RockLibrary& lib, 
     throw std::invalid_argument("rocks.size_min/size_max: need 0 < size_min <= size_max");
   std::mt19937_64 rng(o.seed);
   const double vb = body.volume();
-  const std::vector<double> sizes = detail::draw_rock_sizes_in_range(o.content * vb, o.size_min, o.size_max, rng);
+  // sizes: volume-equivalent diameters (the placement spheres); shapes fixed per rock only for
+  // the longest-extent definition, where a rock's volume depends on its shape.
+  std::vector<double> sizes, size_by_def;
+  std::vector<int> fixed_shape;
+  if (o.size_definition == SizeDefinition::Equivalent) {
+    sizes = detail::draw_rock_sizes_in_range(o.content * vb, o.size_min, o.size_max, rng);
+    size_by_def = sizes;
+  } else {
+    for (const auto& q : detail::draw_rocks_longest(o.content * vb, o.size_min, o.size_max, lib, rng)) {
+      sizes.push_back(geometry::equivalent_sphere_diameter(q.volume));
+      size_by_def.push_back(q.size);
+      fixed_shape.push_back(q.shape);
+    }
+  }
   const geometry::Aabb box = body.box();
   std::vector<RockInstance> rocks;
   std::vector<double> bound_r;  // bounding radius of each placed mesh about its centroid
@@ -209,8 +303,10 @@ std::vector<RockInstance> place_rocks(const Body& body, const RockLibrary& lib, 
       for (const auto& r : rocks) free = free && (r.position - c).norm() >= 0.5 * (r.diameter + d) + gap;
       if (!free) continue;
       for (int q = 0; q < o.orientation_tries && !placed; ++q) {
-        const int shape = std::min(static_cast<int>(geometry::uniform01(rng) * lib.shapes.size()),
-                                   static_cast<int>(lib.shapes.size()) - 1);
+        const int shape = !fixed_shape.empty()
+                              ? fixed_shape[k]
+                              : std::min(static_cast<int>(geometry::uniform01(rng) * lib.shapes.size()),
+                                         static_cast<int>(lib.shapes.size()) - 1);
         const RockShape& sh = lib.shapes[static_cast<std::size_t>(shape)];
         const Eigen::Quaterniond rot = geometry::random_rotation(rng);
         const double scale = d / sh.props.equivalent_diameter;
@@ -250,6 +346,7 @@ std::vector<RockInstance> place_rocks(const Body& body, const RockLibrary& lib, 
         ri.shape = shape;
         ri.shape_name = sh.name;
         ri.diameter = d;
+        ri.size = size_by_def[k];
         ri.scale = scale;
         ri.rotation = rot;
         ri.position = c + shift;
