@@ -10,6 +10,15 @@ if(TARGET sphdem::thrust_tbb)
     LABELS unit)
 endif()
 
+# The CI sanitizer pass is a Debug build, where unoptimised Eigen makes the
+# brute-force neighbour references take minutes; -O1 keeps ASan/UBSan useful
+# and brings them to seconds.
+foreach(t sphdem_core_tests sphdem_thrust_tbb_tests)
+  if(TARGET ${t})
+    target_compile_options(${t} PRIVATE $<$<CONFIG:Debug>:-O1>)
+  endif()
+endforeach()
+
 # Built in CI with nvcc (no GPU there); run on the GPU machine.
 if(SPHDEM_HAVE_CUDA)
   add_executable(sphdem_cuda_tests main.cpp cuda_tests.cu)
