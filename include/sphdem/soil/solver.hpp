@@ -100,10 +100,11 @@ SPHDEM_INLINE Mat<Real, Dim> artificial_stress(const Mat<Real, Dim>& sig, Real e
 /// \tparam Dim 2 (plane strain, sigma_zz tracked) or 3.
 /// \tparam Options any of option::ArtificialStress, option::Xsph, option::DensityDiffusion.
 ///
-/// Particles are soil (integrated) or fixed walls (ParticleKind). One step is
-/// one neighbour sweep (symplectic Euler, docs/theory/soil.md):
-/// rates at t_n, then `add_external(*this)` may add to accel(), then
-/// v += dt a, x += dt v, rho += dt rho_dot, sigma = return_map(sigma + dt sigma_dot).
+/// Particles are soil (integrated) or fixed walls (ParticleKind). One step is two
+/// neighbour sweeps (symplectic Euler, docs/theory/soil.md): momentum at t_n ->
+/// accel(), then `add_external(*this)` may add to accel(), then v += dt a,
+/// x += dt v, and the velocity gradient at the new state gives rho and
+/// sigma = return_map(sigma + dt sigma_dot).
 template <class Kernel, class Constitutive, class Exec, class Real, int Dim, class... Options>
 class SoilSolver {
   static_assert(Dim == 2 || Dim == 3, "SoilSolver: Dim must be 2 (plane strain) or 3");
