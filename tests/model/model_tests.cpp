@@ -1,6 +1,7 @@
 // The paper's default slope, lattice fill volumes, and the mixture builder (issue 5).
 #include <doctest/doctest.h>
 
+#include "shared_library.hpp"
 #include "sphdem/model/mixture.hpp"
 
 #include <set>
@@ -11,10 +12,7 @@ using namespace sphdem::model;
 namespace {
 double rel_err(double a, double b) { return std::abs(a - b) / std::abs(b); }
 
-const RockLibrary& library() {
-  static const RockLibrary lib = load_rock_library();
-  return lib;
-}
+const RockLibrary& library() { return shared_rock_library(); }
 
 // Checks every invariant of a built model; returns nothing, asserts inside.
 void check_model(const MixtureModel& M, const RockOptions& ro) {

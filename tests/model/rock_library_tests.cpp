@@ -1,12 +1,12 @@
 // The carried rock library (data/rocks/): closed solids, decimation volume change under 1 %.
 #include <doctest/doctest.h>
 
-#include "sphdem/model/rock_library.hpp"
+#include "shared_library.hpp"
 
 using namespace sphdem;
 
 TEST_CASE("rock library: 20 closed scanned stones, decimation changed each volume by < 1 %") {
-  const model::RockLibrary lib = model::load_rock_library();
+  const model::RockLibrary& lib = shared_rock_library();
   REQUIRE(lib.shapes.size() == 20);
   double worst = 0;
   for (const auto& s : lib.shapes) {

@@ -75,32 +75,39 @@ inline TriangleMesh weld(const TriangleMesh& in, double tol = -1.0, int* dropped
   const Aabb box = bounding_box(in);
   const double diag = in.vertices.empty() ? 1.0 : box.extent().norm();
   if (tol <= 0) tol = 1e-9 * diag;
-  // Snap to a grid of cell tol; look in the 27 neighbouring cells so that close pairs
-  // across a cell border merge too.
+  // Snap to a grid of cell size tol: a point within tol of p lies in p's cell or in the
+  // neighbour on the near side along each axis, so 8 cells are searched.
   const double inv = 1.0 / tol;
-  auto cell_of = [&](const Eigen::Vector3d& p) {
-    return std::array<long long, 3>{static_cast<long long>(std::floor((p.x() - box.lo.x()) * inv)),
-                                    static_cast<long long>(std::floor((p.y() - box.lo.y()) * inv)),
-                                    static_cast<long long>(std::floor((p.z() - box.lo.z()) * inv))};
+  struct KeyHash {
+    std::size_t operator()(const std::array<long long, 3>& k) const {
+      return static_cast<std::size_t>(k[0] * 73856093LL ^ k[1] * 19349663LL ^ k[2] * 83492791LL);
+    }
   };
-  std::map<std::array<long long, 3>, std::vector<int>> grid;
+  std::unordered_map<std::array<long long, 3>, std::vector<int>, KeyHash> grid;
+  grid.reserve(in.vertices.size());
   std::vector<int> remap(in.vertices.size(), -1);
   TriangleMesh out;
   for (std::size_t i = 0; i < in.vertices.size(); ++i) {
     const auto& p = in.vertices[i];
-    const auto c = cell_of(p);
+    std::array<long long, 3> c{};
+    std::array<int, 3> side{};
+    for (int a = 0; a < 3; ++a) {
+      const double f = (p[a] - box.lo[a]) * inv;
+      c[a] = static_cast<long long>(std::floor(f));
+      side[a] = (f - std::floor(f)) < 0.5 ? -1 : 1;
+    }
     int found = -1;
-    for (int dx = -1; dx <= 1 && found < 0; ++dx)
-      for (int dy = -1; dy <= 1 && found < 0; ++dy)
-        for (int dz = -1; dz <= 1 && found < 0; ++dz) {
-          auto it = grid.find({c[0] + dx, c[1] + dy, c[2] + dz});
-          if (it == grid.end()) continue;
-          for (int j : it->second)
-            if ((out.vertices[j] - p).norm() <= tol) {
-              found = j;
-              break;
-            }
+    for (int m = 0; m < 8 && found < 0; ++m) {
+      const std::array<long long, 3> q{c[0] + ((m & 1) ? side[0] : 0), c[1] + ((m & 2) ? side[1] : 0),
+                                       c[2] + ((m & 4) ? side[2] : 0)};
+      auto it = grid.find(q);
+      if (it == grid.end()) continue;
+      for (int j : it->second)
+        if ((out.vertices[j] - p).norm() <= tol) {
+          found = j;
+          break;
         }
+    }
     if (found < 0) {
       found = static_cast<int>(out.vertices.size());
       out.vertices.push_back(p);

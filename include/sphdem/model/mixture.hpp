@@ -269,8 +269,11 @@ std::vector<RockInstance> place_rocks(const Body& body, const RockLibrary& lib, 
   int restarts = 0;
   // Mesh m with centroid c and bounding radius rb: inside the body and clear of placed rocks?
   auto valid = [&](const geometry::TriangleMesh& m, const Eigen::Vector3d& c, double rb) {
-    for (const auto& v : m.vertices)
-      if (body.clearance(v) < gap) return false;
+    // clearance is a lower bound of the distance to the body's surface: a centre that clear
+    // puts the whole bounding ball inside, else every vertex is tested.
+    if (body.clearance(c) < rb + gap)
+      for (const auto& v : m.vertices)
+        if (body.clearance(v) < gap) return false;
     for (std::size_t j = 0; j < rocks.size(); ++j) {
       const double dist = (rocks[j].position - c).norm();
       if (dist >= rb + bound_r[j] + gap) continue;
