@@ -1,11 +1,13 @@
+# Fast unit tests (also run under ASan/UBSan in CI): contact laws, builders, backends.
 sphdem_add_test(NAME sphdem_dem_tests
-  SOURCES main.cpp contact_tests.cpp body_tests.cpp backend_tests.cpp mesh_body_tests.cpp
+  SOURCES main.cpp contact_tests.cpp backend_tests.cpp mesh_body_tests.cpp
   LINK $<TARGET_NAME_IF_EXISTS:sphdem::tbb>
   LABELS unit)
 
-# SPH-DEM coupling: seconds to a minute, so verification.
-sphdem_add_test(NAME sphdem_coupling_tests
-  SOURCES main.cpp coupling_tests.cpp subcycling_tests.cpp
+# Rigid-body dynamics and SPH-DEM coupling: seconds to a minute in Release, so verification.
+sphdem_add_test(NAME sphdem_dem_verification_tests
+  SOURCES main.cpp body_tests.cpp coupling_tests.cpp subcycling_tests.cpp
+  LINK $<TARGET_NAME_IF_EXISTS:sphdem::tbb>
   LABELS verification)
 
 if(TARGET sphdem::thrust_tbb)
@@ -13,6 +15,10 @@ if(TARGET sphdem::thrust_tbb)
     SOURCES main.cpp thrust_tbb_tests.cpp
     LINK sphdem::thrust_tbb
     LABELS unit)
+  sphdem_add_test(NAME sphdem_dem_thrust_tbb_coupled_tests
+    SOURCES main.cpp thrust_tbb_coupled_tests.cpp
+    LINK sphdem::thrust_tbb
+    LABELS verification)
 endif()
 
 # Built where nvcc is found; run on the GPU machine.

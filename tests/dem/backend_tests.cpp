@@ -1,7 +1,6 @@
 // The Hertz cases on the parallel host backend (the Serial runs are in contact_tests.cpp).
 #include <doctest/doctest.h>
 
-#include "coupled_suite.hpp"
 #include "hertz_suite.hpp"
 #if defined(SPHDEM_HAVE_TBB)
 #include "sphdem/exec/tbb.hpp"
@@ -25,10 +24,3 @@ TEST_CASE("tbb: Hertz wall impact equals serial to round-off and the analytic va
 }
 #endif
 
-#if defined(SPHDEM_HAVE_TBB)
-TEST_CASE("tbb: coupled soil + rock momentum conserved to round-off") {
-  const auto r = coupled::momentum<exec::Tbb>(150);
-  CHECK(r.rock_vx < 1.9);
-  CHECK(r.drift < 1e-12 * r.rock_momentum * 150);
-}
-#endif

@@ -4,11 +4,15 @@
 
 #include <cmath>
 
+#include "coupled_suite.hpp"
 #include "soil_bed.hpp"
 #include "sphdem/coupling/solver.hpp"
 #include "sphdem/dem/hertz_mindlin.hpp"
 #include "sphdem/dem/primitives.hpp"
 #include "sphdem/exec/serial.hpp"
+#if defined(SPHDEM_HAVE_TBB)
+#include "sphdem/exec/tbb.hpp"
+#endif
 #include "sphdem/kernel/kernels.hpp"
 #include "sphdem/soil/initial_stress.hpp"
 #include "sphdem/soil/linear_elastic.hpp"
@@ -92,3 +96,11 @@ TEST_CASE("coupled: a rock placed on a soil bed comes to rest without drift or b
   CHECK(std::abs(top + 0.1 - z_prev) < 0.5 * dx);  // rests on the surface, not sunk in
   CHECK(std::abs(b.x.x() - 0.3) < 1e-3);
 }
+
+#if defined(SPHDEM_HAVE_TBB)
+TEST_CASE("tbb: coupled soil + rock momentum conserved to round-off") {
+  const auto r = coupled::momentum<exec::Tbb>(150);
+  CHECK(r.rock_vx < 1.9);
+  CHECK(r.drift < 1e-12 * r.rock_momentum * 150);
+}
+#endif

@@ -1,6 +1,7 @@
 // The Hertz cases of benchmarks.md A on exec::Cuda (built with nvcc, run on the GPU machine).
 #include <doctest/doctest.h>
 
+#include "coupled_suite.hpp"
 #include "hertz_suite.hpp"
 #include "sphdem/exec/cuda.hpp"
 
@@ -31,4 +32,12 @@ TEST_CASE("cuda: Tsuji restitution within 1 % for e = 0.1, 0.5, 0.9 at 0.5 and 5
       MESSAGE("cuda tsuji e " << e << " v0 " << v0 << " -> " << r.restitution);
       CHECK(hertz::rel(r.restitution, e) < 0.01);
     }
+}
+
+TEST_CASE("cuda: coupled soil + rock momentum conserved to round-off") {
+  const auto r = coupled::momentum<exec::Cuda>(150);
+  MESSAGE("cuda coupled: momentum drift " << r.drift << " kg m/s (rock momentum " << r.rock_momentum << "), rock vx "
+                                          << r.rock_vx);
+  CHECK(r.rock_vx < 1.9);
+  CHECK(r.drift < 1e-12 * r.rock_momentum * 150);
 }

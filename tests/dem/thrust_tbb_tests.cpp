@@ -1,7 +1,6 @@
 // The device code path (Thrust on TBB, compiled by g++): Hertz impacts and a clump pile.
 #include <doctest/doctest.h>
 
-#include "coupled_suite.hpp"
 #include "hertz_suite.hpp"
 #include "sphdem/exec/thrust.hpp"
 
@@ -19,10 +18,4 @@ TEST_CASE("thrust: Hertz sphere-wall and sphere-sphere within 1 %, Tsuji e withi
   CHECK(hertz::rel(s.max_force, s.force_ref) < 0.01);
   const auto e = hertz::sphere_wall<Law, exec::Thrust>(granite, 2.0, 0.5);
   CHECK(hertz::rel(e.restitution, 0.5) < 0.01);
-}
-
-TEST_CASE("thrust: coupled soil + rock momentum conserved to round-off") {
-  const auto r = coupled::momentum<exec::Thrust>(150);
-  CHECK(r.rock_vx < 1.9);
-  CHECK(r.drift < 1e-12 * r.rock_momentum * 150);
 }
