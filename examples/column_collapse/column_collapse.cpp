@@ -82,8 +82,9 @@ ax.set_ylim(0, H0 * 1.3)
 ax.set_aspect("equal")
 ax.set_xlabel("x (m)"); ax.set_ylabel("y (m)")
 ax.legend(fontsize=7, loc="upper right", framealpha=0.9)
-ax.set_title("Column collapse a = %.2f, phi = %.1f deg: final height %.3f m, failure angle %.1f deg"
-             % (H0 / L0, phi, s["final_height_m"], s["failure_angle_deg"]), fontsize=9)
+ang = s["failure_angle_deg"]
+ax.set_title("Column collapse a = %.2f, phi = %.1f deg: final height %.3f m, failure angle %s"
+             % (H0 / L0, phi, s["final_height_m"], "%.1f deg" % ang if ang is not None else "n/a"), fontsize=9)
 fig.tight_layout()
 fig.savefig(out + "/profile.png", dpi=130)
 )PY";
