@@ -33,6 +33,7 @@
 #include <vector>
 
 #include "../common/landslide.hpp"
+#include "sphdem/dem/primitives.hpp"
 #include "sphdem/geometry/mass_properties.hpp"
 #include "sphdem/geometry/mesh.hpp"
 #include "sphdem/geometry/terrain.hpp"
@@ -71,7 +72,7 @@ constexpr double kG = 9.81;
 
 /// Slide geometry in the local plan frame.
 struct Slide {
-  Eigen::Vector2d center{285, 333};
+  Eigen::Vector2d center{435, 333};
   double azimuth_deg = 120;  ///< flow direction, from +x (east) counter-clockwise
   double half_length = 110, half_width = 95, depth = 70, exponent = 4;
   Eigen::Vector2d dir() const {
@@ -255,7 +256,7 @@ int run(int argc, char** argv) {
   const double force_interval = scene.get<double>("output.force_interval", 0.05);
   Slide slide;
   {
-    const auto c = scene.get_array("slide.center", {285.0, 333.0});
+    const auto c = scene.get_array("slide.center", {435.0, 333.0});
     if (c.size() != 2) throw std::invalid_argument("slide.center must be [x, y] (m, local frame)");
     slide.center = {c[0], c[1]};
   }
@@ -460,8 +461,58 @@ int run(int argc, char** argv) {
     dem.add_body(b);
     m_light = std::min(m_light, b.mass);
   }
-  // The terrain as one fixed DEM body: the top two lattice layers of the bedrock surface.
-  const auto terrain_dem = geometry::terrain_boundary_particles(bed, sdem, 2);
+  // Buildings: boxes aligned with the flow, standing on a foundation slab: a bounded planar
+  // DEM wall fitted (least squares) to the terrain under the footprint, 2 dx wider on each
+  // side. The terrain particles under the slab are left out, so the building rests on a
+  // plane instead of the lattice staircase of a coarse terrain.
+  const Eigen::Vector2d d2 = slide.dir(), l2 = slide.lateral();
+  const double front0_plan = slide.half_length;  // the ellipse's downslope tip
+  struct Slab {
+    Eigen::Vector3d origin, normal, u;
+    double half_u, half_w;
+  };
+  std::vector<Slab> slabs;
+  std::vector<Eigen::Matrix3d> rot;
+  for (auto& B : buildings) {
+    const double yaw = std::atan2(d2.y(), d2.x()) + B.yaw_deg * M_PI / 180;
+    const Eigen::Matrix3d Ry = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    const Eigen::Vector2d c = slide.center + d2 * (front0_plan + B.distance + 0.5 * B.size.x()) + l2 * B.offset;
+    Eigen::Matrix3d A = Eigen::Matrix3d::Zero();
+    Eigen::Vector3d rhs = Eigen::Vector3d::Zero();
+    for (int a = 0; a <= 8; ++a)
+      for (int b = 0; b <= 8; ++b) {
+        const Eigen::Vector3d q = Ry * Eigen::Vector3d((a / 8.0 - 0.5) * B.size.x(), (b / 8.0 - 0.5) * B.size.y(), 0);
+        const double z = bed.height(c.x() + q.x(), c.y() + q.y());
+        if (!std::isfinite(z))
+          throw std::invalid_argument("buildings." + B.name + ": footprint leaves the terrain; change distance/offset");
+        const Eigen::Vector3d row(c.x() + q.x(), c.y() + q.y(), 1);
+        A += row * row.transpose();
+        rhs += row * z;
+      }
+    const Eigen::Vector3d pl = A.ldlt().solve(rhs);  // z = pl.x x + pl.y y + pl.z
+    B.slope_deg = std::atan(std::hypot(pl.x(), pl.y())) * 180 / M_PI;
+    const Eigen::Vector3d n = Eigen::Vector3d(-pl.x(), -pl.y(), 1).normalized();
+    const Eigen::Matrix3d R = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), n).toRotationMatrix() * Ry;
+    const Eigen::Vector3d o(c.x(), c.y(), pl.x() * c.x() + pl.y() * c.y() + pl.z());
+    slabs.push_back({o, n, R * Eigen::Vector3d::UnitX(), 0.5 * B.size.x() + 2 * dx, 0.5 * B.size.y() + 2 * dx});
+    rot.push_back(R);
+    for (int k = 0; k < 4; ++k) {
+      const Eigen::Vector3d q = R * Eigen::Vector3d((k == 1 || k == 2 ? 0.5 : -0.5) * B.size.x(), (k >= 2 ? 0.5 : -0.5) * B.size.y(), 0);
+      B.corners[k] = {c.x() + q.x(), c.y() + q.y()};
+    }
+  }
+  // The terrain as one fixed DEM body: the top two lattice layers of the bedrock surface,
+  // less the particles under the slabs.
+  std::vector<Eigen::Vector3d> terrain_dem;
+  for (const auto& p : geometry::terrain_boundary_particles(bed, sdem, 2)) {
+    bool under = false;
+    for (const auto& sl : slabs) {
+      const Eigen::Vector3d rel = p - sl.origin;
+      const Eigen::Vector3d w = sl.normal.cross(sl.u);
+      under = under || (std::abs(rel.dot(sl.u)) <= sl.half_u && std::abs(rel.dot(w)) <= sl.half_w && rel.dot(sl.normal) < dx);
+    }
+    if (!under) terrain_dem.push_back(p);
+  }
   {
     dem::BodySpec t;
     t.name = "terrain";
@@ -474,89 +525,34 @@ int run(int argc, char** argv) {
     names.push_back(t.name);
     dem.add_body(t);
   }
-  // Buildings: boxes aligned with the flow, resting on the terrain particles.
-  const Eigen::Vector2d d2 = slide.dir(), l2 = slide.lateral();
-  const double front0_plan = slide.half_length;  // the ellipse's downslope tip
-  {
-    // terrain DEM particles bucketed by plan cell for the rest-height search
-    const double cell = 2 * sdem;
-    std::map<std::pair<long, long>, std::vector<int>> bucket;
-    for (std::size_t k = 0; k < terrain_dem.size(); ++k)
-      bucket[{std::lround(std::floor(terrain_dem[k].x() / cell)), std::lround(std::floor(terrain_dem[k].y() / cell))}]
-          .push_back(static_cast<int>(k));
-    for (auto& B : buildings) {
-      const double yaw = std::atan2(d2.y(), d2.x()) + B.yaw_deg * M_PI / 180;
-      const Eigen::Matrix3d R = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-      const Eigen::Vector2d c = slide.center + d2 * (front0_plan + B.distance + 0.5 * B.size.x()) + l2 * B.offset;
-      geometry::TriangleMesh m = model::box_mesh(-0.5 * B.size, 0.5 * B.size);
-      for (auto& v : m.vertices) v = R * v;
-      // footprint corners and mean slope
-      double zmax = -1e30;
-      for (int k = 0; k < 4; ++k) {
-        const Eigen::Vector3d q = R * Eigen::Vector3d((k == 1 || k == 2 ? 0.5 : -0.5) * B.size.x(), (k >= 2 ? 0.5 : -0.5) * B.size.y(), 0);
-        B.corners[k] = {c.x() + q.x(), c.y() + q.y()};
-        const double z = bed.height(c.x() + q.x(), c.y() + q.y());
-        if (!std::isfinite(z))
-          throw std::invalid_argument("buildings." + B.name + ": footprint leaves the terrain; change distance/offset");
-      }
-      // ground slope: least-squares plane through the terrain under the footprint
-      {
-        Eigen::Matrix3d A = Eigen::Matrix3d::Zero();
-        Eigen::Vector3d rhs = Eigen::Vector3d::Zero();
-        for (int a = 0; a <= 4; ++a)
-          for (int b = 0; b <= 4; ++b) {
-            const Eigen::Vector3d q = R * Eigen::Vector3d((a / 4.0 - 0.5) * B.size.x(), (b / 4.0 - 0.5) * B.size.y(), 0);
-            const Eigen::Vector3d row(c.x() + q.x(), c.y() + q.y(), 1);
-            A += row * row.transpose();
-            rhs += row * bed.height(row.x(), row.y());
-          }
-        const Eigen::Vector3d pl = A.ldlt().solve(rhs);
-        B.slope_deg = std::atan(std::hypot(pl.x(), pl.y())) * 180 / M_PI;
-      }
-      // particles at a trial height far above, then lowered onto the terrain spheres
-      const double z_trial = 1e4;
-      geometry::translate(m, Eigen::Vector3d(c.x(), c.y(), z_trial));
-      auto fill = geometry::lattice_fill_mesh(m, sdem);
-      if (fill.empty()) fill.push_back(Eigen::Vector3d(c.x(), c.y(), z_trial));
-      double drop = 1e30;  // largest downward shift without overlap
-      const double rs = sdem;  // both radii sdem / 2
-      for (const auto& p : fill) {
-        const long ci = std::lround(std::floor(p.x() / cell)), cj = std::lround(std::floor(p.y() / cell));
-        for (long a = ci - 1; a <= ci + 1; ++a)
-          for (long b = cj - 1; b <= cj + 1; ++b) {
-            const auto it = bucket.find({a, b});
-            if (it == bucket.end()) continue;
-            for (int k : it->second) {
-              const Eigen::Vector3d& q = terrain_dem[static_cast<std::size_t>(k)];
-              const double h2 = (p.head<2>() - q.head<2>()).squaredNorm();
-              if (h2 >= rs * rs) continue;
-              drop = std::min(drop, p.z() - q.z() - std::sqrt(rs * rs - h2));
-            }
-          }
-        zmax = std::max(zmax, bed.height(p.x(), p.y()));
-      }
-      if (drop > 1e29) throw std::runtime_error("buildings." + B.name + ": no terrain under it");
-      const Eigen::Vector3d shift(0, 0, -drop + 1e-3 * sdem);
-      geometry::translate(m, shift);
-      for (auto& p : fill) p += shift;
-      const auto props = geometry::mass_properties(m, B.weight / kG / (B.size.prod()));
-      B.center = props.centroid;
-      dem::BodySpec b;
-      b.name = B.name;
-      b.particles = fill;
-      b.particle_radius = 0.5 * sdem;
-      b.mass = props.mass;
-      b.com = props.centroid;
-      b.inertia = props.inertia;
-      b.young = building_young;
-      b.poisson = building_poisson;
-      b.building = true;
-      names.push_back(b.name);
-      B.id = dem.add_body(b);
-      m_light = std::min(m_light, b.mass);
-      std::fprintf(stderr, "[terrain_landslide] %s: %zu particles, mass %.3g kg, ground slope %.1f deg at (%.0f, %.0f)\n",
-                   B.name.c_str(), fill.size(), b.mass, B.slope_deg, c.x(), c.y());
-    }
+  for (const auto& sl : slabs) {
+    auto w = Sim::Dem::Wall::make(sl.origin, sl.normal, sl.half_u, sl.half_w, sl.u);
+    w.young = static_cast<Real>(building_young);
+    w.poisson = static_cast<Real>(building_poisson);
+    dem.add_wall(w);
+  }
+  for (std::size_t k = 0; k < buildings.size(); ++k) {
+    auto& B = buildings[k];
+    const auto& sl = slabs[k];
+    // Particles on the box's own lattice (bottom layer parallel to the slab), closed-form
+    // mass and inertia of the box with the density that gives the building's weight.
+    dem::BodySpec b = dem::box_body(sl.origin + sl.normal * (0.5 * B.size.z()), 0.5 * B.size, sdem,
+                                    B.weight / kG / B.size.prod(), rot[k], B.name);
+    double dmin = 1e30;  // then lowered (or lifted) along the normal onto the slab
+    for (const auto& p : b.particles) dmin = std::min(dmin, (p - sl.origin).dot(sl.normal));
+    const Eigen::Vector3d shift = sl.normal * (0.5 * sdem * (1 - 1e-3) - dmin);
+    for (auto& p : b.particles) p += shift;
+    b.com += shift;
+    b.particle_volume = 0;  // (2 r)^3, as the other DEM particles
+    B.center = b.com;
+    b.young = building_young;
+    b.poisson = building_poisson;
+    b.building = true;
+    names.push_back(b.name);
+    B.id = dem.add_body(b);
+    m_light = std::min(m_light, b.mass);
+    std::fprintf(stderr, "[terrain_landslide] %s: %zu particles, mass %.3g kg, ground slope %.1f deg at (%.0f, %.0f)\n",
+                 B.name.c_str(), b.particles.size(), b.mass, B.slope_deg, sl.origin.x(), sl.origin.y());
   }
   // DEM sub-step: t_c / 50 of the stiffest likely contact (the lightest body on the
   // terrain at 40 m/s, particle against particle: R* = r / 2).
@@ -621,7 +617,8 @@ int run(int argc, char** argv) {
   dem::ImpactRecorder<Sim::Dem> recorder(dem, force_interval);
   io::CsvWriter force_csv(scene.path("impact_force.csv"), {"t", "body", "fx", "fy", "fz", "f", "f_over_weight"});
   std::vector<std::string> series_cols = {"t", "front", "runout", "max_speed", "lost_particles"};
-  for (const auto& B : buildings) series_cols.push_back(B.name + "_disp");
+  for (const auto& B : buildings)
+    for (const char* c : {"_disp", "_x", "_y", "_z", "_tilt_deg"}) series_cols.push_back(B.name + c);
   io::CsvWriter series(scene.path("time_series.csv"), series_cols);
   io::Progress progress(t_end, "terrain_landslide");
   std::map<int, double> weight_of;
@@ -688,7 +685,15 @@ int run(int argc, char** argv) {
       const double fr = front_along(xs, kind, slide, bed, dx);
       std::vector<double> row = {t, fr, fr - front0, vmax, static_cast<double>(lost)};
       const auto bs = dem.bodies_host();
-      for (const auto& B : buildings) row.push_back(static_cast<double>((bs[B.id].x - b_start[B.id].x).norm()));
+      for (const auto& B : buildings) {
+        const auto& q = bs[B.id];
+        row.push_back(static_cast<double>((q.x - b_start[B.id].x).norm()));
+        for (int d = 0; d < 3; ++d) row.push_back(static_cast<double>(q.x[d]));
+        // tilt: angle between the body's z axis now and at the start
+        const Eigen::Vector3d z1 = dem::to_matrix(q.q).template cast<double>().col(2);
+        const Eigen::Vector3d z0 = dem::to_matrix(b_start[B.id].q).template cast<double>().col(2);
+        row.push_back(std::acos(std::clamp(z1.dot(z0), -1.0, 1.0)) * 180 / M_PI);
+      }
       series.row(row);
       next_series += 0.25;
     }
