@@ -157,6 +157,9 @@ int run(int argc, char** argv) {
   const double house_young = scene.get<double>("house.young", 30e9);
   const double house_poisson = scene.get<double>("house.poisson", 0.2);
   auto soil_p = soil_params(scene, kSoil, dx);
+  // Soil-body interface spring k (d0 - r) of the coupling (docs/theory/dem.md); < 0: E_soil dx.
+  const double interface_k = scene.get<double>("coupling.interface_stiffness", -1.0);
+  const double dem_steps_per_contact = scene.get<double>("numerics.dem_steps_per_contact", 50.0);
   const auto contact = contact_settings(scene);
   scene.reject_unknown();
   if (!(dx > 0)) throw std::invalid_argument("resolution.dx must be > 0, got " + std::to_string(dx));
@@ -184,6 +187,7 @@ int run(int argc, char** argv) {
   const auto base = base_polyline(slope, M.body);
 
   Sim sim(soil_p, contact);
+  sim.coupling().params().interface_stiffness = interface_k;
   auto& soil = sim.soil();
   std::vector<Point> pts, normals;
   for (const auto& p : M.soil) pts.push_back(p);
@@ -202,6 +206,15 @@ int run(int argc, char** argv) {
     normals.push_back(Point(0, p.y() < 0 ? 1 : -1, 0));
   }
   if (!pts.empty()) soil.add_wall(pts, soil::kFreeSlipWall, normals);
+  // The model ends 25 m beyond the toe: a free-slip end wall keeps soil and rocks that get
+  // that far from falling off the bedrock (the real ground goes on).
+  const double x_end = slope.section.surface.x_max();
+  pts.clear();
+  for (int i = 0; i < boundary_layers; ++i)
+    for (double y = -(boundary_layers - 0.5) * dx; y < M.width + boundary_layers * dx; y += dx)
+      for (double z = -(boundary_layers - 0.5) * dx; z < side_wall_height; z += dx)
+        pts.emplace_back(x_end + (i + 0.5) * dx, y, z);
+  soil.add_wall(pts, soil::kFreeSlipWall, Point(-1, 0, 0));
 
   auto& dem = sim.dem();
   const double r = 0.5 * dx;
@@ -233,16 +246,19 @@ int run(int argc, char** argv) {
     dem.add_wall(Sim::Dem::Wall::make(mid, Eigen::Vector3d(-t.y(), 0, t.x()), 0.5 * (b - a).norm() + r,
                                       0.5 * M.width + 4 * dx, Eigen::Vector3d(t.x(), 0, t.y())));
   }
+  dem.add_wall(Sim::Dem::Wall::make(Eigen::Vector3d(x_end, 0, 0), Eigen::Vector3d(-1, 0, 0)));
   dem.add_wall(Sim::Dem::Wall::make(Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(0, 1, 0)));
   dem.add_wall(Sim::Dem::Wall::make(Eigen::Vector3d(0, M.width, 0), Eigen::Vector3d(0, -1, 0)));
 
-  // DEM sub-step: t_c / 50 of the stiffest likely contact (a light rock on
+  // DEM sub-step: t_c / numerics.dem_steps_per_contact (50) of the stiffest likely contact (a light rock on
   // the house at 10 m/s, particle against particle: R* = r / 2).
   const double e_house = 1.0 / ((1 - rock_poisson * rock_poisson) / rock_young +
                                 (1 - house_poisson * house_poisson) / house_young);
   const double m_light = std::min(rock_mass_min, M.house->props.mass);
   const double tc = Contact::contact_time(e_house, 0.5 * r, 0.5 * m_light, 10.0);
-  sim.set_dem_dt(tc / 50);
+  if (!(dem_steps_per_contact >= 10))
+    throw std::invalid_argument("numerics.dem_steps_per_contact must be >= 10 (t_c / dt of the DEM sub-step)");
+  sim.set_dem_dt(tc / dem_steps_per_contact);
 
   // ---- initial state: K0 stress, damped settling with the bodies held -----------------------
   const double k0 = soil::k0_jaky<double>(soil_p.material.friction_deg);
@@ -325,6 +341,9 @@ int run(int argc, char** argv) {
   summary["rock_content_particles"] = M.content_particles;
   summary["rocks"] = M.rocks.size();
   summary["body_volume_m3"] = M.body_volume;
+  summary["slope_width_m"] = M.width;
+  summary["house_box_m"] = {slope.house_box().lo.x(), slope.house_box().lo.y(), slope.house_box().lo.z(),
+                            slope.house_box().hi.x(), slope.house_box().hi.y(), slope.house_box().hi.z()};
   summary["factor_of_safety"] = slope.factor_of_safety();
   summary["particles"] = soil.size() + dem.n_particles();
   summary["soil_particles"] = soil.soil_count();
