@@ -14,6 +14,7 @@
 #include "sphdem/coupling/solver.hpp"
 #include "sphdem/dem/hertz_mindlin.hpp"
 #include "sphdem/dem/impact_recorder.hpp"
+#include "sphdem/dem/mesh_body.hpp"
 #include "sphdem/dem/primitives.hpp"
 #include "sphdem/io/csv.hpp"
 #include "sphdem/io/driver.hpp"
@@ -23,6 +24,7 @@
 #include "sphdem/io/summary.hpp"
 #include "sphdem/io/vtk_series.hpp"
 #include "sphdem/kernel/kernels.hpp"
+#include "sphdem/model/rock_library.hpp"
 #include "sphdem/soil/drucker_prager.hpp"
 #include "sphdem/soil/initial_stress.hpp"
 #if defined(SPHDEM_HAVE_TBB)
@@ -41,12 +43,12 @@ namespace {
 const char* kDefaultScene = R"(# Soil and rocks slide down a 35 deg ramp onto a floor and hit a free block (the "house")
 [ramp]
 angle_deg = 35.0
-length = 1.6          # m along the slope, foot at x = 0
+length = 1.8          # m along the slope, foot at x = 0
 floor_length = 1.6    # m
 width = 0.5           # m, the channel between free-slip side walls
 side_height = 0.5     # m, height of the side walls
 [soil]
-length = 0.7          # m along the slope
+length = 1.0          # m along the slope
 height = 0.3          # m normal to the slope
 start = 0.1           # m from the top of the ramp
 density = 2000.0
@@ -56,7 +58,9 @@ friction_deg = 25.0
 cohesion = 0.0
 [rocks]
 count = 3
-radius = 0.1          # m
+shape = "scan"        # scan: scanned stones of data/rocks (scaled, randomly rotated) | sphere
+library = ""          # directory of the rock library; "" = the repository's data/rocks
+radius = 0.08         # m, equivalent-sphere radius
 density = 2700.0
 young = 1.0e9         # Pa (softer than granite, for the DEM step; contact forces scale as E^(2/5))
 poisson = 0.25
@@ -111,10 +115,11 @@ using Kernel = sphdem::kernel::WendlandC2<3, Real>;
 using V3 = Eigen::Vector3d;
 
 struct Inputs {
-  double angle = 35, ramp_len = 1.6, floor_len = 1.6, width = 0.5, side_height = 0.5;
-  double soil_len = 0.7, soil_h = 0.3, soil_start = 0.1, rho = 2000, young = 2e6, nu = 0.3, phi = 25, coh = 0;
+  double angle = 35, ramp_len = 1.8, floor_len = 1.6, width = 0.5, side_height = 0.5;
+  double soil_len = 1.0, soil_h = 0.3, soil_start = 0.1, rho = 2000, young = 2e6, nu = 0.3, phi = 25, coh = 0;
   int rocks = 3;
-  double rock_r = 0.1, rock_rho = 2700, rock_e = 1e9, rock_nu = 0.25;
+  std::string rock_shape = "scan", rock_lib;
+  double rock_r = 0.08, rock_rho = 2700, rock_e = 1e9, rock_nu = 0.25;
   int seed = 3;
   double house_dist = 0.35;
   std::vector<double> house_size{0.3, 0.4, 0.3};
@@ -148,22 +153,51 @@ int simulate(const Inputs& in, sphdem::io::Scene& scene) {
   const V3 top = -in.ramp_len * down;  // ramp top; the foot is the origin
   auto ramp_point = [&](double a, double b, double c) { return V3(top + a * down + b * across + c * nrm); };
 
-  // Rocks: random non-overlapping spheres inside the soil block (ramp frame).
+  // Rocks: scanned stones (scaled to the equivalent radius, randomly rotated) or spheres, placed
+  // at random without overlap inside the soil block (ramp frame); `bound` is each rock's
+  // bounding radius about its centroid.
   std::mt19937 rng(static_cast<unsigned>(in.seed));
+  std::mt19937_64 rng64(static_cast<unsigned>(in.seed));
+  std::vector<geometry::TriangleMesh> rock_mesh;
+  std::vector<double> bound;
+  if (in.rock_shape == "scan" && in.rocks > 0) {
+    const auto lib = in.rock_lib.empty() ? model::load_rock_library() : model::load_rock_library(in.rock_lib);
+    for (int r = 0; r < in.rocks; ++r) {
+      geometry::TriangleMesh m = lib.shapes[(static_cast<std::size_t>(in.seed) + r) % lib.shapes.size()].mesh;
+      geometry::scale_to_equivalent_diameter(m, 2 * in.rock_r);
+      geometry::recentre(m);
+      geometry::transform(m, geometry::random_rotation(rng64).toRotationMatrix(), V3::Zero());
+      double b = 0;
+      for (const auto& v : m.vertices) b = std::max(b, v.norm());
+      rock_mesh.push_back(std::move(m));
+      bound.push_back(b);
+    }
+  } else {
+    bound.assign(in.rocks, in.rock_r);
+  }
   std::vector<V3> rock_c;
-  const double margin = in.rock_r + 0.5 * dx;
   for (int tries = 0; static_cast<int>(rock_c.size()) < in.rocks && tries < 10000; ++tries) {
+    const double margin = bound[rock_c.size()] + 0.5 * dx;
     std::uniform_real_distribution<double> ua(in.soil_start + margin, in.soil_start + in.soil_len - margin);
     std::uniform_real_distribution<double> ub(margin, in.width - margin);
     std::uniform_real_distribution<double> uc(margin, std::max(margin, in.soil_h - margin));
     const V3 c = ramp_point(ua(rng), ub(rng), uc(rng));
     bool ok = true;
-    for (const auto& o : rock_c) ok = ok && (o - c).norm() > 2 * in.rock_r + dx;
+    for (std::size_t o = 0; o < rock_c.size(); ++o) ok = ok && (rock_c[o] - c).norm() > bound[o] + bound[rock_c.size()] + dx;
     if (ok) rock_c.push_back(c);
   }
   if (static_cast<int>(rock_c.size()) < in.rocks)
     throw std::invalid_argument("rocks.count = " + std::to_string(in.rocks) + " rocks of radius " +
                                 std::to_string(in.rock_r) + " m do not fit in the soil block");
+  for (std::size_t r = 0; r < rock_mesh.size(); ++r) geometry::translate(rock_mesh[r], rock_c[r]);
+  auto in_rock = [&](const V3& p) {
+    for (std::size_t r = 0; r < rock_c.size(); ++r) {
+      if ((p - rock_c[r]).norm() > bound[r] + 0.5 * dx) continue;
+      if (rock_mesh.empty()) return true;
+      if (geometry::contains(rock_mesh[r], p) || geometry::distance_to_surface(rock_mesh[r], p) < 0.5 * dx) return true;
+    }
+    return false;
+  };
 
   // Soil particles on the ramp-frame lattice, minus those inside rocks.
   std::vector<V3> soil_pts;
@@ -173,9 +207,7 @@ int simulate(const Inputs& in, sphdem::io::Scene& scene) {
     for (int j = 0; j < nb; ++j)
       for (int i = 0; i < na; ++i) {
         const V3 p = ramp_point(in.soil_start + (i + 0.5) * dx, (j + 0.5) * dx, (k + 0.5) * dx);
-        bool inside = false;
-        for (const auto& c : rock_c) inside = inside || (p - c).norm() < in.rock_r + 0.5 * dx;
-        if (!inside) soil_pts.push_back(p);
+        if (!in_rock(p)) soil_pts.push_back(p);
       }
   s.soil().add_soil(soil_pts);
   // Soil boundary particles: 3 layers under the ramp and the floor (overlapping at the foot so
@@ -229,7 +261,8 @@ int simulate(const Inputs& in, sphdem::io::Scene& scene) {
   dem.add_wall(dem::PlanarWall<Real>::make(V3(0, in.width, 0), V3(0, -1, 0)));
   double min_share = 1e300;
   for (std::size_t r = 0; r < rock_c.size(); ++r) {
-    auto b = dem::sphere_body(rock_c[r], in.rock_r, dx, in.rock_rho, "rock" + std::to_string(r));
+    auto b = rock_mesh.empty() ? dem::sphere_body(rock_c[r], in.rock_r, dx, in.rock_rho, "rock" + std::to_string(r))
+                               : dem::mesh_body(rock_mesh[r], in.rock_rho, dx, dem::MeshFill::solid, "rock" + std::to_string(r));
     b.young = in.rock_e;
     b.poisson = in.rock_nu;
     min_share = std::min(min_share, b.mass / b.particles.size());
@@ -371,6 +404,8 @@ int run(int argc, char** argv) {
   in.coh = scene.get<double>("soil.cohesion", in.coh);
   in.rocks = scene.get<int>("rocks.count", in.rocks);
   in.rock_r = scene.get<double>("rocks.radius", in.rock_r);
+  in.rock_shape = scene.get<std::string>("rocks.shape", in.rock_shape);
+  in.rock_lib = scene.get<std::string>("rocks.library", in.rock_lib);
   in.rock_rho = scene.get<double>("rocks.density", in.rock_rho);
   in.rock_e = scene.get<double>("rocks.young", in.rock_e);
   in.rock_nu = scene.get<double>("rocks.poisson", in.rock_nu);
@@ -406,6 +441,8 @@ int run(int argc, char** argv) {
   positive("time.dem_steps_per_contact", in.dem_spc);
   if (!(in.angle > 0 && in.angle < 90)) throw std::invalid_argument("ramp.angle_deg must be in (0, 90), got " + std::to_string(in.angle));
   if (in.rocks < 0) throw std::invalid_argument("rocks.count must be >= 0");
+  if (in.rock_shape != "scan" && in.rock_shape != "sphere")
+    throw std::invalid_argument("rocks.shape must be \"scan\" or \"sphere\", got \"" + in.rock_shape + "\"");
   if (in.house_size.size() != 3) throw std::invalid_argument("house.size must be an array of 3 lengths (m)");
   for (double v : in.house_size) positive("house.size", v);
   if (in.soil_start + in.soil_len > in.ramp_len)
