@@ -160,31 +160,25 @@ TEST_CASE("rock sizes: sum to the target exactly, all within the size range") {
   CHECK_THROWS_AS(model::detail::draw_rock_sizes(1.0, 1.5, 2.5, r2), std::invalid_argument);  // below one rock
 }
 
-TEST_CASE("rock size as the longest principal extent: sizes in range, content exact, more rocks") {
-  const Slope3D s = default_paper_slope();
-  RockOptions ro;
-  ro.content = 0.05;
-  ro.seed = 2;
-  ro.size_definition = SizeDefinition::Longest;
-  ParticleOptions po;
-  po.dx = 0.5;
-  po.side_walls = false;
-  const MixtureModel M = build_mixture(s, library(), ro, po);
-  CHECK(rel_err(M.content_mesh, 0.05) < 1e-9);
-  RockOptions eq = ro;
-  eq.size_definition = SizeDefinition::Equivalent;
-  const auto n_eq = place_rocks(M.body, library(), eq, 0.25).size();
-  CHECK(M.rocks.size() > n_eq);  // same range, smaller rocks by volume
-  for (const auto& r : M.rocks) {
-    // Longest extent along the principal axes of the placed (scaled, rotated) rock.
-    Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e300), hi = -lo;
-    for (const auto& v : r.part.mesh.vertices) {
-      const Eigen::Vector3d q = r.part.props.principal_axes.transpose() * (v - r.part.props.centroid);
-      lo = lo.cwiseMin(q);
-      hi = hi.cwiseMax(q);
+TEST_CASE("rock size as the longest principal extent: drawn sizes in range, volumes add up") {
+  const auto& lib = library();
+  std::mt19937_64 rng(5);
+  for (double target : {16.74, 33.48, 50.23}) {
+    const auto rocks = model::detail::draw_rocks_longest(target, 1.5, 2.5, lib, rng);
+    double v = 0;
+    for (const auto& r : rocks) {
+      CHECK(r.size >= 1.5 - 1e-9);
+      CHECK(r.size <= 2.5 + 1e-9);
+      const auto& sh = lib.shapes[static_cast<std::size_t>(r.shape)];
+      const double L = model::detail::longest_extent(sh);
+      CHECK(r.volume == doctest::Approx(sh.props.volume * std::pow(r.size / L, 3)).scale(0).epsilon(1e-9));
+      v += r.volume;
     }
-    CHECK((hi - lo).maxCoeff() == doctest::Approx(r.size).scale(0).epsilon(1e-6));
-    CHECK(r.size >= 1.5 - 1e-9);
-    CHECK(r.size <= 2.5 + 1e-9);
+    CHECK(rel_err(v, target) < 1e-12);
   }
+  // A 1 x 2 x 4 box: longest principal extent 4.
+  RockShape box;
+  box.mesh = model::box_mesh(Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(1, 2, 4));
+  box.props = geometry::mass_properties(box.mesh);
+  CHECK(model::detail::longest_extent(box) == doctest::Approx(4.0));
 }

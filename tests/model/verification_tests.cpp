@@ -155,3 +155,33 @@ TEST_CASE("rock size as the longest principal extent: 5/10/15 %, content error <
     CHECK(e_part < 0.005);
   }
 }
+
+TEST_CASE("rock size as the longest principal extent: placed sizes in range, more rocks than by volume") {
+  const RockLibrary lib = load_rock_library();
+  const Slope3D s = default_paper_slope();
+  RockOptions ro;
+  ro.content = 0.05;
+  ro.seed = 2;
+  ro.size_definition = SizeDefinition::Longest;
+  ParticleOptions po;
+  po.dx = 0.5;
+  po.side_walls = false;
+  const MixtureModel M = build_mixture(s, lib, ro, po);
+  CHECK(std::abs(M.content_mesh - 0.05) / 0.05 < 1e-9);
+  RockOptions eq = ro;
+  eq.size_definition = SizeDefinition::Equivalent;
+  const auto n_eq = place_rocks(M.body, lib, eq, 0.25).size();
+  CHECK(M.rocks.size() > n_eq);  // same range, smaller rocks by volume
+  for (const auto& r : M.rocks) {
+    // Longest extent along the principal axes of the placed (scaled, rotated) rock.
+    Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e300), hi = -lo;
+    for (const auto& v : r.part.mesh.vertices) {
+      const Eigen::Vector3d q = r.part.props.principal_axes.transpose() * (v - r.part.props.centroid);
+      lo = lo.cwiseMin(q);
+      hi = hi.cwiseMax(q);
+    }
+    CHECK((hi - lo).maxCoeff() == doctest::Approx(r.size).scale(0).epsilon(1e-6));
+    CHECK(r.size >= 1.5 - 1e-9);
+    CHECK(r.size <= 2.5 + 1e-9);
+  }
+}
