@@ -81,7 +81,7 @@ TEST_CASE("DEM sub-cycling: same impact as one global step, at a fraction of the
   for (const auto* r : {&g, &c, &c2})
     MESSAGE((r == &g ? "global   " : r == &c ? "subcycled" : "sub x4 dt") << ": soil steps " << r->soil_steps
             << ", DEM steps " << r->dem_steps << ", wall " << r->wall << " s, B v(t_end) " << r->vb << " m/s, A v "
-            << r->va << ", A z " << r->za << ", peak B contact force " << r->fmax << " N, contact " << r->t_contact << " s");
+            << r->va << ", A z " << r->za << ", peak B contact force " << r->fmax << " N");
   MESSAGE("cost ratio global/subcycled " << g.wall / c.wall << "; B v(t_end) rel. diff " << std::abs(c.vb - g.vb) / std::abs(g.vb)
                                           << ", peak force rel. diff " << std::abs(c.fmax - g.fmax) / g.fmax);
   CHECK(g.vb > 0.2);  // B was thrown back up (with A, off the soil)
