@@ -201,6 +201,22 @@ inline double soil_front(Sim& sim, double z_floor = -1e300, int min_count = 5) {
   return xs[k];
 }
 
+/// The q-quantile (0..1) of the soil particles' speed above `z_floor`: a speed that a
+/// few splashing particles do not set (max_speed does).
+inline double soil_speed_quantile(Sim& sim, double q, double z_floor = -1e300) {
+  auto& s = sim.soil();
+  const auto x = Exec::to_host(s.x());
+  const auto v = Exec::to_host(s.v());
+  const auto kind = Exec::to_host(s.kind());
+  std::vector<double> speeds;
+  for (std::size_t i = 0; i < x.size(); ++i)
+    if (kind[i] == soil::kSoil && x[i][2] >= z_floor) speeds.push_back(v[i].norm());
+  if (speeds.empty()) return 0;
+  const auto k = static_cast<std::size_t>(std::min<double>(speeds.size() - 1, std::floor(q * speeds.size())));
+  std::nth_element(speeds.begin(), speeds.begin() + k, speeds.end());
+  return speeds[k];
+}
+
 /// Lowest z of the fixed boundary particles: soil below it has left the domain.
 inline double bedrock_floor(Sim& sim) {
   auto& s = sim.soil();

@@ -157,9 +157,12 @@ int run(int argc, char** argv) {
   const double house_young = scene.get<double>("house.young", 30e9);
   const double house_poisson = scene.get<double>("house.poisson", 0.2);
   auto soil_p = soil_params(scene, kSoil, dx);
-  // Soil-body interface spring k (d0 - r) of the coupling (docs/theory/dem.md); < 0: E_soil dx.
+  // Soil-body interface spring k (d0 - r) of the coupling (docs/theory/dem.md), N/m; < 0:
+  // 0.1 E_soil dx. The coupling's own default, E_soil dx, ejects soil particles caught between
+  // a rock and the house at tens of m/s here (docs/results.md).
   const double interface_k = scene.get<double>("coupling.interface_stiffness", -1.0);
-  const double dem_steps_per_contact = scene.get<double>("numerics.dem_steps_per_contact", 50.0);
+  // DEM sub-steps per Hertz contact time: 50 let rocks gain speed in rock-house impacts.
+  const double dem_steps_per_contact = scene.get<double>("numerics.dem_steps_per_contact", 250.0);
   const auto contact = contact_settings(scene);
   scene.reject_unknown();
   if (!(dx > 0)) throw std::invalid_argument("resolution.dx must be > 0, got " + std::to_string(dx));
@@ -187,7 +190,7 @@ int run(int argc, char** argv) {
   const auto base = base_polyline(slope, M.body);
 
   Sim sim(soil_p, contact);
-  sim.coupling().params().interface_stiffness = interface_k;
+  sim.coupling().params().interface_stiffness = interface_k >= 0 ? interface_k : 0.1 * soil_p.material.young * dx;
   auto& soil = sim.soil();
   std::vector<Point> pts, normals;
   for (const auto& p : M.soil) pts.push_back(p);
@@ -286,10 +289,11 @@ int run(int argc, char** argv) {
   out.write(sim, 0.0);
   dem::ImpactRecorder<Sim::Dem> recorder(dem, force_interval);
   io::CsvWriter force_csv(scene.path("impact_force.csv"), {"t", "fx", "fy", "fz", "f"});
-  io::CsvWriter series(scene.path("time_series.csv"), {"t", "front_x", "max_speed", "house_x", "house_tilt_deg", "escaped", "body_max_speed"});
+  io::CsvWriter series(scene.path("time_series.csv"), {"t", "front_x", "max_speed", "house_x", "house_tilt_deg", "escaped", "body_max_speed",
+                                                            "soil_speed_p99"});
   io::Progress progress(t_end, "slope_house");
   std::size_t written = 0;
-  double vmax = 0, next_frame = t_end / frames, next_series = 0;
+  double vmax = 0, vmax_p99 = 0, next_frame = t_end / frames, next_series = 0;
   const Eigen::Vector3d house_x0 = bodies0[house_id].x.template cast<double>();
   long steps = 0;
   while (soil.time() - t0 < t_end * (1 - 1e-9)) {
@@ -307,8 +311,10 @@ int run(int argc, char** argv) {
     }
     if (t >= next_series) {
       const auto b = dem.bodies_host()[house_id];
+      const double p99 = soil_speed_quantile(sim, 0.99, z_floor);
       series.row({t, soil_front(sim, z_floor), max_speed(sim, z_floor), static_cast<double>(b.x.x()), tilt_deg(b),
-                  static_cast<double>(escaped_count(sim, z_floor)), body_max_speed(sim)});
+                  static_cast<double>(escaped_count(sim, z_floor)), body_max_speed(sim), p99});
+      vmax_p99 = std::max(vmax_p99, p99);
       next_series += force_interval * 5;
     }
     if (t >= next_frame * (1 - 1e-9)) {
@@ -333,6 +339,7 @@ int run(int argc, char** argv) {
   summary["escaped_particles"] = escaped_count(sim, z_floor);
   summary["toe_x_m"] = slope.toe_x;
   summary["max_speed_mps"] = vmax;
+  summary["soil_speed_p99_max_mps"] = vmax_p99;
   summary["house_displacement_m"] = (bodies[house_id].x.template cast<double>() - house_x0).norm();
   summary["house_tilt_deg"] = tilt_deg(bodies[house_id]);
   summary["house_mass_kg"] = M.house->props.mass;
