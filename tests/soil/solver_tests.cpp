@@ -34,15 +34,21 @@ typename S::Params sand_params(double dx) {
   return p;
 }
 
-/// A small Bui column (coarse), run for `steps` stable steps.
+/// A small column (10 x 5 particles; kept tiny so the sanitizer build runs it in seconds).
+soil::ColumnGeometry<double> tiny_column(double dx) {
+  soil::ColumnGeometry<double> g;
+  g.width = 0.1;
+  g.height = 0.05;
+  g.dx = dx;
+  g.floor_length = 0.2;
+  return g;
+}
+
 template <class S>
 S small_collapse(int steps, double dx = 0.01) {
   S s(sand_params<S>(dx));
-  soil::ColumnGeometry<double> g;
-  g.dx = dx;
-  g.floor_length = 0.3;
-  soil::build_column(s, g);
-  soil::set_geostatic_stress(s, [](const auto&) { return 0.1; }, soil::k0_elastic(0.3));
+  soil::build_column(s, tiny_column(dx));
+  soil::set_geostatic_stress(s, [](const auto&) { return 0.05; }, soil::k0_elastic(0.3));
   for (int k = 0; k < steps; ++k) s.step(s.stable_dt());
   return s;
 }
@@ -101,14 +107,11 @@ TEST_CASE("add_external runs after the soil accelerations are in accel() and bef
 }
 
 TEST_CASE("walls stay fixed; soil does not pass through them in a short collapse") {
-  auto s = small_collapse<Solver2<exec::Serial>>(300);
+  auto s = small_collapse<Solver2<exec::Serial>>(150);
   const auto x = s.x();
   const auto k = s.kind();
-  soil::ColumnGeometry<double> g;
-  g.dx = 0.01;
-  g.floor_length = 0.3;
   Solver2<exec::Serial> ref(sand_params<Solver2<exec::Serial>>(0.01));
-  soil::build_column(ref, g);
+  soil::build_column(ref, tiny_column(0.01));
   int soil_n = 0;
   for (std::size_t i = 0; i < x.size(); ++i) {
     if (k[i] == soil::kSoil) {
@@ -132,8 +135,8 @@ TEST_CASE("stabiliser options compile, run and change the result only when on") 
   static_assert(!Plain::has_xsph && !Plain::has_artificial_stress && !Plain::has_density_diffusion);
   // Options that are off cost no storage.
   static_assert(sizeof(Plain) < sizeof(All));
-  auto a = small_collapse<Plain>(200);
-  auto b = small_collapse<All>(200);
+  auto a = small_collapse<Plain>(60);
+  auto b = small_collapse<All>(60);
   double diff = 0;
   for (Index i = 0; i < a.size(); ++i) diff = std::max(diff, (a.x()[i] - b.x()[i]).norm());
   CHECK(diff > 1e-9);
@@ -146,14 +149,11 @@ TEST_CASE("softening state is stored only when the model needs it") {
   static_assert(!P::needs_plastic_strain && E::needs_plastic_strain);
   static_assert(sizeof(P) < sizeof(E));
   E::Params p = sand_params<E>(0.01);
-  p.material.cohesion = 2e3;
-  p.material.softening = {500.0, 15.0, 20.0, 20.0};
+  p.material.cohesion = 50;
+  p.material.softening = {10.0, 15.0, 20.0, 20.0};
   E s(p);
-  soil::ColumnGeometry<double> g;
-  g.dx = 0.01;
-  g.floor_length = 0.3;
-  soil::build_column(s, g);
-  for (int k = 0; k < 300; ++k) s.step(s.stable_dt());
+  soil::build_column(s, tiny_column(0.01));
+  for (int k = 0; k < 100; ++k) s.step(s.stable_dt());
   double kmax = 0;
   for (double k : s.kappa_host()) kmax = std::max(kmax, k);
   CHECK(kmax > 0);
@@ -176,8 +176,8 @@ TEST_CASE("bad solver input is refused naming the input") {
 
 #if defined(SPHDEM_HAVE_TBB)
 TEST_CASE("Tbb and Serial give the same collapse") {
-  auto a = small_collapse<Solver2<exec::Serial>>(200);
-  auto b = small_collapse<Solver2<exec::Tbb>>(200);
+  auto a = small_collapse<Solver2<exec::Serial>>(100);
+  auto b = small_collapse<Solver2<exec::Tbb>>(100);
   double diff = 0;
   for (Index i = 0; i < a.size(); ++i) diff = std::max(diff, (a.x()[i] - b.x()[i]).norm());
   CHECK(diff <= 1e-12);
