@@ -26,12 +26,14 @@ std::vector<Vec<double, Dim>> run(int steps, double& runout, double& moved) {
   p.density = 2650;
   p.dx = Dim == 2 ? 0.01 : 0.02;
   S s(p);
-  soil::ColumnGeometry<double> g;
+  soil::ColumnGeometry<double> g;  // small, so the sanitizer build runs it in seconds
   g.dx = p.dx;
-  g.floor_length = 0.3;
-  g.depth = 0.06;
+  g.width = 0.1;
+  g.height = Dim == 2 ? 0.05 : 0.06;
+  g.depth = 0.04;
+  g.floor_length = 0.2;
   const auto x0 = soil::build_column(s, g);
-  soil::set_geostatic_stress(s, [](const auto&) { return 0.1; }, 0.5);
+  soil::set_geostatic_stress(s, [&](const auto&) { return g.height; }, 0.5);
   for (int k = 0; k < steps; ++k) s.step(s.stable_dt());
   auto x = Exec::to_host(s.x());
   x.resize(x0.size());
@@ -44,17 +46,17 @@ std::vector<Vec<double, Dim>> run(int steps, double& runout, double& moved) {
 
 TEST_CASE("Thrust-on-TBB and Tbb soil solvers agree (2D and 3D collapse)") {
   double ra = 0, rb = 0, moved = 0;
-  const auto a = run<exec::Tbb, 2>(250, ra, moved);
-  const auto b = run<exec::Thrust, 2>(250, rb, moved);
+  const auto a = run<exec::Tbb, 2>(150, ra, moved);
+  const auto b = run<exec::Thrust, 2>(150, rb, moved);
   REQUIRE(a.size() == b.size());
   double diff = 0;
   for (std::size_t i = 0; i < a.size(); ++i) diff = std::max(diff, (a[i] - b[i]).norm());
   CHECK(diff <= 1e-10);
   CHECK(ra == doctest::Approx(rb).epsilon(1e-9));
-  CHECK(moved > 1e-3);  // the column has started to collapse
+  CHECK(moved > 2e-4);  // not a trivial comparison: the column has started to move
   double r3a = 0, r3b = 0;
-  const auto c = run<exec::Tbb, 3>(80, r3a, moved);
-  const auto d = run<exec::Thrust, 3>(80, r3b, moved);
+  const auto c = run<exec::Tbb, 3>(50, r3a, moved);
+  const auto d = run<exec::Thrust, 3>(50, r3b, moved);
   double diff3 = 0;
   for (std::size_t i = 0; i < c.size(); ++i) diff3 = std::max(diff3, (c[i] - d[i]).norm());
   CHECK(diff3 <= 1e-10);
