@@ -25,6 +25,7 @@
 #endif
 #include <algorithm>
 #include <array>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -243,6 +244,7 @@ if os.path.exists(ts):
 )PY";
 
 int run(int argc, char** argv) {
+  const auto t_start = std::chrono::steady_clock::now();
   auto scene = io::Scene::from_args(argc, argv, "terrain_landslide", kDefaultScene);
   const std::string terrain_file = scene.get<std::string>(
       "terrain.file", (std::filesystem::path(kExampleDir) / "terrain" / "avaWog_landslide.asc").string());
@@ -633,10 +635,11 @@ int run(int argc, char** argv) {
   const auto kind = Exec::to_host(soil.kind());
   const double front0 = front_along(xs, kind, slide, bed, dx);
   std::vector<double> vmax_p(xs.size(), 0.0);
-  double vmax = 0;
+  double vmax = 0, vmax_building = 0;
   long lost = 0;
   // Peak speeds of soil particles still on the terrain (a particle that left the raster
-  // falls freely and is counted in lost_particles instead), and of the free bodies.
+  // falls freely and is counted in lost_particles instead) and of the rocks; the
+  // buildings' speeds apart.
   auto sample_speeds = [&]() {
     xs = Exec::to_host(soil.x());
     const auto v = Exec::to_host(soil.v());
@@ -651,8 +654,10 @@ int run(int argc, char** argv) {
       vmax_p[i] = std::max(vmax_p[i], s);
       vmax = std::max(vmax, s);
     }
-    for (const auto& b : dem.bodies_host())
-      if (!b.fixed) vmax = std::max(vmax, static_cast<double>(b.v.norm()));
+    // landslide material = soil + rocks; the buildings' own speeds are kept apart
+    const auto bs = dem.bodies_host();
+    for (std::size_t k = 0; k < rocks.size(); ++k) vmax = std::max(vmax, static_cast<double>(bs[k].v.norm()));
+    for (const auto& B : buildings) vmax_building = std::max(vmax_building, static_cast<double>(bs[B.id].v.norm()));
   };
   std::size_t written = 0;
   double next_frame = t_end / frames, next_series = 0;
@@ -722,7 +727,14 @@ int run(int argc, char** argv) {
   summary["runout_m"] = front1 - front0;
   summary["front_initial_m"] = front0;
   summary["front_final_m"] = front1;
-  summary["max_speed_mps"] = vmax;
+  summary["max_speed_mps"] = vmax;  // soil on the terrain and rocks
+  summary["building_max_speed_mps"] = vmax_building;
+  {
+    // the 5th-largest per-particle peak speed: the same robustness rule as the front
+    std::vector<double> vs(vmax_p.begin(), vmax_p.end());
+    std::sort(vs.begin(), vs.end(), std::greater<double>());
+    summary["soil_speed_5th_mps"] = vs.size() >= 5 ? vs[4] : (vs.empty() ? 0.0 : vs.back());
+  }
   summary["lost_particles"] = lost;
   summary["slide_volume_m3"] = body.volume_;
   summary["slide_downslope_azimuth_deg"] = downslope_az;
@@ -778,7 +790,8 @@ int run(int argc, char** argv) {
   summary["backend"] = Exec::name;
   summary["scalar"] = "double";
   summary["terrain_origin_world"] = {top.origin.x(), top.origin.y(), top.origin.z()};
-  summary["wall_s"] = summary.elapsed_s();
+  summary["wall_s"] = summary.elapsed_s();  // the time loop (as slope_house)
+  summary["total_wall_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();  // + model building, settling
   summary.write();
   io::run_python_code(kPlot, scene.path("plot_terrain_landslide.py"), {scene.out_dir(), std::to_string(dx)});
   std::printf("terrain_landslide: runout %.4g m, max speed %.3g m/s", front1 - front0, vmax);
