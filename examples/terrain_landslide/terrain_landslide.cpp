@@ -273,7 +273,7 @@ int run(int argc, char** argv) {
   ro.seed = static_cast<std::uint64_t>(scene.get<int>("rocks.seed", 1));
   ro.size_min = scene.get<double>("rocks.size_min", 15.0);
   ro.size_max = scene.get<double>("rocks.size_max", 25.0);
-  ro.density = scene.get<double>("rocks.density", 2700.0);
+  ro.density = scene.get<double>("rocks.density", 2731.7);  // paper Table 2 (as Study 1)
   const double large_min = scene.get<double>("rocks.large_size_min", 30.0);
   const double large_max = scene.get<double>("rocks.large_size_max", 50.0);
   const double large_fraction = scene.get<double>("rocks.large_fraction", 0.5);
