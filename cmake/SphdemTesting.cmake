@@ -2,6 +2,10 @@
 # One doctest executable per call, registered in CTest with the given labels.
 function(sphdem_add_test)
   cmake_parse_arguments(T "" "NAME" "SOURCES;LINK;LABELS" ${ARGN})
+  # The sanitizer build runs only the unit tests: don't spend CI time building the rest.
+  if(SPHDEM_SANITIZE AND NOT "unit" IN_LIST T_LABELS)
+    return()
+  endif()
   add_executable(${T_NAME} ${T_SOURCES})
   target_link_libraries(${T_NAME} PRIVATE sphdem::sphdem doctest::doctest sphdem_project_options ${T_LINK})
   add_test(NAME ${T_NAME} COMMAND ${T_NAME})

@@ -26,7 +26,11 @@ export -f job
 export bin runs
 export extra_str="${extra[*]:-}"
 start=$(date +%s)
-for c in ${STUDY_CONTENTS:-0.0 0.05 0.10 0.15}; do for s in $(seq 1 "${STUDY_SEEDS:-10}"); do echo "$c $s"; done; done |
-  xargs -P "$par" -L 1 bash -c 'job $0 $1'
+# Seeds outer, contents inner: a run stopped by STUDY_TIME_LIMIT (s) still covers every content.
+limit=()
+[ -n "${STUDY_TIME_LIMIT:-}" ] && limit=(timeout "$STUDY_TIME_LIMIT")
+for s in $(seq 1 "${STUDY_SEEDS:-10}"); do for c in ${STUDY_CONTENTS:-0.0 0.05 0.10 0.15}; do echo "$c $s"; done; done |
+  "${limit[@]}" xargs -P "$par" -L 1 bash -c 'job $0 $1' || echo "stopped at the time limit"
 echo "study wall time: $(( $(date +%s) - start )) s on $(nproc) cores"
-tar czf "${OUT:-.}/study_runs.tgz" $runs/*/summary.json $runs/*/impact_force.csv $runs/*/time_series.csv $runs/*.log
+tar czf "${OUT:-.}/study_runs.tgz" $runs/*/summary.json $runs/*/impact_force.csv $runs/*/time_series.csv $runs/*.log \
+  2> /dev/null || true

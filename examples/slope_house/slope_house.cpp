@@ -50,30 +50,43 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 out = sys.argv[1]
 toe = float(sys.argv[2])
+x_end = float(sys.argv[3]) if len(sys.argv) > 3 else None
+z_floor = float(sys.argv[4]) if len(sys.argv) > 4 else -1e300
 def load(path):
     rows = list(csv.DictReader(open(path)))
     return rows
+def kept(rows):
+    # Particles that fell through the bedrock are left out (counted in the title).
+    return [r for r in rows if float(r["z"]) >= z_floor]
 snaps = sorted(glob.glob(os.path.join(out, "snapshots", "soil_*.csv")))
 if snaps:
+    first = load(snaps[0])
+    xlo = min(float(r["x"]) for r in first) - 2
+    xhi = x_end + 1 if x_end else max(float(r["x"]) for r in first) + 20
+    zlo, zhi = -2, max(float(r["z"]) for r in first) + 2
     pick = [snaps[int(round(k * (len(snaps) - 1) / 3.0))] for k in range(4)]
-    fig, axes = plt.subplots(4, 1, figsize=(9, 10), sharex=True)
-    vmax = max(max(float(r["speed"]) for r in load(p)) for p in pick) or 1.0
+    fig, axes = plt.subplots(4, 1, figsize=(10, 9), sharex=True)
+    vmax = max(max(float(r["speed"]) for r in kept(load(p))) for p in pick) or 1.0
     for ax, path in zip(axes, pick):
         rows = load(path)
-        x = [float(r["x"]) for r in rows]; z = [float(r["z"]) for r in rows]
-        s = [float(r["speed"]) for r in rows]
-        sc = ax.scatter(x, z, c=s, s=2, cmap="jet", vmin=0, vmax=vmax)
-        ax.set_title("t = %.2f s" % float(rows[0]["t"]) if rows else path, fontsize=9)
+        keep = kept(rows)
+        x = [float(r["x"]) for r in keep]; z = [float(r["z"]) for r in keep]
+        s = [float(r["speed"]) for r in keep]
+        sc = ax.scatter(x, z, c=s, s=3, cmap="jet", vmin=0, vmax=vmax)
+        lost = len(rows) - len(keep)
+        ax.set_title("t = %.2f s%s" % (float(rows[0]["t"]), " (%d particles below the bedrock not shown)" % lost if lost else ""), fontsize=9)
+        ax.set_xlim(xlo, xhi); ax.set_ylim(zlo, zhi)
         ax.set_aspect("equal"); ax.set_ylabel("z (m)")
         ax.axvline(toe, color="gray", lw=0.5)
     axes[-1].set_xlabel("x (m)")
     fig.colorbar(sc, ax=axes, label="speed (m/s)", shrink=0.6)
     fig.savefig(os.path.join(out, "velocity_field.png"), dpi=120)
-    rows = load(snaps[-1])
-    fig, ax = plt.subplots(figsize=(9, 3.2))
+    rows = kept(load(snaps[-1]))
+    fig, ax = plt.subplots(figsize=(10, 3.2))
     sc = ax.scatter([float(r["x"]) for r in rows], [float(r["z"]) for r in rows],
                     c=[float(r["kappa"]) for r in rows], s=2, cmap="inferno_r")
     ax.set_aspect("equal"); ax.set_xlabel("x (m)"); ax.set_ylabel("z (m)")
+    ax.set_xlim(xlo, xhi); ax.set_ylim(zlo, zhi)
     ax.set_title("accumulated plastic shear strain at the end")
     fig.colorbar(sc, ax=ax, label="kappa")
     fig.tight_layout(); fig.savefig(os.path.join(out, "plastic_strain.png"), dpi=120)
@@ -363,7 +376,7 @@ int run(int argc, char** argv) {
   summary["scalar"] = "double";
   summary["wall_s"] = summary.elapsed_s();
   summary.write();
-  io::run_python_code(kPlot, scene.path("plot_slope_house.py"), {scene.out_dir(), std::to_string(slope.toe_x)});
+  io::run_python_code(kPlot, scene.path("plot_slope_house.py"), {scene.out_dir(), std::to_string(slope.toe_x), std::to_string(x_end), std::to_string(z_floor)});
   std::printf("slope_house: peak impact force %.4g kN at t = %.3g s, runout %.3g m beyond the toe, max speed %.3g m/s\n",
               peak.force / 1e3, peak.time - t0, front - slope.toe_x, vmax);
   return 0;

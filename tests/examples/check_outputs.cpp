@@ -72,12 +72,16 @@ int main(int argc, char** argv) {
   }
   std::ifstream in(summary);
   const auto j = nlohmann::json::parse(in);
+  // A key must be a number (finite: NaN/Inf are written as null) or a non-empty string
+  // (backend, scalar).
   for (const auto& k : keys) {
-    if (!j.contains(k) || !j[k].is_number()) {
-      std::fprintf(stderr, "FAIL: summary.json has no finite number '%s'\n", k.c_str());
-      ++failures;
-    } else {
+    if (j.contains(k) && j[k].is_number()) {
       std::printf("  %s = %g\n", k.c_str(), j[k].get<double>());
+    } else if (j.contains(k) && j[k].is_string() && !j[k].get<std::string>().empty()) {
+      std::printf("  %s = %s\n", k.c_str(), j[k].get<std::string>().c_str());
+    } else {
+      std::fprintf(stderr, "FAIL: summary.json has no finite number or name '%s'\n", k.c_str());
+      ++failures;
     }
   }
   std::vector<std::string> nulls;
