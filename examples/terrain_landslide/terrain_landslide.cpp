@@ -180,6 +180,7 @@ def load(p):
 T = load(os.path.join(out, "terrain_grid.csv"))
 xs = np.unique(T["x"]); ys = np.unique(T["y"])
 Z = T["z"].reshape(len(ys), len(xs))
+Z = np.where(Z < -9000, np.nan, Z)  # NODATA
 B = list(csv.DictReader(open(os.path.join(out, "buildings.csv"))))
 def background(ax):
     cs = ax.contour(xs, ys, Z, levels=np.arange(np.floor(np.nanmin(Z) / 10) * 10, np.nanmax(Z) + 10, 10),
@@ -190,6 +191,7 @@ def background(ax):
         ax.add_patch(Polygon(pts, closed=True, fill=False, ec="k", lw=1.2))
         ax.text(np.mean([p[0] for p in pts]), np.mean([p[1] for p in pts]), b["name"], fontsize=6, ha="center")
     ax.set_aspect("equal"); ax.set_xlabel("x east (m)"); ax.set_ylabel("y north (m)")
+    ax.text(0.01, 0.01, "buildings: initial footprints", transform=ax.transAxes, fontsize=6)
 def thickness(D):
     cell = max(2 * dx, 10.0)
     ex = np.arange(xs.min(), xs.max() + cell, cell); ey = np.arange(ys.min(), ys.max() + cell, cell)
