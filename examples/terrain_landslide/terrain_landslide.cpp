@@ -16,8 +16,8 @@
 //   building side), left out of the soil coupling (couple_fixed = false) so
 //   the soil does not see the terrain twice;
 // - rocks: two size classes placed by model::place_rocks from the scanned
-//   library; buildings: free rigid boxes of the paper's weights resting on the
-//   terrain.
+//   library; buildings: free rigid boxes of the paper's weights on foundation
+//   slabs (bounded planar DEM walls fitted to the terrain under them).
 // GCC 12 reports a false -Wfree-nonheap-object inside std::vector when it inlines
 // SoilSolver::add_wall into run(); nothing here frees a non-heap pointer.
 #if defined(__GNUC__) && !defined(__clang__)
