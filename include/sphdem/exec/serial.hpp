@@ -12,15 +12,11 @@
 
 namespace sphdem::exec {
 
-/// \brief Runs every loop on the calling thread. The reference backend.
-///
-/// Every backend provides the same members (see docs/design.md, "Backend"):
-/// `vector<T>`, `ptr`, `to_host`, `from_host`, `for_each`, `reduce`,
-/// `exclusive_scan`, `sort_by_key`, `fill`, `name`, `on_device`.
-struct Serial {
+namespace detail {
+/// \brief Host memory of the host backends: std::vector, so Serial and Tbb share data.
+struct HostMemory {
   template <class T>
   using vector = std::vector<T>;
-  static constexpr const char* name = "serial";
   static constexpr bool on_device = false;
 
   template <class T>
@@ -32,6 +28,16 @@ struct Serial {
   static std::vector<T> to_host(const vector<T>& v) { return v; }
   template <class T>
   static void from_host(vector<T>& dst, const std::vector<T>& src) { dst = src; }
+};
+}  // namespace detail
+
+/// \brief Runs every loop on the calling thread. The reference backend.
+///
+/// Every backend provides the same members (see docs/design.md, "Backend"):
+/// `vector<T>`, `ptr`, `to_host`, `from_host`, `for_each`, `reduce`,
+/// `exclusive_scan`, `sort_by_key`, `fill`, `name`, `on_device`.
+struct Serial : detail::HostMemory {
+  static constexpr const char* name = "serial";
 
   template <class T>
   static void fill(vector<T>& v, const T& value) { std::fill(v.begin(), v.end(), value); }

@@ -18,20 +18,8 @@ namespace sphdem::exec {
 
 /// \brief Parallel host backend on oneTBB; memory is std::vector, so data can be
 /// shared with the Serial backend without copies.
-struct Tbb {
-  template <class T>
-  using vector = std::vector<T>;
+struct Tbb : detail::HostMemory {
   static constexpr const char* name = "tbb";
-  static constexpr bool on_device = false;
-
-  template <class T>
-  static T* ptr(vector<T>& v) { return v.data(); }
-  template <class T>
-  static const T* ptr(const vector<T>& v) { return v.data(); }
-  template <class T>
-  static std::vector<T> to_host(const vector<T>& v) { return v; }
-  template <class T>
-  static void from_host(vector<T>& dst, const std::vector<T>& src) { dst = src; }
 
   template <class T>
   static void fill(vector<T>& v, const T& value) {
