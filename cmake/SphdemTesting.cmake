@@ -2,12 +2,14 @@
 # One doctest executable per call, registered in CTest with the given labels.
 function(sphdem_add_test)
   cmake_parse_arguments(T "" "NAME" "SOURCES;LINK;LABELS" ${ARGN})
-  # The sanitizer build runs only the unit tests: don't spend CI time building the rest.
-  if(SPHDEM_SANITIZE AND NOT "unit" IN_LIST T_LABELS)
-    return()
-  endif()
   add_executable(${T_NAME} ${T_SOURCES})
   target_link_libraries(${T_NAME} PRIVATE sphdem::sphdem doctest::doctest sphdem_project_options ${T_LINK})
+  # The sanitizer build runs only the unit tests: the others are defined (so callers can
+  # still set their properties) but not built or registered.
+  if(SPHDEM_SANITIZE AND NOT "unit" IN_LIST T_LABELS)
+    set_target_properties(${T_NAME} PROPERTIES EXCLUDE_FROM_ALL TRUE)
+    return()
+  endif()
   add_test(NAME ${T_NAME} COMMAND ${T_NAME})
   if(T_LABELS)
     set_tests_properties(${T_NAME} PROPERTIES LABELS "${T_LABELS}")
