@@ -89,9 +89,8 @@ inline std::array<double, 3> arr(const Point& p) { return {p[0], p[1], p[2]}; }
 /// CSV snapshot (x, y, z, speed, kappa) the picture scripts read.
 class Frames {
  public:
-  Frames(const io::Scene& scene, std::vector<std::string> body_names)
-      : soil_(scene.out_dir(), "soil"), dem_(scene.out_dir(), "dem"), dir_(scene.out_dir()),
-        names_(std::move(body_names)) {
+  explicit Frames(const io::Scene& scene)
+      : soil_(scene.out_dir(), "soil"), dem_(scene.out_dir(), "dem"), dir_(scene.out_dir()) {
     std::filesystem::create_directories(std::filesystem::path(dir_) / "snapshots");
   }
 
@@ -152,7 +151,6 @@ class Frames {
  private:
   io::VtuSeries soil_, dem_;
   std::string dir_;
-  std::vector<std::string> names_;
 };
 
 /// Soil particles below `z_floor` went through the bedrock (the SPH boundary

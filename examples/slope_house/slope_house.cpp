@@ -234,7 +234,6 @@ int run(int argc, char** argv) {
 
   auto& dem = sim.dem();
   const double r = 0.5 * dx;
-  std::vector<std::string> names;
   auto add_part = [&](const model::RigidPart& part, double young, double poisson, bool building, const std::string& name) {
     dem::BodySpec b;
     b.name = name;
@@ -246,7 +245,6 @@ int run(int argc, char** argv) {
     b.young = young;
     b.poisson = poisson;
     b.building = building;
-    names.push_back(name);
     return dem.add_body(b);
   };
   double rock_mass_min = 1e300;
@@ -280,8 +278,7 @@ int run(int argc, char** argv) {
   const double k0 = soil::k0_jaky<double>(soil_p.material.friction_deg);
   soil::set_geostatic_stress(soil, [&](const Point& p) { return slope.section.surface(p.x()); }, k0);
   const auto bodies0 = dem.bodies_host();
-  const double xi_rate = settle_xi;
-  soil.params().damping = xi_rate;
+  soil.params().damping = settle_xi;
   long settle_steps = 0;
   while (soil.time() < t_settle) {
     sim.step(sim.stable_dt());
@@ -298,7 +295,7 @@ int run(int argc, char** argv) {
 
   // ---- run ----------------------------------------------------------------------------------
   io::Summary summary(scene);
-  Frames out(scene, names);
+  Frames out(scene);
   out.write(sim, 0.0);
   dem::ImpactRecorder<Sim::Dem> recorder(dem, force_interval);
   io::CsvWriter force_csv(scene.path("impact_force.csv"), {"t", "fx", "fy", "fz", "f"});

@@ -449,7 +449,6 @@ int run(int argc, char** argv) {
   }
 
   auto& dem = sim.dem();
-  std::vector<std::string> names;
   double m_light = 1e300;
   for (std::size_t k = 0; k < rocks.size(); ++k) {
     dem::BodySpec b;
@@ -461,7 +460,6 @@ int run(int argc, char** argv) {
     b.inertia = rocks[k].part.props.inertia;
     b.young = rock_young;
     b.poisson = rock_poisson;
-    names.push_back(b.name);
     dem.add_body(b);
     m_light = std::min(m_light, b.mass);
   }
@@ -526,7 +524,6 @@ int run(int argc, char** argv) {
     t.young = rock_young;
     t.poisson = rock_poisson;
     t.com = Eigen::Vector3d::Zero();
-    names.push_back(t.name);
     dem.add_body(t);
   }
   for (const auto& sl : slabs) {
@@ -552,7 +549,6 @@ int run(int argc, char** argv) {
     b.young = building_young;
     b.poisson = building_poisson;
     b.building = true;
-    names.push_back(b.name);
     B.id = dem.add_body(b);
     m_light = std::min(m_light, b.mass);
     std::fprintf(stderr, "[terrain_landslide] %s: %zu particles, mass %.3g kg, ground slope %.1f deg at (%.0f, %.0f)\n",
@@ -616,7 +612,7 @@ int run(int argc, char** argv) {
 
   // ---- run ----------------------------------------------------------------------------------
   io::Summary summary(scene);
-  Frames out(scene, names);
+  Frames out(scene);
   out.write(sim, 0.0);
   dem::ImpactRecorder<Sim::Dem> recorder(dem, force_interval);
   io::CsvWriter force_csv(scene.path("impact_force.csv"), {"t", "body", "fx", "fy", "fz", "f", "f_over_weight"});
