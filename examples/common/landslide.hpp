@@ -2,23 +2,34 @@
 // Shared by the landslide study drivers (slope_house, terrain_landslide): the
 // coupled solver type, soil and contact settings from the scene, particle
 // frames (VTU + CSV snapshots for the pictures) and the run loop with
-// progress, impact-force recording and flushed output.
+// settling, progress, impact-force recording and flushed output.
+//
+// Backend: exec::Tbb by default (g++). A translation unit that defines
+// SPHDEM_LANDSLIDE_CUDA before including this header, compiled by nvcc, runs
+// the same driver on exec::Cuda (examples/slope_house/slope_house_cuda.cu).
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
+#include <memory>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
+#if defined(SPHDEM_LANDSLIDE_CUDA)
+#include <cuda_runtime.h>
+
+#include "sphdem/exec/cuda.hpp"
+#else
 #include <tbb/global_control.h>
 
-#include <cstdlib>
-#include <memory>
+#include "sphdem/exec/tbb.hpp"
+#endif
 
 #include "sphdem/coupling/solver.hpp"
 #include "sphdem/dem/hertz_mindlin.hpp"
 #include "sphdem/dem/impact_recorder.hpp"
-#include "sphdem/exec/tbb.hpp"
 #include "sphdem/io/csv.hpp"
 #include "sphdem/io/progress.hpp"
 #include "sphdem/io/scene.hpp"
@@ -33,7 +44,11 @@ namespace landslide {
 
 using namespace sphdem;
 using Real = double;
+#if defined(SPHDEM_LANDSLIDE_CUDA)
+using Exec = exec::Cuda;
+#else
 using Exec = exec::Tbb;
+#endif
 using Kernel = kernel::WendlandC2<3, Real>;
 using Material = soil::DruckerPrager<soil::softening::Exponential>;
 using Contact = dem::HertzMindlin<dem::damping::Tsuji>;
@@ -46,15 +61,38 @@ struct SoilDefaults {
   double cohesion_residual, friction_residual_deg, eta_c, eta_phi;
 };
 
+#if defined(SPHDEM_LANDSLIDE_CUDA)
+/// The CUDA build has no TBB worker threads to cap.
+struct ThreadLimit {};
+inline ThreadLimit limit_threads_from_env() { return {}; }
+
+/// The GPU the run used, for summary.json.
+inline std::string device_name() {
+  int dev = 0;
+  cudaDeviceProp prop{};
+  if (cudaGetDevice(&dev) != cudaSuccess || cudaGetDeviceProperties(&prop, dev) != cudaSuccess) return "unknown";
+  return prop.name;
+}
+#else
+/// The TBB worker-thread cap of a run; must stay alive for the run.
+using ThreadLimit = std::unique_ptr<tbb::global_control>;
+
 /// SPHDEM_THREADS=n caps the TBB worker threads (several runs side by side on one
-/// machine); the returned control must stay alive for the run.
-inline std::unique_ptr<tbb::global_control> limit_threads_from_env() {
+/// machine).
+inline ThreadLimit limit_threads_from_env() {
   const char* env = std::getenv("SPHDEM_THREADS");
   if (!env) return nullptr;
   const int n = std::atoi(env);
   if (n < 1) throw std::invalid_argument(std::string("SPHDEM_THREADS must be a positive integer, got '") + env + "'");
   return std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism, n);
 }
+
+/// The host's worker count, for summary.json.
+inline std::string device_name() {
+  return "cpu, " + std::to_string(tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism)) +
+         " threads";
+}
+#endif
 
 inline Sim::Soil::Params soil_params(const io::Scene& s, const SoilDefaults& d, double dx) {
   Sim::Soil::Params p;
@@ -160,7 +198,7 @@ inline int escaped_count(Sim& sim, double z_floor) {
   auto& s = sim.soil();
   const auto* x = Exec::ptr(s.x());
   const auto* k = Exec::ptr(s.kind());
-  return Exec::reduce(s.size(), 0, [=](int i) { return k[i] == soil::kSoil && x[i][2] < z_floor ? 1 : 0; },
+  return Exec::reduce(s.size(), 0, SPHDEM_LAMBDA(int i) { return k[i] == soil::kSoil && x[i][2] < z_floor ? 1 : 0; },
                       exec::Plus{});
 }
 
@@ -179,7 +217,7 @@ inline double max_speed(Sim& sim, double z_floor = -1e300) {
   const auto* x = Exec::ptr(s.x());
   const auto* k = Exec::ptr(s.kind());
   const double soil_max = Exec::reduce(
-      s.size(), 0.0, [=](int i) { return k[i] == soil::kSoil && x[i][2] >= z_floor ? v[i].norm() : 0.0; },
+      s.size(), 0.0, SPHDEM_LAMBDA(int i) { return k[i] == soil::kSoil && x[i][2] >= z_floor ? v[i].norm() : 0.0; },
       exec::Max{});
   return std::max(soil_max, body_max_speed(sim));
 }
@@ -220,7 +258,89 @@ inline double bedrock_floor(Sim& sim) {
   auto& s = sim.soil();
   const auto* x = Exec::ptr(s.x());
   const auto* k = Exec::ptr(s.kind());
-  return Exec::reduce(s.size(), 1e300, [=](int i) { return k[i] != soil::kSoil ? x[i][2] : 1e300; }, exec::Min{});
+  return Exec::reduce(s.size(), 1e300, SPHDEM_LAMBDA(int i) { return k[i] != soil::kSoil ? x[i][2] : 1e300; }, exec::Min{});
+}
+
+/// Damped settling of the soil for `t_settle` s of simulated time with damping ratio `xi`;
+/// `hold()` runs after each step (puts the bodies back, removes their kinetic energy).
+/// Then the damping goes, the soil velocities are zeroed and the grid is rebuilt.
+/// Returns the number of steps.
+template <class Hold>
+long settle(Sim& sim, double t_settle, double xi, Hold&& hold) {
+  auto& soil = sim.soil();
+  soil.params().damping = xi;
+  long steps = 0;
+  while (soil.time() < t_settle) {
+    sim.step(sim.stable_dt());
+    hold();
+    ++steps;
+  }
+  soil.params().damping = 0;
+  Exec::fill(soil.v(), Point(Point::Zero()));
+  soil.invalidate_grid();
+  return steps;
+}
+
+/// Passes the recorder's rows added since the last call (t, body, fx, fy, fz, f) to `row`.
+template <class Recorder, class Row>
+void flush_history(const Recorder& recorder, std::size_t& written, Row&& row) {
+  for (; written < recorder.history().size(); ++written) row(recorder.history()[written]);
+}
+
+/// The time loop of a study: `t_end` s from now, steps of the stable dt (the last one cut to
+/// end on t_end). After each step `on_step(t, steps)` records what the driver wants (t from
+/// the start of the loop) and returns a speed that must stay finite (the run stops with an
+/// error when it is not). `frames` VTU/CSV frames at equal intervals, and with each one
+/// summary.json rewritten, so a killed run keeps what it wrote; progress and an estimate of
+/// the time left on stderr. Returns the number of steps.
+template <class OnStep>
+long run_loop(Sim& sim, Frames& out, io::Summary& summary, const std::string& label, double t_end, int frames,
+              OnStep&& on_step) {
+  auto& soil = sim.soil();
+  const double t0 = soil.time();
+  io::Progress progress(t_end, label);
+  double next_frame = t_end / frames;
+  long steps = 0;
+  while (soil.time() - t0 < t_end * (1 - 1e-9)) {
+    const double dt = std::min<double>(sim.stable_dt(), t0 + t_end - soil.time());
+    sim.step(dt);
+    ++steps;
+    const double t = soil.time() - t0;
+    const double speed = on_step(t, steps);
+    if (t >= next_frame * (1 - 1e-9)) {
+      out.write(sim, t);
+      next_frame += t_end / frames;
+      summary["simulated_s"] = t;
+      summary["steps"] = steps;
+      summary.write();  // partial results survive a killed run
+    }
+    progress.update(t, steps);
+    if (!std::isfinite(speed))
+      throw std::runtime_error("the run became unstable (non-finite speed) at t = " + std::to_string(t));
+  }
+  progress.update(t_end, steps, true);
+  return steps;
+}
+
+/// The keys every study's summary.json ends with: sizes, steps, backend, wall time and
+/// the throughput (particle-steps per second of the time loop, settling left out).
+inline void write_run_keys(io::Summary& summary, Sim& sim, long steps, long settle_steps, double t_end) {
+  auto& soil = sim.soil();
+  const double particles = soil.size() + sim.dem().n_particles();
+  const double wall = summary.elapsed_s();
+  summary["particles"] = soil.size() + sim.dem().n_particles();
+  summary["soil_particles"] = soil.soil_count();
+  summary["boundary_particles"] = soil.size() - soil.soil_count();
+  summary["dem_particles"] = sim.dem().n_particles();
+  summary["steps"] = steps;
+  summary["settle_steps"] = settle_steps;
+  summary["dem_substep_s"] = sim.dem_dt();
+  summary["simulated_s"] = t_end;
+  summary["backend"] = Exec::name;
+  summary["device"] = device_name();
+  summary["scalar"] = "double";
+  summary["wall_s"] = wall;
+  summary["particle_steps_per_s"] = wall > 0 ? particles * steps / wall : 0.0;
 }
 
 }  // namespace landslide

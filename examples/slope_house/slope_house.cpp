@@ -143,7 +143,7 @@ double tilt_deg(const Sim::Dem::Body& b) {
 
 int run(int argc, char** argv) {
   auto scene = io::Scene::from_args(argc, argv, "slope_house", kDefaultScene);
-  const auto threads = limit_threads_from_env();
+  [[maybe_unused]] const auto threads = limit_threads_from_env();  // SPHDEM_THREADS (TBB build)
   const double dx = scene.get<double>("resolution.dx", 0.6);
   // Layers deep enough to cover the kernel support (2h = 3 dx) below the base.
   const int boundary_layers = scene.get<int>("resolution.boundary_layers", 4);
@@ -278,16 +278,8 @@ int run(int argc, char** argv) {
   const double k0 = soil::k0_jaky<double>(soil_p.material.friction_deg);
   soil::set_geostatic_stress(soil, [&](const Point& p) { return slope.section.surface(p.x()); }, k0);
   const auto bodies0 = dem.bodies_host();
-  soil.params().damping = settle_xi;
-  long settle_steps = 0;
-  while (soil.time() < t_settle) {
-    sim.step(sim.stable_dt());
-    dem.set_bodies_host(bodies0);  // rocks and house held in place while the soil settles
-    ++settle_steps;
-  }
-  soil.params().damping = 0;
-  Exec::fill(soil.v(), Point(Point::Zero()));
-  soil.invalidate_grid();
+  const long settle_steps =
+      settle(sim, t_settle, settle_xi, [&] { dem.set_bodies_host(bodies0); });  // rocks and house held in place
   const double t0 = soil.time();
   const double z_floor = bedrock_floor(sim);
   std::fprintf(stderr, "[slope_house] settled in %ld steps; %d soil + %d boundary particles, %d bodies (%zu rocks)\n",
@@ -301,24 +293,13 @@ int run(int argc, char** argv) {
   io::CsvWriter force_csv(scene.path("impact_force.csv"), {"t", "fx", "fy", "fz", "f"});
   io::CsvWriter series(scene.path("time_series.csv"), {"t", "front_x", "max_speed", "house_x", "house_tilt_deg", "escaped", "body_max_speed",
                                                             "soil_speed_p99"});
-  io::Progress progress(t_end, "slope_house");
   std::size_t written = 0;
-  double vmax = 0, vmax_p99 = 0, next_frame = t_end / frames, next_series = 0;
+  double vmax = 0, vmax_p99 = 0, next_series = 0;
   const Eigen::Vector3d house_x0 = bodies0[house_id].x.template cast<double>();
-  long steps = 0;
-  while (soil.time() - t0 < t_end * (1 - 1e-9)) {
-    const double dt = std::min<double>(sim.stable_dt(), t0 + t_end - soil.time());
-    sim.step(dt);
-    ++steps;
-    const double t = soil.time() - t0;
+  const long steps = run_loop(sim, out, summary, "slope_house", t_end, frames, [&](double t, long step) {
     recorder.sample(static_cast<double>(dem.time()));
-    for (; written < recorder.history().size(); ++written) {
-      const auto& h = recorder.history()[written];
-      force_csv.row({h[0] - t0, h[2], h[3], h[4], h[5]});
-    }
-    if (steps % 10 == 0 || t >= next_series) {
-      vmax = std::max(vmax, max_speed(sim, z_floor));
-    }
+    flush_history(recorder, written, [&](const std::vector<double>& h) { force_csv.row({h[0] - t0, h[2], h[3], h[4], h[5]}); });
+    if (step % 10 == 0 || t >= next_series) vmax = std::max(vmax, max_speed(sim, z_floor));
     if (t >= next_series) {
       const auto b = dem.bodies_host()[house_id];
       const double p99 = soil_speed_quantile(sim, 0.99, z_floor);
@@ -327,17 +308,8 @@ int run(int argc, char** argv) {
       vmax_p99 = std::max(vmax_p99, p99);
       next_series += force_interval * 5;
     }
-    if (t >= next_frame * (1 - 1e-9)) {
-      out.write(sim, t);
-      next_frame += t_end / frames;
-      summary["simulated_s"] = t;
-      summary["steps"] = steps;
-      summary.write();  // partial results survive a killed run
-    }
-    progress.update(t, steps);
-    if (!std::isfinite(vmax)) throw std::runtime_error("the run became unstable (non-finite speed) at t = " + std::to_string(t));
-  }
-  progress.update(t_end, steps, true);
+    return vmax;
+  });
 
   const auto bodies = dem.bodies_host();
   const auto peak = recorder.peak();
@@ -362,16 +334,7 @@ int run(int argc, char** argv) {
   summary["house_box_m"] = {slope.house_box().lo.x(), slope.house_box().lo.y(), slope.house_box().lo.z(),
                             slope.house_box().hi.x(), slope.house_box().hi.y(), slope.house_box().hi.z()};
   summary["factor_of_safety"] = slope.factor_of_safety();
-  summary["particles"] = soil.size() + dem.n_particles();
-  summary["soil_particles"] = soil.soil_count();
-  summary["dem_particles"] = dem.n_particles();
-  summary["steps"] = steps;
-  summary["settle_steps"] = settle_steps;
-  summary["dem_substep_s"] = sim.dem_dt();
-  summary["simulated_s"] = t_end;
-  summary["backend"] = Exec::name;
-  summary["scalar"] = "double";
-  summary["wall_s"] = summary.elapsed_s();
+  write_run_keys(summary, sim, steps, settle_steps, t_end);
   summary.write();
   io::run_python_code(kPlot, scene.path("plot_slope_house.py"), {scene.out_dir(), std::to_string(slope.toe_x), std::to_string(x_end), std::to_string(z_floor)});
   std::printf("slope_house: peak impact force %.4g kN at t = %.3g s, runout %.3g m beyond the toe, max speed %.3g m/s\n",

@@ -248,6 +248,7 @@ if os.path.exists(ts):
 int run(int argc, char** argv) {
   const auto t_start = std::chrono::steady_clock::now();
   auto scene = io::Scene::from_args(argc, argv, "terrain_landslide", kDefaultScene);
+  [[maybe_unused]] const auto threads = limit_threads_from_env();  // SPHDEM_THREADS (TBB build)
   const std::string terrain_file = scene.get<std::string>(
       "terrain.file", (std::filesystem::path(kExampleDir) / "terrain" / "avaWog_landslide.asc").string());
   const double dx = scene.get<double>("resolution.dx", 8.0);
@@ -564,10 +565,7 @@ int run(int argc, char** argv) {
   const double k0 = soil::k0_jaky<double>(soil_p.material.friction_deg);
   soil::set_geostatic_stress(soil, [&](const Point& p) { return top.height(p.x(), p.y()); }, k0);
   const auto bodies0 = dem.bodies_host();
-  soil.params().damping = settle_xi;
-  long settle_steps = 0;
-  while (soil.time() < t_settle) {
-    sim.step(sim.stable_dt());
+  const long settle_steps = settle(sim, t_settle, settle_xi, [&] {
     auto b = dem.bodies_host();
     for (std::size_t k = 0; k < rocks.size(); ++k) b[k] = bodies0[k];  // rocks held in the settling soil
     for (const auto& B : buildings) {  // buildings relax onto the terrain: kinetic energy removed
@@ -578,11 +576,7 @@ int run(int argc, char** argv) {
       b[B.id].omega_sweep.setZero();
     }
     dem.set_bodies_host(b);
-    ++settle_steps;
-  }
-  soil.params().damping = 0;
-  Exec::fill(soil.v(), Point(Point::Zero()));
-  soil.invalidate_grid();
+  });
   const double t0 = soil.time();
   std::fprintf(stderr,
                "[terrain_landslide] settled in %ld steps; %d soil + %d boundary particles, %d DEM particles "
@@ -620,7 +614,6 @@ int run(int argc, char** argv) {
   for (const auto& B : buildings)
     for (const char* c : {"_disp", "_x", "_y", "_z", "_tilt_deg"}) series_cols.push_back(B.name + c);
   io::CsvWriter series(scene.path("time_series.csv"), series_cols);
-  io::Progress progress(t_end, "terrain_landslide");
   std::map<int, double> weight_of;
   for (const auto& B : buildings) weight_of[B.id] = B.weight;
   // Soil load on each building: the coupling force on its particles (f_ext), apart from
@@ -658,20 +651,13 @@ int run(int argc, char** argv) {
     for (const auto& B : buildings) vmax_building = std::max(vmax_building, static_cast<double>(bs[B.id].v.norm()));
   };
   std::size_t written = 0;
-  double next_frame = t_end / frames, next_series = 0;
-  long steps = 0;
+  double next_series = 0;
   const auto b_start = dem.bodies_host();
-  while (soil.time() - t0 < t_end * (1 - 1e-9)) {
-    const double dt = std::min<double>(sim.stable_dt(), t0 + t_end - soil.time());
-    sim.step(dt);
-    ++steps;
-    const double t = soil.time() - t0;
+  const long steps = run_loop(sim, out, summary, "terrain_landslide", t_end, frames, [&](double t, long step) {
     recorder.sample(static_cast<double>(dem.time()));
-    for (; written < recorder.history().size(); ++written) {
-      const auto& h = recorder.history()[written];
-      const int id = static_cast<int>(h[1]);
-      force_csv.row({h[0] - t0, h[1], h[2], h[3], h[4], h[5], h[5] / weight_of[id]});
-    }
+    flush_history(recorder, written, [&](const std::vector<double>& h) {
+      force_csv.row({h[0] - t0, h[1], h[2], h[3], h[4], h[5], h[5] / weight_of[static_cast<int>(h[1])]});
+    });
     {
       const auto bs = dem.bodies_host();
       for (std::size_t k = 0; k < buildings.size(); ++k) {
@@ -682,7 +668,7 @@ int run(int argc, char** argv) {
       }
       if (t >= next_soil_force) next_soil_force += force_interval;
     }
-    if (steps % 5 == 0) sample_speeds();
+    if (step % 5 == 0) sample_speeds();
     if (t >= next_series) {
       sample_speeds();
       const double fr = front_along(xs, kind, slide, bed, dx);
@@ -700,17 +686,8 @@ int run(int argc, char** argv) {
       series.row(row);
       next_series += 0.25;
     }
-    if (t >= next_frame * (1 - 1e-9)) {
-      out.write(sim, t);
-      next_frame += t_end / frames;
-      summary["simulated_s"] = t;
-      summary["steps"] = steps;
-      summary.write();  // partial results survive a killed run
-    }
-    progress.update(t, steps);
-    if (!std::isfinite(vmax)) throw std::runtime_error("the run became unstable (non-finite speed) at t = " + std::to_string(t));
-  }
-  progress.update(t_end, steps, true);
+    return vmax;
+  });
   sample_speeds();
 
   // ---- final outputs ------------------------------------------------------------------------
@@ -776,19 +753,9 @@ int run(int argc, char** argv) {
     peak_all = std::max(peak_all, pk.force);
   }
   summary["peak_impact_force_n"] = peak_all;
-  summary["particles"] = soil.size() + dem.n_particles();
-  summary["soil_particles"] = soil.soil_count();
-  summary["boundary_particles"] = soil.size() - soil.soil_count();
-  summary["dem_particles"] = dem.n_particles();
+  write_run_keys(summary, sim, steps, settle_steps, t_end);
   summary["terrain_dem_particles"] = terrain_dem.size();
-  summary["steps"] = steps;
-  summary["settle_steps"] = settle_steps;
-  summary["dem_substep_s"] = sim.dem_dt();
-  summary["simulated_s"] = t_end;
-  summary["backend"] = Exec::name;
-  summary["scalar"] = "double";
   summary["terrain_origin_world"] = {top.origin.x(), top.origin.y(), top.origin.z()};
-  summary["wall_s"] = summary.elapsed_s();  // the time loop (as slope_house)
   summary["total_wall_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();  // + model building, settling
   summary.write();
   io::run_python_code(kPlot, scene.path("plot_terrain_landslide.py"), {scene.out_dir(), std::to_string(dx)});
