@@ -32,13 +32,13 @@
 #include "sphdem/dem/impact_recorder.hpp"
 #include "sphdem/io/csv.hpp"
 #include "sphdem/io/progress.hpp"
-#include "sphdem/io/scene.hpp"
-#include "sphdem/io/summary.hpp"
 #include "sphdem/io/vtk_series.hpp"
 #include "sphdem/kernel/kernels.hpp"
 #include "sphdem/soil/drucker_prager.hpp"
 #include "sphdem/soil/initial_stress.hpp"
 #include "sphdem/soil/softening.hpp"
+
+#include "landslide_scene.hpp"
 
 namespace landslide {
 
@@ -94,7 +94,7 @@ inline std::string device_name() {
 }
 #endif
 
-inline Sim::Soil::Params soil_params(const io::Scene& s, const SoilDefaults& d, double dx) {
+inline Sim::Soil::Params soil_params(const Scene& s, const SoilDefaults& d, double dx) {
   Sim::Soil::Params p;
   p.density = s.get<double>("material.density", d.density);
   p.dx = dx;
@@ -113,7 +113,7 @@ inline Sim::Soil::Params soil_params(const io::Scene& s, const SoilDefaults& d, 
   return p;
 }
 
-inline dem::ContactSettings contact_settings(const io::Scene& s) {
+inline dem::ContactSettings contact_settings(const Scene& s) {
   dem::ContactSettings c;
   c.restitution = s.get<double>("contact.restitution", 0.5);
   c.friction = s.get<double>("contact.friction", 0.35);
@@ -127,7 +127,7 @@ inline std::array<double, 3> arr(const Point& p) { return {p[0], p[1], p[2]}; }
 /// CSV snapshot (x, y, z, speed, kappa) the picture scripts read.
 class Frames {
  public:
-  explicit Frames(const io::Scene& scene)
+  explicit Frames(const Scene& scene)
       : soil_(scene.out_dir(), "soil"), dem_(scene.out_dir(), "dem"), dir_(scene.out_dir()) {
     std::filesystem::create_directories(std::filesystem::path(dir_) / "snapshots");
   }
@@ -294,7 +294,7 @@ void flush_history(const Recorder& recorder, std::size_t& written, Row&& row) {
 /// summary.json rewritten, so a killed run keeps what it wrote; progress and an estimate of
 /// the time left on stderr. Returns the number of steps.
 template <class OnStep>
-long run_loop(Sim& sim, Frames& out, io::Summary& summary, const std::string& label, double t_end, int frames,
+long run_loop(Sim& sim, Frames& out, Summary& summary, const std::string& label, double t_end, int frames,
               OnStep&& on_step) {
   auto& soil = sim.soil();
   const double t0 = soil.time();
@@ -324,7 +324,7 @@ long run_loop(Sim& sim, Frames& out, io::Summary& summary, const std::string& la
 
 /// The keys every study's summary.json ends with: sizes, steps, backend, wall time and
 /// the throughput (particle-steps per second of the time loop, settling left out).
-inline void write_run_keys(io::Summary& summary, Sim& sim, long steps, long settle_steps, double t_end) {
+inline void write_run_keys(Summary& summary, Sim& sim, long steps, long settle_steps, double t_end) {
   auto& soil = sim.soil();
   const double particles = soil.size() + sim.dem().n_particles();
   const double wall = summary.elapsed_s();

@@ -142,7 +142,7 @@ double tilt_deg(const Sim::Dem::Body& b) {
 }
 
 int run(int argc, char** argv) {
-  auto scene = io::Scene::from_args(argc, argv, "slope_house", kDefaultScene);
+  auto scene = Scene::from_args(argc, argv, "slope_house", kDefaultScene);
   [[maybe_unused]] const auto threads = limit_threads_from_env();  // SPHDEM_THREADS (TBB build)
   const double dx = scene.get<double>("resolution.dx", 0.6);
   // Layers deep enough to cover the kernel support (2h = 3 dx) below the base.
@@ -286,7 +286,7 @@ int run(int argc, char** argv) {
                settle_steps, soil.soil_count(), soil.size() - soil.soil_count(), dem.n_bodies(), M.rocks.size());
 
   // ---- run ----------------------------------------------------------------------------------
-  io::Summary summary(scene);
+  Summary summary(scene);
   Frames out(scene);
   out.write(sim, 0.0);
   dem::ImpactRecorder<Sim::Dem> recorder(dem, force_interval);

@@ -247,7 +247,7 @@ if os.path.exists(ts):
 
 int run(int argc, char** argv) {
   const auto t_start = std::chrono::steady_clock::now();
-  auto scene = io::Scene::from_args(argc, argv, "terrain_landslide", kDefaultScene);
+  auto scene = Scene::from_args(argc, argv, "terrain_landslide", kDefaultScene);
   [[maybe_unused]] const auto threads = limit_threads_from_env();  // SPHDEM_THREADS (TBB build)
   const std::string terrain_file = scene.get<std::string>(
       "terrain.file", (std::filesystem::path(kExampleDir) / "terrain" / "avaWog_landslide.asc").string());
@@ -605,7 +605,7 @@ int run(int argc, char** argv) {
   }
 
   // ---- run ----------------------------------------------------------------------------------
-  io::Summary summary(scene);
+  Summary summary(scene);
   Frames out(scene);
   out.write(sim, 0.0);
   dem::ImpactRecorder<Sim::Dem> recorder(dem, force_interval);
