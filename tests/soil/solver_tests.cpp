@@ -183,3 +183,60 @@ TEST_CASE("Tbb and Serial give the same collapse") {
   CHECK(diff <= 1e-12);
 }
 #endif
+
+namespace {
+/// Shear stress after one elastic step of the affine field v = A x on a free
+/// 12 x 12 block (no walls, no gravity): exact value dt G (A01 + A10).
+template <class S>
+std::vector<double> affine_shear_error(std::vector<bool>& edge_mid) {
+  auto p = sand_params<S>(0.01);
+  p.gravity[1] = 0;
+  p.visc_alpha = 0;
+  S s(p);
+  std::vector<typename S::Point> pts;
+  for (int j = 0; j < 12; ++j)
+    for (int i = 0; i < 12; ++i) pts.emplace_back((i + 0.5) * 0.01, (j + 0.5) * 0.01);
+  s.add_soil(pts);
+  const double a01 = 0.1, a10 = 0.05;
+  for (std::size_t k = 0; k < pts.size(); ++k) s.v()[k] = typename S::Point(a01 * pts[k][1], a10 * pts[k][0]);
+  s.invalidate_grid();
+  const double dt = 1e-7;
+  s.step(dt);
+  const double G = p.material.young / (2 * (1 + p.material.poisson));
+  const double exact = dt * G * (a01 + a10);
+  std::vector<double> err;
+  edge_mid.clear();
+  for (std::size_t k = 0; k < pts.size(); ++k) {
+    err.push_back(std::abs(s.stress()[k](0, 1) - exact) / exact);
+    const int i = static_cast<int>(k % 12), j = static_cast<int>(k / 12);
+    const bool on_edge = i == 0 || i == 11 || j == 0 || j == 11;
+    const bool near_corner = (i < 3 || i > 8) && (j < 3 || j > 8);
+    edge_mid.push_back(on_edge && !near_corner);
+  }
+  return err;
+}
+}  // namespace
+
+// Bonet & Lok 1999: the corrected gradient is exact for a linear field wherever the
+// kernel moment is invertible, also at a free surface, where the plain SPH gradient
+// of a half support is about half the true one.
+TEST_CASE("option::GradientCorrection gives the exact gradient of a linear field at a free surface") {
+  std::vector<bool> edge;
+  const auto plain = affine_shear_error<Solver2<exec::Serial, soil::LinearElastic>>(edge);
+  const auto corr = affine_shear_error<Solver2<exec::Serial, soil::LinearElastic, soil::option::GradientCorrection>>(edge);
+  double plain_edge = 0, corr_edge = 0, corr_all_but_corners = 0;
+  for (std::size_t k = 0; k < edge.size(); ++k) {
+    if (edge[k]) {
+      plain_edge = std::max(plain_edge, plain[k]);
+      corr_edge = std::max(corr_edge, corr[k]);
+    }
+  }
+  for (std::size_t k = 0; k < edge.size(); ++k) {
+    const int i = static_cast<int>(k % 12), j = static_cast<int>(k / 12);
+    if (!((i < 3 || i > 8) && (j < 3 || j > 8))) corr_all_but_corners = std::max(corr_all_but_corners, corr[k]);
+  }
+  MESSAGE("edge error: plain " << plain_edge << ", corrected " << corr_edge);
+  CHECK(plain_edge > 0.1);
+  CHECK(corr_edge < 1e-6);
+  CHECK(corr_all_but_corners < 1e-6);
+}

@@ -22,13 +22,20 @@ struct Xsph {};
 /// continuity equation; damps density/stress noise.
 struct DensityDiffusion {};
 
+/// \brief Kernel gradient correction of the velocity gradient (Bonet & Lok 1999):
+/// L_i <- L_i M_i^-1, M_i = sum_j V_j (x_j - x_i) (grad W_ij)^T, so a linear velocity
+/// field gives its exact gradient also near free surfaces. Particles whose moment
+/// is ill-conditioned (det M <= 0.2, a thin neighbourhood) keep the plain gradient.
+struct GradientCorrection {};
+
 namespace detail {
 template <class T, class... Ts>
 inline constexpr bool contains = (std::is_same_v<T, Ts> || ...);
 
 template <class T>
 inline constexpr bool is_option =
-    std::is_same_v<T, ArtificialStress> || std::is_same_v<T, Xsph> || std::is_same_v<T, DensityDiffusion>;
+    std::is_same_v<T, ArtificialStress> || std::is_same_v<T, Xsph> || std::is_same_v<T, DensityDiffusion> ||
+    std::is_same_v<T, GradientCorrection>;
 
 template <class... Ts>
 struct Unique : std::true_type {};

@@ -61,6 +61,34 @@ struct NeighbourRecord {
   int kind;            ///< ParticleKind
 };
 
+/// L <- L M^-1 when M (the kernel-gradient moment) is well conditioned.
+template <class Real, int Dim>
+SPHDEM_INLINE void correct_gradient(Mat<Real, Dim>& L, const Mat<Real, Dim>& M) {
+  Mat<Real, Dim> inv;
+  Real det;
+  if constexpr (Dim == 2) {
+    det = M(0, 0) * M(1, 1) - M(0, 1) * M(1, 0);
+    inv(0, 0) = M(1, 1);
+    inv(1, 1) = M(0, 0);
+    inv(0, 1) = -M(0, 1);
+    inv(1, 0) = -M(1, 0);
+  } else {
+    inv(0, 0) = M(1, 1) * M(2, 2) - M(1, 2) * M(2, 1);
+    inv(0, 1) = M(0, 2) * M(2, 1) - M(0, 1) * M(2, 2);
+    inv(0, 2) = M(0, 1) * M(1, 2) - M(0, 2) * M(1, 1);
+    inv(1, 0) = M(1, 2) * M(2, 0) - M(1, 0) * M(2, 2);
+    inv(1, 1) = M(0, 0) * M(2, 2) - M(0, 2) * M(2, 0);
+    inv(1, 2) = M(0, 2) * M(1, 0) - M(0, 0) * M(1, 2);
+    inv(2, 0) = M(1, 0) * M(2, 1) - M(1, 1) * M(2, 0);
+    inv(2, 1) = M(0, 1) * M(2, 0) - M(0, 0) * M(2, 1);
+    inv(2, 2) = M(0, 0) * M(1, 1) - M(0, 1) * M(1, 0);
+    det = M(0, 0) * inv(0, 0) + M(0, 1) * inv(1, 0) + M(0, 2) * inv(2, 0);
+  }
+  // Surface particles with a thin neighbourhood keep the plain gradient.
+  if (!(det > Real(0.2))) return;
+  L = L * (inv / det);
+}
+
 /// Tensile part of the artificial stress: R = Q diag(r_a) Q^T, r_a = -eps s_a / rho^2 for s_a > 0.
 template <class Real, int Dim>
 SPHDEM_INLINE Mat<Real, Dim> artificial_stress(const Mat<Real, Dim>& sig, Real eps, Real inv_rho2) {
@@ -98,7 +126,8 @@ SPHDEM_INLINE Mat<Real, Dim> artificial_stress(const Mat<Real, Dim>& sig, Real e
 /// \tparam Constitutive a constitutive policy: LinearElastic, DruckerPrager<softening::...>.
 /// \tparam Exec a backend: exec::Serial, exec::Tbb, exec::Thrust, exec::Cuda.
 /// \tparam Dim 2 (plane strain, sigma_zz tracked) or 3.
-/// \tparam Options any of option::ArtificialStress, option::Xsph, option::DensityDiffusion.
+/// \tparam Options any of option::ArtificialStress, option::Xsph, option::DensityDiffusion,
+///         option::GradientCorrection.
 ///
 /// Particles are soil (integrated) or fixed walls (ParticleKind). One step is two
 /// neighbour sweeps (symplectic Euler, docs/theory/soil.md): momentum at t_n ->
@@ -110,7 +139,7 @@ class SoilSolver {
   static_assert(Dim == 2 || Dim == 3, "SoilSolver: Dim must be 2 (plane strain) or 3");
   static_assert(std::is_floating_point_v<Real>, "SoilSolver: Real must be float or double");
   static_assert((option::detail::is_option<Options> && ...),
-                "SoilSolver: every Option must be soil::option::ArtificialStress, Xsph or DensityDiffusion");
+                "SoilSolver: every Option must be soil::option::ArtificialStress, Xsph, DensityDiffusion or GradientCorrection");
   static_assert(option::detail::Unique<Options...>::value, "SoilSolver: an option is given twice");
 
  public:
@@ -131,6 +160,7 @@ class SoilSolver {
   static constexpr bool has_artificial_stress = option::detail::contains<option::ArtificialStress, Options...>;
   static constexpr bool has_xsph = option::detail::contains<option::Xsph, Options...>;
   static constexpr bool has_density_diffusion = option::detail::contains<option::DensityDiffusion, Options...>;
+  static constexpr bool has_gradient_correction = option::detail::contains<option::GradientCorrection, Options...>;
   static constexpr bool needs_plastic_strain = Constitutive::needs_plastic_strain;
 
   explicit SoilSolver(const Params& p) : params_(p) {
@@ -515,6 +545,8 @@ class SoilSolver {
       const Point vi = pv[i];
       const Real rhoi = rec[i].rho;  // rho at t_n: neighbours read rec, not rho
       Tensor L = Tensor::Zero();
+      Tensor M = Tensor::Zero();  // kernel-gradient moment, option::GradientCorrection
+      (void)M;
       Real drho = 0;
       Point xs = Point::Zero();
       for (Index k = off[i]; k < off[i + 1]; ++k) {
@@ -531,6 +563,7 @@ class SoilSolver {
         // Continuity with the wall's own (zero) velocity; the gradient with the ghost velocity.
         drho += rj.m * (soil_j ? vij : vi).dot(gw);
         L.noalias() -= rj.vol * vij * gw.transpose();
+        if constexpr (has_gradient_correction) M.noalias() -= rj.vol * xij * gw.transpose();
         if constexpr (has_density_diffusion) {
           if (soil_j) drho += diff * (rj.rho - rhoi) * (-fw) * rj.vol;
         }
@@ -540,6 +573,7 @@ class SoilSolver {
       }
       if constexpr (has_xsph) pxs[i] = xsph_eps * xs;
       prho[i] = rhoi + dt * drho;
+      if constexpr (has_gradient_correction) detail::correct_gradient<Real, Dim>(L, M);
       // Jaumann rate: sigma_dot = W sigma - sigma W + 2 G D + (K - 2G/3) tr(D) I.
       const StressT L3 = embed3<Real, Dim>(L);
       const StressT D = Real(0.5) * (L3 + L3.transpose());
@@ -629,7 +663,9 @@ class SoilSolver {
  private:
   template <class NormalOf>
   void add_wall_impl(const std::vector<Point>& pts, ParticleKind kind, NormalOf&& normal_of) {
-    if (kind == kSoil) throw std::invalid_argument("SoilSolver::add_wall: kind must be kNoSlipWall or kFreeSlipWall");
+    if (kind != kNoSlipWall && kind != kFreeSlipWall)
+      throw std::invalid_argument("SoilSolver::add_wall: kind must be kNoSlipWall or kFreeSlipWall, got " +
+                                  std::to_string(static_cast<int>(kind)));
     std::vector<Point> n(pts.size());
     for (std::size_t i = 0; i < n.size(); ++i) {
       const Point ni = normal_of(i);
