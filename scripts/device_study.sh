@@ -1,36 +1,56 @@
 #!/usr/bin/env bash
-# Runs the slope_house study (contents x seeds) on a many-core machine, several
-# runs side by side, with a prebuilt slope_house binary and its libtbb carried in
-# .carry/ (bin/slope_house, lib/libtbb.so.12). Packs each run's summary and time
-# series into $OUT/study_runs.tgz; unpack it into out/slope_house_study/ and run
-# slope_house_study there, which reuses finished runs and draws the figures.
+# Runs the slope_house study (contents x seeds) on the GPU machine, several runs side
+# by side, with prebuilt binaries and their shared libraries carried in .carry/studies/
+# (STUDY_CARRY):
+#   bin/slope_house_cuda (or slope_house, TBB), lib/ (libtomlplusplus, libcudart,
+#   libtbb: whatever `ldd` lists that the device image lacks).
+# Packs each finished run's summary, force and time series into $OUT/study_runs.tgz;
+# unpack it into out/slope_house_study/ here and run slope_house_study there, which
+# reuses finished runs and draws the figures.
 #   usage: scripts/device_study.sh [parallel_runs] [threads_per_run] [extra --set args...]
+#   env:   STUDY_BIN (default .carry/bin/slope_house_cuda), STUDY_SEEDS (10),
+#          STUDY_CONTENTS ("0.0 0.05 0.10 0.15"), STUDY_TIME_LIMIT (s, none),
+#          STUDY_RUNS (run folder, study/runs), STUDY_FIRST_SEED (1)
 set -euo pipefail
-par=${1:-8}
+par=${1:-4}
 threads=${2:-2}
 shift 2 || true
-export LD_LIBRARY_PATH=$PWD/.carry/lib:${LD_LIBRARY_PATH:-}
-export SPHDEM_THREADS=$threads
-bin=$PWD/.carry/bin/slope_house
-runs=study/runs
+carry=${STUDY_CARRY:-$PWD/.carry/studies}
+export LD_LIBRARY_PATH=$carry/lib:${LD_LIBRARY_PATH:-}
+export SPHDEM_THREADS=$threads  # TBB binary only
+bin=${STUDY_BIN:-$carry/bin/slope_house_cuda}
+runs=${STUDY_RUNS:-study/runs}
 mkdir -p "$runs"
 extra=("$@")
 job() {
   c=$1 s=$2
   name=$(printf 'c%02d_s%02d' "$(awk -v c="$c" 'BEGIN{printf "%d", c*100+0.5}')" "$s")
+  # A finished run (final observables in its summary) is not run again.
+  if grep -q peak_impact_force_n "$runs/$name/summary.json" 2> /dev/null; then return; fi
   "$bin" --out "$runs/$name" --set rocks.content="$c" --set rocks.seed="$s" --set rocks.library=data/rocks \
     $extra_str > "$runs/$name.log" 2>&1 || echo "run $name failed"
-  echo "done $name $(date +%T)"
+  echo "done $name $(date +%T) $(grep -o '"wall_s": [0-9.]*' "$runs/$name/summary.json" 2> /dev/null)"
 }
 export -f job
 export bin runs
 export extra_str="${extra[*]:-}"
 start=$(date +%s)
-# Seeds outer, contents inner: a run stopped by STUDY_TIME_LIMIT (s) still covers every content.
+# Seeds outer, contents inner: a study stopped by STUDY_TIME_LIMIT still covers every content.
 limit=()
 [ -n "${STUDY_TIME_LIMIT:-}" ] && limit=(timeout "$STUDY_TIME_LIMIT")
-for s in $(seq 1 "${STUDY_SEEDS:-10}"); do for c in ${STUDY_CONTENTS:-0.0 0.05 0.10 0.15}; do echo "$c $s"; done; done |
-  "${limit[@]}" xargs -P "$par" -L 1 bash -c 'job $0 $1' || echo "stopped at the time limit"
-echo "study wall time: $(( $(date +%s) - start )) s on $(nproc) cores"
-tar czf "${OUT:-.}/study_runs.tgz" $runs/*/summary.json $runs/*/impact_force.csv $runs/*/time_series.csv $runs/*.log \
-  2> /dev/null || true
+first=${STUDY_FIRST_SEED:-1}
+for s in $(seq "$first" $((first + ${STUDY_SEEDS:-10} - 1))); do
+  for c in ${STUDY_CONTENTS:-0.0 0.05 0.10 0.15}; do echo "$c $s"; done
+done | "${limit[@]}" xargs -P "$par" -L 1 bash -c 'job $0 $1' || echo "stopped at the time limit"
+echo "study wall time: $(($(date +%s) - start)) s, $par runs side by side"
+# Only finished runs travel back (a killed run's partial summary would be taken as done).
+files=()
+for d in "$runs"/*/; do
+  n=$(basename "$d")
+  grep -q peak_impact_force_n "$d/summary.json" 2> /dev/null || continue
+  for f in summary.json impact_force.csv time_series.csv; do [ -f "$d/$f" ] && files+=("$d/$f"); done
+  [ -f "$runs/$n.log" ] && files+=("$runs/$n.log")
+done
+echo "finished runs: $(ls -d "$runs"/*/ 2> /dev/null | while read -r d; do grep -l peak_impact_force_n "$d/summary.json" 2> /dev/null; done | wc -l)"
+[ ${#files[@]} -gt 0 ] && tar czf "${OUT:-.}/study_runs.tgz" "${files[@]}"
+true

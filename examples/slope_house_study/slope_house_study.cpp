@@ -4,6 +4,7 @@
 //
 // Each run goes to <out>/runs/c<content>_s<seed>/ and is skipped when its
 // summary.json exists, so a killed study resumes where it stopped.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -39,6 +40,23 @@ std::string quote(const std::string& s) {
   std::string q = "'";
   for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
   return q + "'";
+}
+
+bool finished(const fs::path& summary) {
+  if (!fs::exists(summary)) return false;
+  std::ifstream in(summary);
+  const auto j = nlohmann::json::parse(in, nullptr, false);
+  return !j.is_discarded() && j.contains("peak_impact_force_n");
+}
+
+/// The q-quantile (0..1) of `v` by linear interpolation between order statistics.
+double quantile(std::vector<double> v, double q) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  const double pos = q * (v.size() - 1);
+  const std::size_t i = static_cast<std::size_t>(pos);
+  const double f = pos - i;
+  return i + 1 < v.size() ? v[i] * (1 - f) + v[i + 1] * f : v[i];
 }
 
 fs::path default_driver(const char* argv0) {
@@ -117,7 +135,9 @@ int run(int argc, char** argv) {
       char name[64];
       std::snprintf(name, sizeof name, "c%02d_s%02d", static_cast<int>(std::lround(100 * c)), s);
       const fs::path dir = out / "runs" / name;
-      if (!fs::exists(dir / "summary.json")) {
+      // A killed run leaves a partial summary.json (rewritten at each frame) without the
+      // final observables: it is run again.
+      if (!finished(dir / "summary.json")) {
         std::ostringstream cmd;
         cmd << quote(driver) << " --out " << quote(dir.string()) << " --set rocks.content=" << c
             << " --set rocks.seed=" << s;
@@ -147,7 +167,14 @@ int run(int argc, char** argv) {
     for (double v : values) sd += (v - mean) * (v - mean) / std::max<std::size_t>(1, values.size() - 1);
     char key[32];
     std::snprintf(key, sizeof key, "%g", c);
-    per_content[key] = {{"runs", values.size()}, {"mean_peak_n", mean}, {"std_peak_n", std::sqrt(sd)}};
+    per_content[key] = {{"runs", values.size()},
+                        {"mean_peak_n", mean},
+                        {"std_peak_n", std::sqrt(sd)},
+                        {"median_peak_n", quantile(values, 0.5)},
+                        {"q1_peak_n", quantile(values, 0.25)},
+                        {"q3_peak_n", quantile(values, 0.75)},
+                        {"min_peak_n", quantile(values, 0.0)},
+                        {"max_peak_n", quantile(values, 1.0)}};
   }
   table.close();
   summary["per_content"] = per_content;

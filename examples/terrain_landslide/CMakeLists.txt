@@ -12,3 +12,13 @@ if(TARGET sphdem::io AND TARGET sphdem::tbb)
       FILES summary.json soil.pvd dem.pvd impact_force.csv time_series.csv deposit.csv)
   endif()
 endif()
+# The same driver on exec::Cuda, built where nvcc is found; runs on the GPU machine.
+# landslide_host.cpp: the scene and summary, compiled by g++ (toml++ does not compile
+# under nvcc). No smoke test: CI has no GPU.
+if(TARGET sphdem::io AND SPHDEM_HAVE_CUDA)
+  add_executable(terrain_landslide_cuda terrain_landslide_cuda.cu ../common/landslide_host.cpp)
+  target_link_libraries(terrain_landslide_cuda PRIVATE sphdem::io sphdem::cuda sphdem_project_options)
+  target_compile_features(terrain_landslide_cuda PRIVATE cxx_std_17 cuda_std_17)
+  target_compile_definitions(terrain_landslide_cuda PRIVATE SPHDEM_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
+                             SPHDEM_EXAMPLE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+endif()
