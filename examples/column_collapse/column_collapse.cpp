@@ -39,7 +39,7 @@ poisson = 0.3
 friction_deg = 21.9
 cohesion = 0.0
 dilatancy_deg = 0.0
-softening = "none"   # none | exponential
+softening = "none"   # none | exponential | regularised (2D, wendland_c2)
 [resolution]
 dx = 0.005
 h_over_dx = 1.5
@@ -50,6 +50,7 @@ frames = 20
 [numerics]
 cfl = 0.2
 visc_alpha = 0.1
+gradient_correction = false   # option::GradientCorrection (2D, wendland_c2, double)
 scalar = "double"   # double | float
 threads = 0         # 0: all
 )";
@@ -94,7 +95,8 @@ struct Inputs {
   double width = 0.2, height = 0.1, depth = 0.05;
   double density = 2040, young = 5.84e6, poisson = 0.3, friction = 21.9, cohesion = 0, dilatancy = 0;
   std::string softening = "none";
-  double c_res = 0, phi_res = 0, eta_c = 0, eta_phi = 0;
+  double c_res = 0, phi_res = 0, eta_c = 0, eta_phi = 0, softening_length = 0;
+  bool gradient_correction = false;
   double dx = 0.005, h_over_dx = 1.5;
   std::string kernel = "wendland_c2";
   double t_end = 1.0;
@@ -110,11 +112,11 @@ std::array<double, 3> p3(const sphdem::Vec<Real, Dim>& p) {
   return out;
 }
 
-template <class Kernel, class Model, class Real, int Dim>
+template <class Kernel, class Model, class Real, int Dim, class... Options>
 int simulate(const Inputs& in, sphdem::io::Scene& scene, std::chrono::steady_clock::time_point t_start) {
   using namespace sphdem;
   using Exec = exec::Tbb;
-  using S = soil::SoilSolver<Kernel, Model, Exec, Real, Dim>;
+  using S = soil::SoilSolver<Kernel, Model, Exec, Real, Dim, Options...>;
   typename S::Params p;
   p.material.young = Real(in.young);
   p.material.poisson = Real(in.poisson);
@@ -123,6 +125,8 @@ int simulate(const Inputs& in, sphdem::io::Scene& scene, std::chrono::steady_clo
   p.material.dilatancy_deg = Real(in.dilatancy);
   if constexpr (Model::needs_plastic_strain)
     p.material.softening = {Real(in.c_res), Real(in.phi_res), Real(in.eta_c), Real(in.eta_phi)};
+  if constexpr (std::is_same_v<typename Model::softening_type, soil::softening::Regularised>)
+    p.material.softening.length = Real(in.softening_length);
   p.density = Real(in.density);
   p.dx = Real(in.dx);
   p.h_over_dx = Real(in.h_over_dx);
@@ -268,13 +272,32 @@ int pick_model(const Inputs& in, sphdem::io::Scene& scene, std::chrono::steady_c
   if constexpr (Dim == 3) {
     // 3D: Wendland C2 only (keeps the number of instantiations, hence build time, small).
     if (cubic) throw std::invalid_argument("resolution.kernel = \"cubic_spline\" is offered for dim = 2 only");
+    if (in.softening == "regularised") throw std::invalid_argument("material.softening = \"regularised\" is offered for dim = 2 only");
+    if (in.gradient_correction) throw std::invalid_argument("numerics.gradient_correction is offered for dim = 2 only");
     if (in.softening == "exponential")
       return simulate<kernel::WendlandC2<Dim, Real>, soil::DruckerPrager<soil::softening::Exponential>, Real, Dim>(in, scene, t_start);
     return simulate<kernel::WendlandC2<Dim, Real>, soil::DruckerPrager<>, Real, Dim>(in, scene, t_start);
   } else {
+    using C2 = kernel::WendlandC2<Dim, Real>;
+    using Exp = soil::DruckerPrager<soil::softening::Exponential>;
+    if (in.softening == "regularised") {
+      if (cubic || in.gradient_correction)
+        throw std::invalid_argument("material.softening = \"regularised\" is offered with wendland_c2, without gradient correction");
+      return simulate<C2, soil::DruckerPrager<soil::softening::Regularised>, Real, Dim>(in, scene, t_start);
+    }
+    if (in.gradient_correction) {
+      // Double only: keeps the number of instantiations (build time) small.
+      if constexpr (std::is_same_v<Real, double>) {
+        if (cubic) throw std::invalid_argument("numerics.gradient_correction is offered with wendland_c2 only");
+        if (in.softening == "exponential") return simulate<C2, Exp, Real, Dim, soil::option::GradientCorrection>(in, scene, t_start);
+        return simulate<C2, soil::DruckerPrager<>, Real, Dim, soil::option::GradientCorrection>(in, scene, t_start);
+      } else {
+        throw std::invalid_argument("numerics.gradient_correction is offered with numerics.scalar = \"double\" only");
+      }
+    }
     if (in.softening == "exponential") {
-      if (cubic) return simulate<kernel::CubicSpline<Dim, Real>, soil::DruckerPrager<soil::softening::Exponential>, Real, Dim>(in, scene, t_start);
-      return simulate<kernel::WendlandC2<Dim, Real>, soil::DruckerPrager<soil::softening::Exponential>, Real, Dim>(in, scene, t_start);
+      if (cubic) return simulate<kernel::CubicSpline<Dim, Real>, Exp, Real, Dim>(in, scene, t_start);
+      return simulate<C2, Exp, Real, Dim>(in, scene, t_start);
     }
     if (cubic) return simulate<kernel::CubicSpline<Dim, Real>, soil::DruckerPrager<>, Real, Dim>(in, scene, t_start);
     return simulate<kernel::WendlandC2<Dim, Real>, soil::DruckerPrager<>, Real, Dim>(in, scene, t_start);
@@ -296,13 +319,15 @@ int run(int argc, char** argv) {
   in.cohesion = scene.get<double>("material.cohesion", in.cohesion);
   in.dilatancy = scene.get<double>("material.dilatancy_deg", in.dilatancy);
   in.softening = scene.get<std::string>("material.softening", in.softening);
-  if (in.softening == "exponential") {
+  if (in.softening == "exponential" || in.softening == "regularised") {
     in.c_res = scene.get<double>("material.cohesion_residual", 0.0);
     in.phi_res = scene.get<double>("material.friction_residual_deg", in.friction);
     in.eta_c = scene.get<double>("material.eta_c", 0.0);
     in.eta_phi = scene.get<double>("material.eta_phi", 0.0);
+    if (in.softening == "regularised") in.softening_length = scene.get<double>("material.softening_length", 0.005);
   } else if (in.softening != "none") {
-    throw std::invalid_argument("material.softening must be \"none\" or \"exponential\", got \"" + in.softening + "\"");
+    throw std::invalid_argument("material.softening must be \"none\", \"exponential\" or \"regularised\", got \"" +
+                                in.softening + "\"");
   }
   in.dx = scene.get<double>("resolution.dx", in.dx);
   in.h_over_dx = scene.get<double>("resolution.h_over_dx", in.h_over_dx);
@@ -313,6 +338,7 @@ int run(int argc, char** argv) {
   in.frames = scene.get<int>("time.frames", in.frames);
   in.cfl = scene.get<double>("numerics.cfl", in.cfl);
   in.visc_alpha = scene.get<double>("numerics.visc_alpha", in.visc_alpha);
+  in.gradient_correction = scene.get<bool>("numerics.gradient_correction", false);
   in.scalar = scene.get<std::string>("numerics.scalar", in.scalar);
   const int threads = scene.get<int>("numerics.threads", 0);
   scene.reject_unknown();

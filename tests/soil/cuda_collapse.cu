@@ -1,7 +1,7 @@
 // 3D column collapse (Bui 2008 geometry, set 1 material, free-slip side walls)
 // on exec::Cuda and exec::Serial; prints both runouts and fails (exit 1) when
 // they differ by more than 1 % (issue 3). Built with nvcc in CI, run on the GPU
-// machine: sphdem_soil_cuda_collapse [dx=0.01] [t_end=0.5] [compare=1]
+// machine: sphdem_soil_cuda_collapse [dx=0.01] [t_end=0.5] [compare=1] [gradient_correction=0]
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -14,9 +14,9 @@
 
 using namespace sphdem;
 
-template <class Exec>
+template <class Exec, class... Options>
 double run(double dx, double t_end, long& steps, double& wall, int& n_soil, int& n_all) {
-  using S = soil::SoilSolver<kernel::WendlandC2<3, double>, soil::DruckerPrager<>, Exec, double, 3>;
+  using S = soil::SoilSolver<kernel::WendlandC2<3, double>, soil::DruckerPrager<>, Exec, double, 3, Options...>;
   typename S::Params p;
   p.material.young = 0.84e6;
   p.material.poisson = 0.3;
@@ -46,14 +46,17 @@ int main(int argc, char** argv) {
   const double dx = argc > 1 ? std::atof(argv[1]) : 0.01;
   const double t_end = argc > 2 ? std::atof(argv[2]) : 0.5;
   const bool compare = argc > 3 ? std::atoi(argv[3]) != 0 : true;
+  const bool gc = argc > 4 && std::atoi(argv[4]) != 0;
+  using GC = soil::option::GradientCorrection;
   long steps = 0;
   double wall = 0;
   int ns = 0, na = 0;
-  const double rc = run<exec::Cuda>(dx, t_end, steps, wall, ns, na);
+  if (gc) std::printf("option::GradientCorrection on\n");
+  const double rc = gc ? run<exec::Cuda, GC>(dx, t_end, steps, wall, ns, na) : run<exec::Cuda>(dx, t_end, steps, wall, ns, na);
   std::printf("cuda:   runout %.5f m  steps %ld  wall %.2f s  %d soil / %d particles  %.3g soil particle-steps/s\n", rc,
               steps, wall, ns, na, steps * double(ns) / wall);
   if (!compare) return 0;
-  const double rs = run<exec::Serial>(dx, t_end, steps, wall, ns, na);
+  const double rs = gc ? run<exec::Serial, GC>(dx, t_end, steps, wall, ns, na) : run<exec::Serial>(dx, t_end, steps, wall, ns, na);
   std::printf("serial: runout %.5f m  steps %ld  wall %.2f s  %.3g soil particle-steps/s\n", rs, steps, wall,
               steps * double(ns) / wall);
   const double rel = std::abs(rc - rs) / rs;
