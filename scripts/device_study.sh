@@ -27,7 +27,14 @@ job() {
   name=$(printf 'c%02d_s%02d' "$(awk -v c="$c" 'BEGIN{printf "%d", c*100+0.5}')" "$s")
   # A finished run (final observables in its summary) is not run again.
   if grep -q peak_impact_force_n "$runs/$name/summary.json" 2> /dev/null; then return; fi
-  "$bin" --out "$runs/$name" --set rocks.content="$c" --set rocks.seed="$s" --set rocks.library=data/rocks \
+  # Past STUDY_DEADLINE (from STUDY_TIME_LIMIT) no run starts, and a running one is stopped.
+  local lim=()
+  if [ -n "${STUDY_DEADLINE:-}" ]; then
+    left=$((STUDY_DEADLINE - $(date +%s)))
+    [ "$left" -le 5 ] && return
+    lim=(timeout "$left")
+  fi
+  "${lim[@]}" "$bin" --out "$runs/$name" --set rocks.content="$c" --set rocks.seed="$s" --set rocks.library=data/rocks \
     $extra_str > "$runs/$name.log" 2>&1 || echo "run $name failed"
   echo "done $name $(date +%T) $(grep -o '"wall_s": [0-9.]*' "$runs/$name/summary.json" 2> /dev/null)"
 }
@@ -36,16 +43,16 @@ export bin runs
 export extra_str="${extra[*]:-}"
 start=$(date +%s)
 # Seeds outer, contents inner: a study stopped by STUDY_TIME_LIMIT still covers every content.
-limit=()
-[ -n "${STUDY_TIME_LIMIT:-}" ] && limit=(timeout "$STUDY_TIME_LIMIT")
+[ -n "${STUDY_TIME_LIMIT:-}" ] && export STUDY_DEADLINE=$((start + STUDY_TIME_LIMIT))
 first=${STUDY_FIRST_SEED:-1}
 for s in $(seq "$first" $((first + ${STUDY_SEEDS:-10} - 1))); do
   for c in ${STUDY_CONTENTS:-0.0 0.05 0.10 0.15}; do echo "$c $s"; done
-done | "${limit[@]}" xargs -P "$par" -L 1 bash -c 'job $0 $1' || echo "stopped at the time limit"
+done | xargs -P "$par" -L 1 bash -c 'job $0 $1' || echo "some runs stopped at the time limit"
 echo "study wall time: $(($(date +%s) - start)) s, $par runs side by side"
 # Only finished runs travel back (a killed run's partial summary would be taken as done).
 files=()
 for d in "$runs"/*/; do
+  d=${d%/}
   n=$(basename "$d")
   grep -q peak_impact_force_n "$d/summary.json" 2> /dev/null || continue
   for f in summary.json impact_force.csv time_series.csv; do [ -f "$d/$f" ] && files+=("$d/$f"); done
