@@ -240,6 +240,9 @@ int simulate(const Inputs& in, sphdem::io::Scene& scene, std::chrono::steady_clo
   io::Summary sum(scene);
   sum["runout_m"] = double(obs.runout);
   sum["final_height_m"] = double(obs.final_height);
+  // Front where the deposit is H0/5 thick, by volume in 1 cm bins: resolution independent.
+  const double across = Dim == 3 ? in.depth : 1.0;
+  sum["deposit_front_m"] = double(soil::deposit_front<Real, Dim>(xf, Real(in.dx), Real(in.height / 5), Real(0.01), Real(across)));
   sum["failure_angle_deg"] = std::isfinite(angle) ? nlohmann::json(angle) : nlohmann::json(nullptr);
   sum["rankine_angle_deg"] = 45 + in.friction / 2;
   sum["reference_runout_lube_m"] = in.width * (1 + (a < 1.8 ? 1.2 * a : 1.9 * std::pow(a, 2.0 / 3.0)));

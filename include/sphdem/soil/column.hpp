@@ -139,6 +139,36 @@ struct ColumnObservables {
   }
 };
 
+/// \brief Front of the deposit where it is `thickness` thick, from the particle volume:
+/// the height per bin of width `bin` is (particles in the bin) dx^Dim / (bin * across),
+/// `across` the out-of-plane extent (1 in 2D, the column depth in 3D). Returns the x where
+/// that height, linearly interpolated between bin centres, last falls below `thickness`
+/// in the run of bins from the wall (single thin bins bridged). Unlike the toe one spacing
+/// thick, this measure does not shrink with dx, so it can converge.
+template <class Real, int Dim>
+Real deposit_front(const std::vector<Vec<Real, Dim>>& x, Real dx, Real thickness, Real bin, Real across = Real(1)) {
+  if (!(bin > 0) || !(thickness > 0) || !(across > 0)) throw std::invalid_argument("deposit_front: bin, thickness and across must be > 0");
+  Real xmax = 0;
+  for (const auto& p : x) xmax = std::max(xmax, p[0]);
+  const int nb = static_cast<int>(xmax / bin) + 2;
+  std::vector<Real> h(nb, Real(0));
+  const Real vol = std::pow(dx, Real(Dim)) / (bin * across);
+  for (const auto& p : x) h[std::clamp(static_cast<int>(std::floor(p[0] / bin)), 0, nb - 1)] += vol;
+  int last = -1;
+  for (int b = 0, gap = 0; b < nb; ++b) {
+    if (h[b] >= thickness) {
+      last = b;
+      gap = 0;
+    } else if (++gap > 1) {
+      break;
+    }
+  }
+  if (last < 0) return Real(0);
+  if (last + 1 >= nb) return (Real(last) + Real(0.5)) * bin;
+  const Real h0 = h[last], h1 = h[last + 1];
+  return (Real(last) + Real(0.5) + (h0 - thickness) / (h0 - h1)) * bin;
+}
+
 /// \brief Angle [deg] from the horizontal of the failure line: in each initial
 /// row of the column, the left-most particle that moved more than `threshold`
 /// marks the boundary of the undisturbed region; a least-squares line through
