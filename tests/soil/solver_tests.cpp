@@ -240,3 +240,20 @@ TEST_CASE("option::GradientCorrection gives the exact gradient of a linear field
   CHECK(corr_edge < 1e-6);
   CHECK(corr_all_but_corners < 1e-6);
 }
+
+// A lattice wedge of known shape, h(x) = 0.1 (1 - x / 0.4): the front where it is 2 cm
+// thick is at x = 0.32 m. A lattice column holds round(h / dx) particles, so its volume
+// height is off by up to dx/2, i.e. the front by dx/2 over the slope 0.25, plus half a bin.
+TEST_CASE("deposit_front finds the H0/5 front of a wedge independently of dx") {
+  for (double dx : {0.01, 0.005, 0.0025}) {
+    std::vector<Vec<double, 2>> x;
+    for (double px = dx / 2; px < 0.4; px += dx)
+      for (double py = dx / 2; py < 0.1 * (1 - px / 0.4); py += dx) x.emplace_back(px, py);
+    const double front = soil::deposit_front<double, 2>(x, dx, 0.02, 0.01);
+    MESSAGE("dx " << dx << ": front " << front);
+    CHECK(std::abs(front - 0.32) <= 0.5 * dx / 0.25 + 0.005);
+  }
+  const std::vector<Vec<double, 2>> none;
+  auto zero_thickness = [&] { return soil::deposit_front<double, 2>(none, 0.01, 0.0, 0.01); };
+  CHECK_THROWS_AS(zero_thickness(), std::invalid_argument);
+}
