@@ -46,7 +46,11 @@ start=$(date +%s)
 [ -n "${STUDY_TIME_LIMIT:-}" ] && export STUDY_DEADLINE=$((start + STUDY_TIME_LIMIT))
 first=${STUDY_FIRST_SEED:-1}
 for s in $(seq "$first" $((first + ${STUDY_SEEDS:-10} - 1))); do
-  for c in ${STUDY_CONTENTS:-0.0 0.05 0.10 0.15}; do echo "$c $s"; done
+  for c in ${STUDY_CONTENTS:-0.0 0.05 0.10 0.15}; do
+    # No rocks: the seed changes nothing (it only places rocks), so one run.
+    if [ "$(awk -v c="$c" 'BEGIN{print (c == 0)}')" = 1 ] && [ "$s" != "$first" ]; then continue; fi
+    echo "$c $s"
+  done
 done | xargs -P "$par" -L 1 bash -c 'job $0 $1' || echo "some runs stopped at the time limit"
 echo "study wall time: $(($(date +%s) - start)) s, $par runs side by side"
 # Only finished runs travel back (a killed run's partial summary would be taken as done).
