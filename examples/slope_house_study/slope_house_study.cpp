@@ -125,13 +125,16 @@ int run(int argc, char** argv) {
                                                             "peak_impact_time_s", "rock_content_achieved"});
   std::ofstream table(out / "peaks.csv");
   table << "content,seed,peak_impact_force_n,peak_impact_time_s,rock_content_achieved,dir\n";
-  const int total = static_cast<int>(contents.size()) * seeds;
+  int total = 0;
+  for (double c : contents) total += c == 0 ? 1 : seeds;
   sphdem::io::Progress progress(total, "slope_house_study", 0.0);
   int done = 0, failed = 0;
   nlohmann::json per_content = nlohmann::json::object();
   for (double c : contents) {
     std::vector<double> values;
-    for (int s = first_seed; s < first_seed + seeds; ++s) {
+    // No rocks: the seed only places rocks, so one run stands for all seeds.
+    const int last_seed = c == 0 ? first_seed : first_seed + seeds - 1;
+    for (int s = first_seed; s <= last_seed; ++s) {
       char name[64];
       std::snprintf(name, sizeof name, "c%02d_s%02d", static_cast<int>(std::lround(100 * c)), s);
       const fs::path dir = out / "runs" / name;
