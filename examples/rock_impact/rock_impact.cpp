@@ -82,6 +82,9 @@ end = 1.5
 frames = 15
 force_interval = 0.01
 dem_steps_per_contact = 40
+[coupling]
+interface_stiffness = -1.0   # soil-rock spring k [N/m]; < 0: E_soil dx; 0: off
+soil_gradient = false        # rocks in the soil's velocity gradient and continuity
 [numerics]
 threads = 0
 )";
@@ -127,6 +130,8 @@ struct Inputs {
   double restitution = 0.5, friction = 0.35;
   std::string damping = "tsuji";
   double dx = 0.05, t_end = 1.5, force_interval = 0.01, dem_spc = 40;
+  double interface_stiffness = -1;  // < 0: E_soil dx (StressCouplingParams)
+  bool soil_gradient = false;
   int frames = 15, threads = 0;
 };
 
@@ -280,6 +285,8 @@ int simulate(const Inputs& in, sphdem::io::Scene& scene) {
   const double e_star = 1.0 / ((1 - in.rock_nu * in.rock_nu) / in.rock_e + (1 - in.house_nu * in.house_nu) / in.house_e);
   const double tc = dem::HertzMindlin<>::contact_time(e_star, 0.25 * dx, 0.5 * min_share, 2.0);
   s.set_dem_dt(tc / in.dem_spc);
+  s.coupling().params().interface_stiffness = in.interface_stiffness;
+  s.coupling().params().soil_gradient = in.soil_gradient;
 
   const std::string out = scene.out_dir();
   io::VtuSeries soil_series(out, "soil"), dem_series(out, "dem_particles"), body_series(out, "bodies");
@@ -423,6 +430,8 @@ int run(int argc, char** argv) {
   in.frames = scene.get<int>("time.frames", in.frames);
   in.force_interval = scene.get<double>("time.force_interval", in.force_interval);
   in.dem_spc = scene.get<double>("time.dem_steps_per_contact", in.dem_spc);
+  in.interface_stiffness = scene.get<double>("coupling.interface_stiffness", in.interface_stiffness);
+  in.soil_gradient = scene.get<bool>("coupling.soil_gradient", in.soil_gradient);
   in.threads = scene.get<int>("numerics.threads", in.threads);
   scene.reject_unknown();
   auto positive = [](const char* key, double v) {

@@ -15,9 +15,10 @@ struct Result {
   double drift = 0, rock_momentum = 0, rock_vx = 0;
 };
 
-/// A rock driven at 2 m/s into a pre-stressed soil block, gravity off, `steps` soil steps.
+/// A rock driven at 2 m/s into a pre-stressed soil block, gravity off, `steps` soil steps;
+/// `soil_gradient`: the rock also enters the soil's velocity gradient (StressCouplingParams).
 template <class Exec>
-Result momentum(int steps) {
+Result momentum(int steps, bool soil_gradient = false) {
   using namespace sphdem;
   using S = Solver<kernel::WendlandC2<3, double>, soil::LinearElastic, dem::HertzMindlin<>, Exec, double, 3>;
   const double dx = 0.05;
@@ -38,6 +39,7 @@ Result momentum(int steps) {
   rock.angular_velocity = Eigen::Vector3d(0, 0, 1);
   rock.young = 1e9;
   s.dem().add_body(rock);
+  s.coupling().params().soil_gradient = soil_gradient;
   const Eigen::Vector3d p0 = s.momentum();
   Result r;
   for (int k = 0; k < steps; ++k) {

@@ -97,6 +97,42 @@ TEST_CASE("coupled: a rock placed on a soil bed comes to rest without drift or b
   CHECK(std::abs(b.x.x() - 0.3) < 1e-3);
 }
 
+// With the rock in the soil's velocity gradient (soil_gradient) the soil under it is
+// compressed and its stress carries the rock, without the interface spring.
+TEST_CASE("coupled, soil_gradient and no spring: a rock on a soil bed comes to rest on the surface") {
+  const double dx = 0.05;
+  Coupled s(soil_params(dx, true));
+  s.coupling().params().soil_gradient = true;
+  s.coupling().params().interface_stiffness = 0;
+  const int n[3] = {12, 12, 8};
+  bed::build(s.soil(), n, dx, true);
+  const double top = n[2] * dx;
+  soil::set_geostatic_stress(s.soil(), [&](const auto&) { return top; }, 0.3 / 0.7);
+  auto rock = dem::box_body(Eigen::Vector3d(0.3, 0.3, top + 0.1), Eigen::Vector3d(0.1, 0.1, 0.1), dx, 2700.0);
+  rock.young = 1e9;
+  s.dem().add_body(rock);
+  double z = 0, vmax_late = 0, zmin = 1e9, zmax = -1e9, soil_vmax = 0;
+  while (s.time() < 1.2) {
+    s.step(s.stable_dt());
+    const auto b = s.dem().bodies_host()[0];
+    REQUIRE(b.x.allFinite());
+    z = b.x.z();
+    if (s.time() > 0.9) {
+      vmax_late = std::max(vmax_late, b.v.norm());
+      zmin = std::min(zmin, z);
+      zmax = std::max(zmax, z);
+      const auto v = exec::Serial::to_host(s.soil().v());
+      for (const auto& vi : v) soil_vmax = std::max(soil_vmax, vi.norm());
+    }
+  }
+  MESSAGE("soil_gradient rock on bed: settlement " << top + 0.1 - z << " m, max |v| rock " << vmax_late
+                                                   << " soil " << soil_vmax << " m/s over t > 0.9 s, z range " << zmax - zmin);
+  CHECK(vmax_late < 5e-3);
+  CHECK(soil_vmax < 5e-2);
+  CHECK(zmax - zmin < 1e-3);
+  CHECK(std::abs(top + 0.1 - z) < 0.5 * dx);
+}
+
 #if defined(SPHDEM_HAVE_TBB)
 TEST_CASE("tbb: coupled soil + rock momentum conserved to round-off") {
   const auto r = coupled::momentum<exec::Tbb>(150);

@@ -4,6 +4,7 @@
 #include "coupled_suite.hpp"
 #include "hertz_suite.hpp"
 #include "sphdem/exec/cuda.hpp"
+#include "sphdem/exec/serial.hpp"
 
 using namespace sphdem;
 using Law = dem::HertzMindlin<dem::damping::Tsuji>;
@@ -40,4 +41,12 @@ TEST_CASE("cuda: coupled soil + rock momentum conserved to round-off") {
                                           << r.rock_vx);
   CHECK(r.rock_vx < 1.9);
   CHECK(r.drift < 1e-12 * r.rock_momentum * 150);
+}
+
+TEST_CASE("cuda: coupled with soil_gradient equals serial and conserves momentum") {
+  const auto c = coupled::momentum<exec::Cuda>(150, true);
+  const auto h = coupled::momentum<exec::Serial>(150, true);
+  MESSAGE("soil_gradient: cuda rock vx " << c.rock_vx << ", serial " << h.rock_vx << ", cuda drift " << c.drift);
+  CHECK(std::abs(c.rock_vx - h.rock_vx) <= 1e-9 * std::abs(h.rock_vx));
+  CHECK(c.drift < 1e-12 * c.rock_momentum * 150);
 }

@@ -82,7 +82,7 @@ class Solver {
     if constexpr (has_dem) {
       auto& dem = dem_;
       auto& cpl = coupling_;
-      soil_.step(dt, [&dem, &cpl](Soil& s) { cpl.apply(s, dem); });
+      soil_.step(dt, [&dem, &cpl](Soil& s) { cpl.apply(s, dem); }, cpl.gradient_term());
       const int n = dem_substeps(dt);
       for (int k = 0; k < n; ++k) {
         dem_.step(dt / static_cast<Real>(n));

@@ -9,6 +9,7 @@
 
 #include "sphdem/core/macros.hpp"
 #include "sphdem/core/types.hpp"
+#include "sphdem/dem/body.hpp"
 #include "sphdem/neighbor/cell_grid.hpp"
 #include "sphdem/soil/boundary.hpp"
 #include "sphdem/soil/stress.hpp"
@@ -30,6 +31,11 @@ struct StressCouplingParams {
   Real interface_stiffness = Real(-1);
   Real interface_distance = Real(0);  ///< d0 (m); 0: the soil spacing dx
   Real stress_scale = Real(1);        ///< weight of the stress term (1: method.md; 0: off, for studies)
+  /// true: DEM particles also enter the soil's velocity gradient and continuity as moving
+  /// boundary particles (their own rigid-body velocity), so soil squeezed against a body
+  /// builds up stress, which the stress term then transmits; the interface spring can then
+  /// be set to 0. false (default): method.md's coupling, stress term + spring only.
+  bool soil_gradient = false;
   /// false: particles of fixed non-building bodies (e.g. a terrain the rocks stand on, whose
   /// soil side is already SPH boundary particles) neither feel nor exert soil forces.
   bool couple_fixed = true;
@@ -53,6 +59,37 @@ SPHDEM_INLINE Real viscous_term(Real m_ab, Real rho0, const Vec<Real, 3>& vab_re
   const Real mu = h * vx / (r2 + Real(0.01) * h * h);
   return m_ab * (-alpha * c * mu) / rho0;
 }
+
+/// The DEM particles' share of a soil particle's velocity gradient and density rate
+/// (SoilSolver's GradientTerm): L -= V_k (v_i - v_k) grad W^T, drho += rho0 V_k (v_i - v_k).grad W.
+template <class Kernel, class Real, class Body>
+struct DemGradientTerm {
+  using V3 = Vec<Real, 3>;
+  bool active = false;
+  neighbor::CellGridView<Real, 3> grid{};
+  const V3* x = nullptr;
+  const V3* v = nullptr;
+  const Real* vol = nullptr;
+  const Index* body_of = nullptr;
+  const Body* bodies = nullptr;
+  bool couple_fixed = true;
+  Real rho0 = 0, h = 0, supp2 = 0;
+
+  SPHDEM_HOST_DEVICE void operator()(Index, const V3& xi, const V3& vi, Mat<Real, 3>& L, Real& drho) const {
+    if (!active) return;
+    const DemGradientTerm t = *this;
+    grid.for_each_candidate(xi, [&](Index k) {
+      if (!t.couple_fixed && t.bodies[t.body_of[k]].fixed && !t.bodies[t.body_of[k]].building) return;
+      const V3 d = xi - t.x[k];
+      const Real r2 = d.squaredNorm();
+      if (r2 >= t.supp2 || r2 == Real(0)) return;
+      const V3 gw = d * Kernel::grad_factor(sqrt(r2), t.h);
+      const V3 vik = vi - t.v[k];
+      L.noalias() -= t.vol[k] * vik * gw.transpose();
+      drho += t.rho0 * t.vol[k] * vik.dot(gw);
+    });
+  }
+};
 
 }  // namespace detail
 
@@ -86,12 +123,26 @@ class StressCoupling {
     dem.prepare();  // uploads new bodies before any pointer is taken
     const Index nd = dem.n_particles();
     const Index ns = soil.size();
+    term_.active = false;
     if (nd == 0 || ns == 0) return;
     const Real h = soil.h();
     const Real supp = Real(Kernel::support) * h;
     const Real supp2 = supp * supp;
     dem_grid_.build(dem.x(), supp);
     const auto dgrid = dem_grid_.view();
+    if (params_.soil_gradient) {
+      term_.active = true;
+      term_.grid = dgrid;
+      term_.x = Exec::ptr(dem.x());
+      term_.v = Exec::ptr(dem.v());
+      term_.vol = Exec::ptr(dem.volume());
+      term_.body_of = Exec::ptr(dem.body_of());
+      term_.bodies = Exec::ptr(dem.bodies());
+      term_.couple_fixed = params_.couple_fixed;
+      term_.rho0 = soil.params().density;
+      term_.h = h;
+      term_.supp2 = supp2;
+    }
     const auto sgrid = soil.grid().view();
     sigma_.resize(nd);
     S3* psig = Exec::ptr(sigma_);
@@ -188,10 +239,16 @@ class StressCoupling {
   /// Interpolated stress of every DEM particle from the last apply().
   const vector<S3>& dem_stress() const { return sigma_; }
 
+  using GradientTerm = detail::DemGradientTerm<Kernel, Real, dem::BodyState<Real>>;
+  /// The DEM share of the soil's velocity gradient, filled by apply() (inactive unless
+  /// params().soil_gradient and there are DEM particles).
+  const GradientTerm& gradient_term() const { return term_; }
+
  private:
   StressCouplingParams<Real> params_;
   neighbor::CellGrid<Exec, Real, 3> dem_grid_;
   vector<S3> sigma_;
+  GradientTerm term_{};
 };
 
 }  // namespace sphdem::coupling

@@ -274,6 +274,19 @@ class SoilSolver {
   ///    rho and sigma (Jaumann rate + return mapping).
   template <class AddExternal>
   void step(Real dt, AddExternal&& add_external) {
+    step(dt, add_external, NoGradientTerm{});
+  }
+
+  /// A velocity-gradient term from outside the soil (e.g. rigid bodies seen as moving
+  /// boundary particles): `term(i, x_i, v_i, L, drho_dt)` adds to soil particle i's velocity
+  /// gradient L and density rate in the stress sweep. It is copied into the sweep when that
+  /// runs (after add_external), so add_external may update it. Device-callable, trivially copyable.
+  struct NoGradientTerm {
+    SPHDEM_HOST_DEVICE void operator()(Index, const Point&, const Point&, Tensor&, Real&) const {}
+  };
+
+  template <class AddExternal, class GradientTerm>
+  void step(Real dt, AddExternal&& add_external, const GradientTerm& term) {
     check_dt(dt, "step");
     compute_rates();
     add_external(*this);
@@ -282,7 +295,7 @@ class SoilSolver {
     if (moved_beyond_skin()) rebuild_ = true;
     prepare_neighbours();
     wall_velocity();
-    update_stress(dt);
+    update_stress(dt, term);
     time_ += dt;
     ++steps_;
   }
@@ -513,7 +526,10 @@ class SoilSolver {
 
   /// Velocity gradient and continuity at the new state; Jaumann stress update
   /// and return mapping; XSPH correction for the next drift.
-  void update_stress(Real dt) {
+  void update_stress(Real dt) { update_stress(dt, NoGradientTerm{}); }
+  template <class GradientTerm>
+  void update_stress(Real dt, const GradientTerm& term_ref) {
+    const GradientTerm term = term_ref;
     const Index n = size();
     if (n == 0) return;
     const Point* px = Exec::ptr(x_);
@@ -571,6 +587,7 @@ class SoilSolver {
           if (soil_j) xs -= (rj.m / (Real(0.5) * (rhoi + rj.rho)) * Kernel::value(r, h)) * vij;
         }
       }
+      term(static_cast<Index>(i), xi, vi, L, drho);
       if constexpr (has_xsph) pxs[i] = xsph_eps * xs;
       prho[i] = rhoi + dt * drho;
       if constexpr (has_gradient_correction) detail::correct_gradient<Real, Dim>(L, M);
