@@ -174,6 +174,9 @@ int run(int argc, char** argv) {
   // 0.1 E_soil dx. The coupling's own default, E_soil dx, ejects soil particles caught between
   // a rock and the house at tens of m/s here (docs/results.md).
   const double interface_k = scene.get<double>("coupling.interface_stiffness", -1.0);
+  // Bodies in the soil's velocity gradient (docs/theory/dem.md): soil against a body builds up
+  // stress instead of a spring force; use with coupling.interface_stiffness = 0.
+  const bool soil_gradient = scene.get<bool>("coupling.soil_gradient", false);
   // DEM sub-steps per Hertz contact time: 50 let rocks gain speed in rock-house impacts.
   const double dem_steps_per_contact = scene.get<double>("numerics.dem_steps_per_contact", 250.0);
   const auto contact = contact_settings(scene);
@@ -204,6 +207,7 @@ int run(int argc, char** argv) {
 
   Sim sim(soil_p, contact);
   sim.coupling().params().interface_stiffness = interface_k >= 0 ? interface_k : 0.1 * soil_p.material.young * dx;
+  sim.coupling().params().soil_gradient = soil_gradient;
   auto& soil = sim.soil();
   std::vector<Point> pts, normals;
   for (const auto& p : M.soil) pts.push_back(p);
