@@ -12,6 +12,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "sphdem/io/csv.hpp"
@@ -57,6 +58,31 @@ double quantile(std::vector<double> v, double q) {
   const std::size_t i = static_cast<std::size_t>(pos);
   const double f = pos - i;
   return i + 1 < v.size() ? v[i] * (1 - f) + v[i + 1] * f : v[i];
+}
+
+/// From a run's impact_force.csv (t, fx, fy, fz, f): the first and the last time the force
+/// reaches a quarter of its peak (when the load on the house starts and ends).
+std::pair<double, double> load_window(const fs::path& csv) {
+  std::ifstream in(csv);
+  std::string line;
+  std::vector<std::pair<double, double>> tf;
+  std::getline(in, line);  // header
+  while (std::getline(in, line)) {
+    std::vector<double> v;
+    std::stringstream ss(line);
+    for (std::string cell; std::getline(ss, cell, ',');) v.push_back(std::strtod(cell.c_str(), nullptr));
+    if (v.size() >= 5) tf.emplace_back(v[0], v[4]);
+  }
+  double peak = 0;
+  for (const auto& p : tf) peak = std::max(peak, p.second);
+  double first = 0, last = 0;
+  bool seen = false;
+  for (const auto& p : tf)
+    if (peak > 0 && p.second >= 0.25 * peak) {
+      if (!seen) first = p.first, seen = true;
+      last = p.first;
+    }
+  return {first, last};
 }
 
 fs::path default_driver(const char* argv0) {
@@ -124,14 +150,14 @@ int run(int argc, char** argv) {
   sphdem::io::CsvWriter peaks(scene.path("peaks_raw.csv"), {"content", "seed", "peak_impact_force_n",
                                                             "peak_impact_time_s", "rock_content_achieved"});
   std::ofstream table(out / "peaks.csv");
-  table << "content,seed,peak_impact_force_n,peak_impact_time_s,rock_content_achieved,dir\n";
+  table << "content,seed,peak_impact_force_n,peak_impact_time_s,rock_content_achieved,load_start_s,load_end_s,runout_m,dir\n";
   int total = 0;
   for (double c : contents) total += c == 0 ? 1 : seeds;
   sphdem::io::Progress progress(total, "slope_house_study", 0.0);
   int done = 0, failed = 0;
   nlohmann::json per_content = nlohmann::json::object();
   for (double c : contents) {
-    std::vector<double> values;
+    std::vector<double> values, starts, ends, runouts;
     // No rocks: the seed only places rocks, so one run stands for all seeds.
     const int last_seed = c == 0 ? first_seed : first_seed + seeds - 1;
     for (int s = first_seed; s <= last_seed; ++s) {
@@ -159,8 +185,13 @@ int run(int argc, char** argv) {
       const double peak = j.value("peak_impact_force_n", 0.0);
       values.push_back(peak);
       peaks.row({c, double(s), peak, j.value("peak_impact_time_s", 0.0), j.value("rock_content_achieved", 0.0)});
+      const auto [t0, t1] = load_window(dir / "impact_force.csv");
+      starts.push_back(t0);
+      ends.push_back(t1);
+      runouts.push_back(j.value("runout_m", 0.0));
       table << c << "," << s << "," << peak << "," << j.value("peak_impact_time_s", 0.0) << ","
-            << j.value("rock_content_achieved", 0.0) << "," << dir.string() << "\n";
+            << j.value("rock_content_achieved", 0.0) << "," << t0 << "," << t1 << "," << runouts.back() << ","
+            << dir.string() << "\n";
       table.flush();
       ++done;
       progress.update(done, done, true);
@@ -177,7 +208,10 @@ int run(int argc, char** argv) {
                         {"q1_peak_n", quantile(values, 0.25)},
                         {"q3_peak_n", quantile(values, 0.75)},
                         {"min_peak_n", quantile(values, 0.0)},
-                        {"max_peak_n", quantile(values, 1.0)}};
+                        {"max_peak_n", quantile(values, 1.0)},
+                        {"median_load_start_s", quantile(starts, 0.5)},
+                        {"median_load_end_s", quantile(ends, 0.5)},
+                        {"median_runout_m", quantile(runouts, 0.5)}};
   }
   table.close();
   summary["per_content"] = per_content;
