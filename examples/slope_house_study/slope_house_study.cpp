@@ -27,14 +27,18 @@ namespace fs = std::filesystem;
 namespace {
 
 const char* kDefaultScene = R"(
-# Coarse default: finishes on a 2-core machine within about an hour.
+# Coarse default: 31 runs (a content without rocks runs once: the seed only places
+# rocks), 2-4 CPU-minutes each, within about an hour on a 2-core machine
+# (SPHDEM_THREADS=1 and two studies side by side with study.first_seed apart).
 # The paper's resolution (particle radius 0.15 m) on the GPU machine:
 #   --set study.set='["resolution.dx=0.3"]'
+# run_missing = false only collects finished runs (brought back from elsewhere).
 [study]
 contents = [0.0, 0.05, 0.10, 0.15]
 seeds = 10
 first_seed = 1
 set = []
+run_missing = true
 )";
 
 std::string quote(const std::string& s) {
@@ -100,6 +104,8 @@ import matplotlib.pyplot as plt
 out = sys.argv[1]
 runs = list(csv.DictReader(open(os.path.join(out, "peaks.csv"))))
 contents = sorted({float(r["content"]) for r in runs})
+if not contents:
+    sys.exit(0)
 fig, axes = plt.subplots(1, len(contents), figsize=(4 * len(contents), 3.4), sharey=True, squeeze=False)
 for ax, c in zip(axes[0], contents):
     for r in runs:
@@ -138,6 +144,8 @@ int run(int argc, char** argv) {
   std::string driver = scene.get<std::string>("study.driver", default_driver(argv[0]).string());
   // "key=value" overrides passed to every run (resolution, time, ...).
   const std::vector<std::string> extra = scene.get_strings("study.set", {});
+  // false: only collect the runs already finished (e.g. brought back from the GPU machine).
+  const bool run_missing = scene.get<bool>("study.run_missing", true);
   scene.reject_unknown();
   if (driver.empty() || !fs::exists(driver))
     throw std::runtime_error("slope_house driver not found (set study.driver to its path): '" + driver + "'");
@@ -154,7 +162,7 @@ int run(int argc, char** argv) {
   int total = 0;
   for (double c : contents) total += c == 0 ? 1 : seeds;
   sphdem::io::Progress progress(total, "slope_house_study", 0.0);
-  int done = 0, failed = 0;
+  int done = 0, failed = 0, missing = 0;
   nlohmann::json per_content = nlohmann::json::object();
   for (double c : contents) {
     std::vector<double> values, starts, ends, runouts;
@@ -167,6 +175,10 @@ int run(int argc, char** argv) {
       // A killed run leaves a partial summary.json (rewritten at each frame) without the
       // final observables: it is run again.
       if (!finished(dir / "summary.json")) {
+        if (!run_missing) {
+          ++missing;
+          continue;
+        }
         std::ostringstream cmd;
         cmd << quote(driver) << " --out " << quote(dir.string()) << " --set rocks.content=" << c
             << " --set rocks.seed=" << s;
@@ -217,6 +229,7 @@ int run(int argc, char** argv) {
   summary["per_content"] = per_content;
   summary["runs"] = done;
   summary["failed_runs"] = failed;
+  summary["missing_runs"] = missing;
   summary.write();
   sphdem::io::run_python_code(kPlot, scene.path("plot_study.py"), {out.string()});
   return failed ? 1 : 0;
