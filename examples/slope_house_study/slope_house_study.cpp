@@ -64,9 +64,15 @@ double quantile(std::vector<double> v, double q) {
   return i + 1 < v.size() ? v[i] * (1 - f) + v[i + 1] * f : v[i];
 }
 
-/// From a run's impact_force.csv (t, fx, fy, fz, f): the first and the last time the force
-/// reaches a quarter of its peak (when the load on the house starts and ends).
-std::pair<double, double> load_window(const fs::path& csv) {
+/// What a run's impact_force.csv (t, fx, fy, fz, f) says beyond the peak.
+struct LoadHistory {
+  double start = 0, end = 0;  ///< first and last time the force reaches a quarter of its peak
+  double peak_smoothed = 0;   ///< peak of the force's running mean over `window` seconds
+};
+
+/// `window`: the running mean's width (s); 0.2 s spans several rock-house contacts, so its
+/// peak is the sustained push of the flow rather than one contact's spike.
+LoadHistory load_history(const fs::path& csv, double window = 0.2) {
   std::ifstream in(csv);
   std::string line;
   std::vector<std::pair<double, double>> tf;
@@ -79,14 +85,21 @@ std::pair<double, double> load_window(const fs::path& csv) {
   }
   double peak = 0;
   for (const auto& p : tf) peak = std::max(peak, p.second);
-  double first = 0, last = 0;
+  LoadHistory h;
   bool seen = false;
   for (const auto& p : tf)
     if (peak > 0 && p.second >= 0.25 * peak) {
-      if (!seen) first = p.first, seen = true;
-      last = p.first;
+      if (!seen) h.start = p.first, seen = true;
+      h.end = p.first;
     }
-  return {first, last};
+  std::size_t lo = 0;
+  double sum = 0;
+  for (std::size_t i = 0; i < tf.size(); ++i) {
+    sum += tf[i].second;
+    while (tf[i].first - tf[lo].first > window * (1 + 1e-9)) sum -= tf[lo++].second;
+    if (tf[i].first - tf[0].first >= window * (1 - 1e-9)) h.peak_smoothed = std::max(h.peak_smoothed, sum / (i - lo + 1));
+  }
+  return h;
 }
 
 fs::path default_driver(const char* argv0) {
@@ -158,14 +171,14 @@ int run(int argc, char** argv) {
   sphdem::io::CsvWriter peaks(scene.path("peaks_raw.csv"), {"content", "seed", "peak_impact_force_n",
                                                             "peak_impact_time_s", "rock_content_achieved"});
   std::ofstream table(out / "peaks.csv");
-  table << "content,seed,peak_impact_force_n,peak_impact_time_s,rock_content_achieved,load_start_s,load_end_s,runout_m,dir\n";
+  table << "content,seed,peak_impact_force_n,peak_impact_time_s,rock_content_achieved,load_start_s,load_end_s,peak_smoothed_n,runout_m,dir\n";
   int total = 0;
   for (double c : contents) total += c == 0 ? 1 : seeds;
   sphdem::io::Progress progress(total, "slope_house_study", 0.0);
   int done = 0, failed = 0, missing = 0;
   nlohmann::json per_content = nlohmann::json::object();
   for (double c : contents) {
-    std::vector<double> values, starts, ends, runouts;
+    std::vector<double> values, starts, ends, smoothed, runouts;
     // No rocks: the seed only places rocks, so one run stands for all seeds.
     const int last_seed = c == 0 ? first_seed : first_seed + seeds - 1;
     for (int s = first_seed; s <= last_seed; ++s) {
@@ -197,13 +210,14 @@ int run(int argc, char** argv) {
       const double peak = j.value("peak_impact_force_n", 0.0);
       values.push_back(peak);
       peaks.row({c, double(s), peak, j.value("peak_impact_time_s", 0.0), j.value("rock_content_achieved", 0.0)});
-      const auto [t0, t1] = load_window(dir / "impact_force.csv");
-      starts.push_back(t0);
-      ends.push_back(t1);
+      const auto h = load_history(dir / "impact_force.csv");
+      starts.push_back(h.start);
+      ends.push_back(h.end);
+      smoothed.push_back(h.peak_smoothed);
       runouts.push_back(j.value("runout_m", 0.0));
       table << c << "," << s << "," << peak << "," << j.value("peak_impact_time_s", 0.0) << ","
-            << j.value("rock_content_achieved", 0.0) << "," << t0 << "," << t1 << "," << runouts.back() << ","
-            << dir.string() << "\n";
+            << j.value("rock_content_achieved", 0.0) << "," << h.start << "," << h.end << "," << h.peak_smoothed
+            << "," << runouts.back() << "," << dir.string() << "\n";
       table.flush();
       ++done;
       progress.update(done, done, true);
@@ -223,6 +237,9 @@ int run(int argc, char** argv) {
                         {"max_peak_n", quantile(values, 1.0)},
                         {"median_load_start_s", quantile(starts, 0.5)},
                         {"median_load_end_s", quantile(ends, 0.5)},
+                        {"median_peak_smoothed_n", quantile(smoothed, 0.5)},
+                        {"min_peak_smoothed_n", quantile(smoothed, 0.0)},
+                        {"max_peak_smoothed_n", quantile(smoothed, 1.0)},
                         {"median_runout_m", quantile(runouts, 0.5)}};
   }
   table.close();
