@@ -31,6 +31,18 @@ Coupled::Soil::Params soil_params(double dx, bool gravity) {
   if (!gravity) p.gravity[2] = 0;
   return p;
 }
+/// A 12 x 12 x 8 soil bed in its geostatic state and a 0.1 m rock placed on it at (0.3, 0.3);
+/// returns the bed's top.
+double place_rock_on_bed(Coupled& s, double dx) {
+  const int n[3] = {12, 12, 8};
+  bed::build(s.soil(), n, dx, true);
+  const double top = n[2] * dx;
+  soil::set_geostatic_stress(s.soil(), [&](const auto&) { return top; }, 0.3 / 0.7);
+  auto rock = dem::box_body(Eigen::Vector3d(0.3, 0.3, top + 0.1), Eigen::Vector3d(0.1, 0.1, 0.1), dx, 2700.0);
+  rock.young = 1e9;
+  s.dem().add_body(rock);
+  return top;
+}
 }  // namespace
 
 TEST_CASE("coupled: soil + rock momentum is conserved to round-off with gravity off") {
@@ -67,13 +79,7 @@ TEST_CASE("coupled: soil + rock momentum is conserved to round-off with gravity 
 TEST_CASE("coupled: a rock placed on a soil bed comes to rest without drift or blow-up") {
   const double dx = 0.05;
   Coupled s(soil_params(dx, true));
-  const int n[3] = {12, 12, 8};
-  bed::build(s.soil(), n, dx, true);
-  const double top = n[2] * dx;
-  soil::set_geostatic_stress(s.soil(), [&](const auto&) { return top; }, 0.3 / 0.7);
-  auto rock = dem::box_body(Eigen::Vector3d(0.3, 0.3, top + 0.1), Eigen::Vector3d(0.1, 0.1, 0.1), dx, 2700.0);
-  rock.young = 1e9;
-  s.dem().add_body(rock);
+  const double top = place_rock_on_bed(s, dx);
   double z_prev = 0, vmax_late = 0, zmin = 1e9, zmax = -1e9;
   const double t_end = 1.2;
   while (s.time() < t_end) {
@@ -104,13 +110,7 @@ TEST_CASE("coupled, soil_gradient and no spring: a rock on a soil bed comes to r
   Coupled s(soil_params(dx, true));
   s.coupling().params().soil_gradient = true;
   s.coupling().params().interface_stiffness = 0;
-  const int n[3] = {12, 12, 8};
-  bed::build(s.soil(), n, dx, true);
-  const double top = n[2] * dx;
-  soil::set_geostatic_stress(s.soil(), [&](const auto&) { return top; }, 0.3 / 0.7);
-  auto rock = dem::box_body(Eigen::Vector3d(0.3, 0.3, top + 0.1), Eigen::Vector3d(0.1, 0.1, 0.1), dx, 2700.0);
-  rock.young = 1e9;
-  s.dem().add_body(rock);
+  const double top = place_rock_on_bed(s, dx);
   double z = 0, vmax_late = 0, zmin = 1e9, zmax = -1e9, soil_vmax = 0;
   while (s.time() < 1.2) {
     s.step(s.stable_dt());
