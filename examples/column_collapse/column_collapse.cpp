@@ -303,7 +303,7 @@ int pick_model(const Inputs& in, sphdem::io::Scene& scene, std::chrono::steady_c
       return simulate<C2, Exp, Real, Dim>(in, scene, t_start);
     }
     if (cubic) return simulate<kernel::CubicSpline<Dim, Real>, soil::DruckerPrager<>, Real, Dim>(in, scene, t_start);
-    return simulate<kernel::WendlandC2<Dim, Real>, soil::DruckerPrager<>, Real, Dim>(in, scene, t_start);
+    return simulate<C2, soil::DruckerPrager<>, Real, Dim>(in, scene, t_start);
   }
 }
 

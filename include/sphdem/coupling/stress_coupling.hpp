@@ -60,6 +60,13 @@ SPHDEM_INLINE Real viscous_term(Real m_ab, Real rho0, const Vec<Real, 3>& vab_re
   return m_ab * (-alpha * c * mu) / rho0;
 }
 
+/// A DEM particle left out of the coupling: one of a fixed non-building body when
+/// couple_fixed is false (e.g. a terrain whose soil side is already SPH boundary).
+template <class Body>
+SPHDEM_INLINE bool left_out(const Body* bodies, const Index* body_of, Index k, bool couple_fixed) {
+  return !couple_fixed && bodies[body_of[k]].fixed && !bodies[body_of[k]].building;
+}
+
 /// The DEM particles' share of a soil particle's velocity gradient and density rate
 /// (SoilSolver's GradientTerm): L -= V_k (v_i - v_k) grad W^T, drho += rho0 V_k (v_i - v_k).grad W.
 template <class Kernel, class Real, class Body>
@@ -77,16 +84,15 @@ struct DemGradientTerm {
 
   SPHDEM_HOST_DEVICE void operator()(Index, const V3& xi, const V3& vi, Mat<Real, 3>& L, Real& drho) const {
     if (!active) return;
-    const DemGradientTerm t = *this;
     grid.for_each_candidate(xi, [&](Index k) {
-      if (!t.couple_fixed && t.bodies[t.body_of[k]].fixed && !t.bodies[t.body_of[k]].building) return;
-      const V3 d = xi - t.x[k];
+      if (left_out(bodies, body_of, k, couple_fixed)) return;
+      const V3 d = xi - x[k];
       const Real r2 = d.squaredNorm();
-      if (r2 >= t.supp2 || r2 == Real(0)) return;
-      const V3 gw = d * Kernel::grad_factor(sqrt(r2), t.h);
-      const V3 vik = vi - t.v[k];
-      L.noalias() -= t.vol[k] * vik * gw.transpose();
-      drho += t.rho0 * t.vol[k] * vik.dot(gw);
+      if (r2 >= supp2 || r2 == Real(0)) return;
+      const V3 gw = d * Kernel::grad_factor(sqrt(r2), h);
+      const V3 vik = vi - v[k];
+      L.noalias() -= vol[k] * vik * gw.transpose();
+      drho += rho0 * vol[k] * vik.dot(gw);
     });
   }
 };
@@ -130,19 +136,6 @@ class StressCoupling {
     const Real supp2 = supp * supp;
     dem_grid_.build(dem.x(), supp);
     const auto dgrid = dem_grid_.view();
-    if (params_.soil_gradient) {
-      term_.active = true;
-      term_.grid = dgrid;
-      term_.x = Exec::ptr(dem.x());
-      term_.v = Exec::ptr(dem.v());
-      term_.vol = Exec::ptr(dem.volume());
-      term_.body_of = Exec::ptr(dem.body_of());
-      term_.bodies = Exec::ptr(dem.bodies());
-      term_.couple_fixed = params_.couple_fixed;
-      term_.rho0 = soil.params().density;
-      term_.h = h;
-      term_.supp2 = supp2;
-    }
     const auto sgrid = soil.grid().view();
     sigma_.resize(nd);
     S3* psig = Exec::ptr(sigma_);
@@ -164,10 +157,8 @@ class StressCoupling {
     const bool couple_fixed = params_.couple_fixed;
     const Index* bof = Exec::ptr(dem.body_of());
     const auto* pbody = Exec::ptr(dem.bodies());
-    // A DEM particle left out of the coupling (fixed terrain when couple_fixed is false).
-    auto skip = [=] SPHDEM_HOST_DEVICE(Index k) {
-      return !couple_fixed && pbody[bof[k]].fixed && !pbody[bof[k]].building;
-    };
+    auto skip = [=] SPHDEM_HOST_DEVICE(Index k) { return detail::left_out(pbody, bof, k, couple_fixed); };
+    if (params_.soil_gradient) term_ = {true, dgrid, pxd, pvd, pvol, bof, pbody, couple_fixed, rho0, h, supp2};
     // Interface spring: soil particle (diameter dx) against DEM particle, k = E_soil dx.
     const Real d0 = params_.interface_distance > Real(0) ? params_.interface_distance : soil.dx();
     const Real kp = params_.interface_stiffness >= Real(0) ? params_.interface_stiffness

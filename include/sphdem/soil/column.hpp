@@ -99,6 +99,24 @@ std::vector<typename Solver::Point> build_column(Solver& s, const ColumnGeometry
   return soil;
 }
 
+namespace detail {
+/// Last bin of the run from the wall (bin 0) whose value is >= `at_least`, bridging single
+/// bins below it; -1 when bin 0 does not start a run.
+template <class Real>
+int last_bin_of_run(const std::vector<Real>& v, Real at_least) {
+  int last = -1, gap = 0;
+  for (int b = 0; b < static_cast<int>(v.size()); ++b) {
+    if (v[b] >= at_least) {
+      last = b;
+      gap = 0;
+    } else if (++gap > 1) {
+      break;
+    }
+  }
+  return last;
+}
+}  // namespace detail
+
 /// \brief Deposit profile and observables from soil positions (host).
 template <class Real, int Dim>
 struct ColumnObservables {
@@ -121,15 +139,7 @@ struct ColumnObservables {
       right[b] = std::max(right[b], p[0] + dx / 2);
       o.final_height = std::max(o.final_height, p[1] + dx / 2);
     }
-    int last = -1, gap = 0;
-    for (int b = 0; b < nb; ++b) {
-      if (top[b] >= Real(0.9) * dx) {
-        last = b;
-        gap = 0;
-      } else if (++gap > 1) {
-        break;
-      }
-    }
+    const int last = detail::last_bin_of_run(top, Real(0.9) * dx);
     o.runout = last >= 0 ? right[last] : Real(0);
     for (int b = 0; b < nb; ++b) {
       o.profile_x.push_back((Real(b) + Real(0.5)) * dx);
@@ -154,15 +164,7 @@ Real deposit_front(const std::vector<Vec<Real, Dim>>& x, Real dx, Real thickness
   std::vector<Real> h(nb, Real(0));
   const Real vol = std::pow(dx, Real(Dim)) / (bin * across);
   for (const auto& p : x) h[std::clamp(static_cast<int>(std::floor(p[0] / bin)), 0, nb - 1)] += vol;
-  int last = -1;
-  for (int b = 0, gap = 0; b < nb; ++b) {
-    if (h[b] >= thickness) {
-      last = b;
-      gap = 0;
-    } else if (++gap > 1) {
-      break;
-    }
-  }
+  const int last = detail::last_bin_of_run(h, thickness);
   if (last < 0) return Real(0);
   if (last + 1 >= nb) return (Real(last) + Real(0.5)) * bin;
   const Real h0 = h[last], h1 = h[last + 1];
