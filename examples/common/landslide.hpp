@@ -121,6 +121,34 @@ inline dem::ContactSettings contact_settings(const Scene& s) {
   return c;
 }
 
+/// The soil-body interface (docs/theory/dem.md, section 5). By default the bodies enter the
+/// soil's velocity gradient and continuity (`coupling.soil_gradient = true`) and no spring acts
+/// (`coupling.interface_stiffness = 0`): soil pushed against a body is compressed and pushes back
+/// with its own stiffness, which the soil's time step already covers. The spring alone
+/// (`soil_gradient = false`) ejected soil caught between a rock and a building at 26-150 m/s
+/// (docs/results.md).
+struct CouplingChoice {
+  bool soil_gradient = true;
+  double interface_stiffness = 0;  // N/m; < 0: the driver's spring default
+
+  void apply(Sim& sim, double spring_default) const {
+    sim.coupling().params().soil_gradient = soil_gradient;
+    sim.coupling().params().interface_stiffness = interface_stiffness >= 0 ? interface_stiffness : spring_default;
+  }
+};
+
+inline CouplingChoice coupling_settings(const Scene& s) {
+  CouplingChoice c;
+  c.soil_gradient = s.get<bool>("coupling.soil_gradient", true);
+  c.interface_stiffness = s.get<double>("coupling.interface_stiffness", c.soil_gradient ? 0.0 : -1.0);
+  if (!std::isfinite(c.interface_stiffness)) throw std::invalid_argument("coupling.interface_stiffness must be finite");
+  if (!c.soil_gradient && c.interface_stiffness == 0)
+    throw std::invalid_argument(
+        "coupling.interface_stiffness = 0 with coupling.soil_gradient = false leaves nothing to hold the soil "
+        "off the bodies; set a stiffness (N/m) or soil_gradient = true");
+  return c;
+}
+
 inline std::array<double, 3> arr(const Point& p) { return {p[0], p[1], p[2]}; }
 
 /// Writes the soil and DEM particles of the current state as VTU frames, and a

@@ -2,7 +2,7 @@
 # On the GPU machine (carry .carry/studies, built as README.md says): slope_house and
 # terrain_landslide on CUDA against TBB at a tiny resolution (compare_backends.py), one coarse
 # CUDA run timed alone, and a paper-resolution (dx = 0.3) probe of Study 1 until 300 s.
-# Never run successfully: no GPU machine could be started in the session that wrote it.
+# First run: third session (docs/results.md).
 set -o pipefail; nvidia-smi -L
 C=$PWD/.carry/studies; export LD_LIBRARY_PATH=$C/lib; R="--set rocks.library=data/rocks"; mkdir -p chk g paper
 T="--set resolution.dx=1.2 --set time.settle=0.1 --set rocks.content=0.05 $R"

@@ -170,16 +170,10 @@ int run(int argc, char** argv) {
   const double house_young = scene.get<double>("house.young", 30e9);
   const double house_poisson = scene.get<double>("house.poisson", 0.2);
   auto soil_p = soil_params(scene, kSoil, dx);
-  // Soil-body interface spring k (d0 - r) of the coupling (docs/theory/dem.md), N/m; < 0:
-  // 0.1 E_soil dx. The coupling's own default, E_soil dx, ejects soil particles caught between
-  // a rock and the house at tens of m/s here (docs/results.md).
-  const double interface_k = scene.get<double>("coupling.interface_stiffness", -1.0);
-  // Bodies in the soil's velocity gradient (docs/theory/dem.md): soil against a body builds up
-  // stress instead of a spring force; use with coupling.interface_stiffness = 0.
-  const bool soil_gradient = scene.get<bool>("coupling.soil_gradient", false);
   // DEM sub-steps per Hertz contact time: 50 let rocks gain speed in rock-house impacts.
   const double dem_steps_per_contact = scene.get<double>("numerics.dem_steps_per_contact", 250.0);
   const auto contact = contact_settings(scene);
+  const auto coupling = coupling_settings(scene);
   scene.reject_unknown();
   if (!(dx > 0)) throw std::invalid_argument("resolution.dx must be > 0, got " + std::to_string(dx));
   if (!(t_end > 0)) throw std::invalid_argument("time.end must be > 0");
@@ -206,8 +200,9 @@ int run(int argc, char** argv) {
   const auto base = base_polyline(slope, M.body);
 
   Sim sim(soil_p, contact);
-  sim.coupling().params().interface_stiffness = interface_k >= 0 ? interface_k : 0.1 * soil_p.material.young * dx;
-  sim.coupling().params().soil_gradient = soil_gradient;
+  // With the spring (coupling.soil_gradient = false) its default is 0.1 E_soil dx: the
+  // coupling's own E_soil dx ejected soil between a rock and the house at 40-50 m/s.
+  coupling.apply(sim, 0.1 * soil_p.material.young * dx);
   auto& soil = sim.soil();
   std::vector<Point> pts, normals;
   for (const auto& p : M.soil) pts.push_back(p);

@@ -309,6 +309,7 @@ int run(int argc, char** argv) {
   }
   auto soil_p = soil_params(scene, kSoil, dx);
   const auto contact = contact_settings(scene);
+  const auto coupling = coupling_settings(scene);
   scene.reject_unknown();
   if (!(dx > 0)) throw std::invalid_argument("resolution.dx must be > 0, got " + std::to_string(dx));
   if (!(t_end > 0)) throw std::invalid_argument("time.end must be > 0");
@@ -433,6 +434,7 @@ int run(int argc, char** argv) {
 
   Sim sim(soil_p, contact);
   sim.coupling().params().couple_fixed = false;  // the terrain body: soil side is SPH boundary
+  coupling.apply(sim, -1.0);  // spring default: the coupling's E_soil dx
   auto& soil = sim.soil();
   soil.add_soil(soil_pts);
   {
