@@ -88,6 +88,15 @@ ax.set_title("Column collapse a = %.2f, phi = %.1f deg: final height %.3f m, fai
              % (H0 / L0, phi, s["final_height_m"], "%.1f deg" % ang if ang is not None else "n/a"), fontsize=9)
 fig.tight_layout()
 fig.savefig(out + "/profile.png", dpi=130)
+rows = list(csv.DictReader(open(out + "/time_series.csv")))
+ta = [(float(r["t"]), float(r["failure_angle_deg"])) for r in rows if r.get("failure_angle_deg") not in (None, "", "nan")]
+if ta:
+    fig, ax = plt.subplots(figsize=(6, 3.4))
+    ax.plot([a for a, _ in ta], [b for _, b in ta], label="boundary of the unmoved region (moved > dx/2)")
+    ax.axhline(45 + phi / 2, color="r", ls="--", lw=1, label="Rankine 45 + phi/2")
+    ax.set_ylim(0, 90); ax.set_xlabel("t (s)"); ax.set_ylabel("failure line angle (deg)")
+    ax.legend(fontsize=8); ax.grid(alpha=0.3)
+    fig.tight_layout(); fig.savefig(out + "/failure_angle.png", dpi=130)
 )PY";
 
 struct Inputs {
@@ -192,13 +201,8 @@ int simulate(const Inputs& in, sphdem::io::Scene& scene, std::chrono::steady_clo
     }
     soil_series.write(double(s.time()), pts, f);
   };
-  auto observe = [&]() {
-    auto x = Exec::to_host(s.x());
-    x.resize(ns);
-    return soil::ColumnObservables<Real, Dim>::measure(x, Real(in.dx));
-  };
-
-  io::CsvWriter csv(scene.path("time_series.csv"), {"t", "runout_m", "height_m", "kinetic_J", "vmax_m_s", "dt_s"});
+  io::CsvWriter csv(scene.path("time_series.csv"),
+                    {"t", "runout_m", "height_m", "kinetic_J", "vmax_m_s", "dt_s", "failure_angle_deg"});
   io::Progress progress(in.t_end, "column_collapse");
   write_frame();
   const double frame_dt = in.t_end / std::max(1, in.frames);
@@ -207,7 +211,12 @@ int simulate(const Inputs& in, sphdem::io::Scene& scene, std::chrono::steady_clo
   while (double(s.time()) < in.t_end * (1 - 1e-9)) {
     s.step(s.stable_dt());
     if (double(s.time()) >= next_row) {
-      const auto o = observe();
+      auto x = Exec::to_host(s.x());
+      x.resize(ns);
+      const auto o = soil::ColumnObservables<Real, Dim>::measure(x, Real(in.dx));
+      // The boundary of the unmoved region as it develops: the failure line starts near the
+      // Rankine angle and retreats while the flow erodes the static wedge (docs/validation.md).
+      const double angle_now = double(soil::failure_angle_deg<Real, Dim>(x0, x, Real(in.dx), Real(0.5 * in.dx)));
       const auto v = Exec::to_host(s.v());
       const auto m = Exec::to_host(s.mass());
       double ke = 0, vmax = 0;
@@ -216,7 +225,8 @@ int simulate(const Inputs& in, sphdem::io::Scene& scene, std::chrono::steady_clo
         ke += 0.5 * double(m[i]) * v2;
         vmax = std::max(vmax, std::sqrt(v2));
       }
-      csv.row({double(s.time()), double(o.runout), double(o.final_height), ke, vmax, double(s.stable_dt())});
+      csv.row({double(s.time()), double(o.runout), double(o.final_height), ke, vmax, double(s.stable_dt()),
+               std::isfinite(angle_now) ? angle_now : std::nan("")});
       next_row += in.t_end / 200;
     }
     if (double(s.time()) >= next_frame) {
