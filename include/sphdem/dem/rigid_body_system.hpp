@@ -134,15 +134,8 @@ class RigidBodySystem {
     const V3 g = gravity_;
     Exec::for_each(bodies_.size(), SPHDEM_LAMBDA(int b) {
       Body& s = pb[b];
-      if (s.fixed) {
-        s.impulse += (s.f_contact + s.f_ext) * (dt / 2);
-        return;
-      }
-      const V3 f = s.f_contact + s.f_ext + g * s.mass;
-      const V3 t = s.t_contact + s.t_ext;
-      s.impulse += f * (dt / 2);
-      s.v += f * (s.inv_mass * dt / 2);
-      s.l += t * (dt / 2);
+      V3 f, t;
+      if (!half_kick(s, g, dt, f, t)) return;
       s.x += s.v * dt;
       // Orientation: exp(omega_mid dt) q, omega_mid at the half-rotated orientation (2nd order).
       const V3 w0 = angular_velocity(s.q, s.inv_inertia_body, s.l);
@@ -155,20 +148,30 @@ class RigidBodySystem {
     });
   }
 
+  /// Half a kick of one body with its current forces f (gravity included) and torques t: the
+  /// recorded impulse, momentum and angular momentum. A fixed body only records its impulse
+  /// (the load on it) and returns false.
+  SPHDEM_HOST_DEVICE static bool half_kick(Body& s, const V3& g, Real dt, V3& f, V3& t) {
+    if (s.fixed) {
+      s.impulse += (s.f_contact + s.f_ext) * (dt / 2);
+      return false;
+    }
+    f = s.f_contact + s.f_ext + g * s.mass;
+    t = s.t_contact + s.t_ext;
+    s.impulse += f * (dt / 2);
+    s.v += f * (s.inv_mass * dt / 2);
+    s.l += t * (dt / 2);
+    return true;
+  }
+
   /// Second half kick with the new forces.
   void kick(Real dt) {
     Body* pb = Exec::ptr(bodies_);
     const V3 g = gravity_;
     Exec::for_each(bodies_.size(), SPHDEM_LAMBDA(int b) {
       Body& s = pb[b];
-      if (s.fixed) {
-        s.impulse += (s.f_contact + s.f_ext) * (dt / 2);
-        return;
-      }
-      const V3 f = s.f_contact + s.f_ext + g * s.mass;
-      s.impulse += f * (dt / 2);
-      s.v += f * (s.inv_mass * dt / 2);
-      s.l += (s.t_contact + s.t_ext) * (dt / 2);
+      V3 f, t;
+      if (!half_kick(s, g, dt, f, t)) return;
       s.omega = angular_velocity(s.q, s.inv_inertia_body, s.l);
       s.v_sweep = s.v;
       s.omega_sweep = s.omega;
