@@ -121,12 +121,12 @@ inline dem::ContactSettings contact_settings(const Scene& s) {
   return c;
 }
 
-/// The soil-body interface (docs/theory/dem.md, section 5). By default the bodies enter the
-/// soil's velocity gradient and continuity (`coupling.soil_gradient = true`) and no spring acts
-/// (`coupling.interface_stiffness = 0`): soil pushed against a body is compressed and pushes back
-/// with its own stiffness, which the soil's time step already covers. The spring alone
-/// (`soil_gradient = false`) ejected soil caught between a rock and a building at 26-150 m/s
-/// (docs/results.md).
+/// The soil-body interface (docs/theory/dem.md, section 5). Either the bodies enter the soil's
+/// velocity gradient and continuity (`coupling.soil_gradient = true`) and no spring acts
+/// (`coupling.interface_stiffness` defaults to 0): soil pushed against a body is compressed and
+/// pushes back with its own stiffness, which the soil's time step already covers; or an
+/// interface spring holds the soil off the bodies (`soil_gradient = false`). Each study picks
+/// the default that gave it fewer ejected particles (docs/results.md).
 struct CouplingChoice {
   bool soil_gradient = true;
   double interface_stiffness = 0;  // N/m; < 0: the driver's spring default
@@ -137,9 +137,9 @@ struct CouplingChoice {
   }
 };
 
-inline CouplingChoice coupling_settings(const Scene& s) {
+inline CouplingChoice coupling_settings(const Scene& s, bool soil_gradient_default) {
   CouplingChoice c;
-  c.soil_gradient = s.get<bool>("coupling.soil_gradient", true);
+  c.soil_gradient = s.get<bool>("coupling.soil_gradient", soil_gradient_default);
   c.interface_stiffness = s.get<double>("coupling.interface_stiffness", c.soil_gradient ? 0.0 : -1.0);
   if (!std::isfinite(c.interface_stiffness)) throw std::invalid_argument("coupling.interface_stiffness must be finite");
   if (!c.soil_gradient && c.interface_stiffness == 0)

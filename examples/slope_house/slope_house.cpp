@@ -173,7 +173,8 @@ int run(int argc, char** argv) {
   // DEM sub-steps per Hertz contact time: 50 let rocks gain speed in rock-house impacts.
   const double dem_steps_per_contact = scene.get<double>("numerics.dem_steps_per_contact", 250.0);
   const auto contact = contact_settings(scene);
-  const auto coupling = coupling_settings(scene);
+  // No spring: lower peaks and no spring-made ejections over the 31-run study (docs/results.md).
+  const auto coupling = coupling_settings(scene, true);
   scene.reject_unknown();
   if (!(dx > 0)) throw std::invalid_argument("resolution.dx must be > 0, got " + std::to_string(dx));
   if (!(t_end > 0)) throw std::invalid_argument("time.end must be > 0");

@@ -309,7 +309,9 @@ int run(int argc, char** argv) {
   }
   auto soil_p = soil_params(scene, kSoil, dx);
   const auto contact = contact_settings(scene);
-  const auto coupling = coupling_settings(scene);
+  // The spring: bodies in the soil's gradient threw the 12-particle gate house out at 126 m/s
+  // (256x its weight against 42x with the spring; docs/results.md).
+  const auto coupling = coupling_settings(scene, false);
   scene.reject_unknown();
   if (!(dx > 0)) throw std::invalid_argument("resolution.dx must be > 0, got " + std::to_string(dx));
   if (!(t_end > 0)) throw std::invalid_argument("time.end must be > 0");
