@@ -225,8 +225,7 @@ int simulate(const Inputs& in, sphdem::io::Scene& scene, std::chrono::steady_clo
         ke += 0.5 * double(m[i]) * v2;
         vmax = std::max(vmax, std::sqrt(v2));
       }
-      csv.row({double(s.time()), double(o.runout), double(o.final_height), ke, vmax, double(s.stable_dt()),
-               std::isfinite(angle_now) ? angle_now : std::nan("")});
+      csv.row({double(s.time()), double(o.runout), double(o.final_height), ke, vmax, double(s.stable_dt()), angle_now});
       next_row += in.t_end / 200;
     }
     if (double(s.time()) >= next_frame) {

@@ -1,26 +1,20 @@
 #!/usr/bin/env bash
 # On the GPU machine (carry .carry/studies, built as README.md says): slope_house and
-# terrain_landslide on CUDA against TBB at a tiny resolution (compare_backends.py), one coarse
-# CUDA run timed alone, and a paper-resolution (dx = 0.3) probe of Study 1 until 300 s.
-# First run: third session (docs/results.md).
+# terrain_landslide on CUDA against TBB at a tiny resolution (compare_backends.py), slope_house
+# to each end time in CHECK_ENDS (s, default "0.3 2.0"). Logs and series in $OUT/chk.tgz.
+# Not yet run on a card: no GPU machine could be started in the sessions that wrote it.
 set -o pipefail; nvidia-smi -L
-C=$PWD/.carry/studies; export LD_LIBRARY_PATH=$C/lib; R="--set rocks.library=data/rocks"; mkdir -p chk g paper
+C=$PWD/.carry/studies; export LD_LIBRARY_PATH=$C/lib:${LD_LIBRARY_PATH:-}; R="--set rocks.library=data/rocks"; mkdir -p chk
 T="--set resolution.dx=1.2 --set time.settle=0.1 --set rocks.content=0.05 $R"
-for e in 0.3 2.0; do
- SPHDEM_THREADS=8 $C/bin/slope_house --out chk/tbb_$e $T --set time.end=$e > chk/tbb_$e.log 2>&1 &
- $C/bin/slope_house_cuda --out chk/cuda_$e $T --set time.end=$e > chk/cuda_$e.log 2>&1; wait
+for e in ${CHECK_ENDS:-0.3 2.0}; do
+ SPHDEM_THREADS=8 timeout 150 $C/bin/slope_house --out chk/tbb_$e $T --set time.end=$e > chk/tbb_$e.log 2>&1 &
+ timeout 150 $C/bin/slope_house_cuda --out chk/cuda_$e $T --set time.end=$e > chk/cuda_$e.log 2>&1; wait
  python3 examples/slope_house/compare_backends.py chk/tbb_$e chk/cuda_$e --tol 1e-6
 done
 TT="--set resolution.dx=20 --set time.end=0.3 --set time.settle=0.05 --set rocks.content=0.05 --set slide.thickness=90 $R --set terrain.file=examples/terrain_landslide/terrain/avaWog_landslide.asc"
-SPHDEM_THREADS=8 $C/bin/terrain_landslide --out chk/ttbb $TT > chk/ttbb.log 2>&1 &
-$C/bin/terrain_landslide_cuda --out chk/tcuda $TT > chk/tcuda.log 2>&1; wait
+SPHDEM_THREADS=8 timeout 150 $C/bin/terrain_landslide --out chk/ttbb $TT > chk/ttbb.log 2>&1 &
+timeout 150 $C/bin/terrain_landslide_cuda --out chk/tcuda $TT > chk/tcuda.log 2>&1; wait
 python3 examples/slope_house/compare_backends.py chk/ttbb chk/tcuda --tol 1e-6
 tail -n 2 chk/*.log | cut -c1-160
 tar czf $OUT/chk.tgz chk/*/summary.json chk/*/*.csv chk/*.log
 echo "check done at $SECONDS s"
-timeout 100 $C/bin/slope_house_cuda --out g/c10_s01 --set rocks.content=0.10 --set rocks.seed=1 $R > g/c10_s01.log 2>&1
-tail -n 2 g/c10_s01.log | cut -c1-200; echo "coarse run done at $SECONDS s"
-timeout $((300 - SECONDS)) $C/bin/slope_house_cuda --out paper/c00 --set resolution.dx=0.3 --set rocks.content=0.0 $R > paper/c00.log 2>&1
-tail -n 3 paper/c00.log | cut -c1-200
-tar czf $OUT/runs.tgz g/*/summary.json g/*/*.csv g/*.log paper/*/summary.json paper/*/*.csv paper/*.log
-echo "all done at $SECONDS s"
