@@ -50,6 +50,8 @@ frames = 20
 [numerics]
 cfl = 0.2
 visc_alpha = 0.1
+wall_repulsion = 1.0         # short-range push off wall particles, units of c_p^2 (0: off)
+wall_repulsion_range = 0.75  # acts below this many dx from a wall particle
 gradient_correction = false   # option::GradientCorrection (2D, wendland_c2, double)
 scalar = "double"   # double | float
 threads = 0         # 0: all
@@ -111,6 +113,7 @@ struct Inputs {
   double t_end = 1.0;
   int frames = 20;
   double cfl = 0.2, visc_alpha = 0.1;
+  double wall_repulsion = 1.0, wall_repulsion_range = 0.75;
   std::string scalar = "double";
 };
 
@@ -141,6 +144,8 @@ int simulate(const Inputs& in, sphdem::io::Scene& scene, std::chrono::steady_clo
   p.h_over_dx = Real(in.h_over_dx);
   p.cfl = Real(in.cfl);
   p.visc_alpha = Real(in.visc_alpha);
+  p.wall_repulsion = Real(in.wall_repulsion);
+  p.wall_repulsion_range = Real(in.wall_repulsion_range);
   S s(p);
   soil::ColumnGeometry<Real> g;
   g.width = Real(in.width);
@@ -350,6 +355,8 @@ int run(int argc, char** argv) {
   in.frames = scene.get<int>("time.frames", in.frames);
   in.cfl = scene.get<double>("numerics.cfl", in.cfl);
   in.visc_alpha = scene.get<double>("numerics.visc_alpha", in.visc_alpha);
+  in.wall_repulsion = scene.get<double>("numerics.wall_repulsion", in.wall_repulsion);
+  in.wall_repulsion_range = scene.get<double>("numerics.wall_repulsion_range", in.wall_repulsion_range);
   in.gradient_correction = scene.get<bool>("numerics.gradient_correction", false);
   in.scalar = scene.get<std::string>("numerics.scalar", in.scalar);
   const int threads = scene.get<int>("numerics.threads", 0);

@@ -108,6 +108,8 @@ inline Sim::Soil::Params soil_params(const Scene& s, const SoilDefaults& d, doub
   p.material.softening.eta_c = s.get<double>("material.softening_eta_c", d.eta_c);
   p.material.softening.eta_phi = s.get<double>("material.softening_eta_phi", d.eta_phi);
   p.visc_alpha = s.get<double>("numerics.visc_alpha", 0.1);
+  p.wall_repulsion = s.get<double>("numerics.wall_repulsion", 1.0);
+  p.wall_repulsion_range = s.get<double>("numerics.wall_repulsion_range", 0.75);
   p.cfl = s.get<double>("numerics.cfl", 0.2);
   p.h_over_dx = s.get<double>("numerics.h_over_dx", 1.5);
   return p;

@@ -127,6 +127,56 @@ TEST_CASE("walls stay fixed; soil does not pass through them in a short collapse
   CHECK(s.time() > 0);
 }
 
+namespace {
+/// Lowest height over 0.05 s of a 3 x 3 soil block thrown at `speed` onto a no-slip floor
+/// (wall surface at y = 0, three layers), with the wall repulsion `strength`.
+double lowest_after_impact(double speed, double strength) {
+  using S = Solver2<exec::Serial>;
+  const double dx = 0.01;
+  auto p = sand_params<S>(dx);
+  p.wall_repulsion = strength;
+  S s(p);
+  std::vector<S::Point> block, floor;
+  for (int j = 0; j < 3; ++j)
+    for (int i = 0; i < 3; ++i) block.emplace_back((i + 9.5) * dx, (j + 1.5) * dx);
+  for (int j = -3; j < 0; ++j)
+    for (int i = 0; i < 22; ++i) floor.emplace_back((i + 0.5) * dx, (j + 0.5) * dx);
+  s.add_soil(block);
+  s.add_wall(floor, soil::kNoSlipWall, S::Point(0, 1));
+  for (int i = 0; i < 9; ++i) s.v()[i] = S::Point(0, -speed);
+  double lowest = 1;
+  while (s.time() < 0.05) {
+    s.step(s.stable_dt());
+    for (int i = 0; i < 9; ++i) lowest = std::min(lowest, s.x()[i][1]);
+  }
+  return lowest;
+}
+}  // namespace
+
+TEST_CASE("wall repulsion keeps soil thrown at a floor above its surface, and costs nothing at rest") {
+  // Without it the pressure of the wall particles alone lets a 20 m/s block through.
+  CHECK(lowest_after_impact(20, 0) < 0.0);
+  const double on = lowest_after_impact(20, 1);
+  MESSAGE("lowest soil particle after a 20 m/s impact: " << on << " m (wall surface at 0)");
+  CHECK(on > 0.0);
+  CHECK(lowest_after_impact(50, 1) > 0.0);
+  CHECK(lowest_after_impact(100, 1) > 0.0);
+  // A column on a lattice floor (nearest wall particle dx away) never comes within range.
+  using S = Solver2<exec::Serial>;
+  auto a = small_collapse<S>(100);
+  S b([] {
+    auto p = sand_params<S>(0.01);
+    p.wall_repulsion = 0;
+    return p;
+  }());
+  soil::build_column(b, tiny_column(0.01));
+  soil::set_geostatic_stress(b, [](const auto&) { return 0.05; }, soil::k0_elastic(0.3));
+  for (int k = 0; k < 100; ++k) b.step(b.stable_dt());
+  double diff = 0;
+  for (std::size_t i = 0; i < a.x().size(); ++i) diff = std::max(diff, (a.x()[i] - b.x()[i]).norm());
+  CHECK(diff == 0.0);
+}
+
 TEST_CASE("stabiliser options compile, run and change the result only when on") {
   using Plain = Solver2<exec::Serial>;
   using All = Solver2<exec::Serial, soil::DruckerPrager<>, soil::option::Xsph, soil::option::ArtificialStress,
@@ -168,6 +218,12 @@ TEST_CASE("bad solver input is refused naming the input") {
   p = sand_params<S>(0.01);
   p.material.friction_deg = 95;
   CHECK_THROWS_WITH_AS(S{p}, doctest::Contains("friction_deg"), std::invalid_argument);
+  p = sand_params<S>(0.01);
+  p.wall_repulsion = -1;
+  CHECK_THROWS_WITH_AS(S{p}, doctest::Contains("wall_repulsion"), std::invalid_argument);
+  p = sand_params<S>(0.01);
+  p.wall_repulsion_range = 1.5;
+  CHECK_THROWS_WITH_AS(S{p}, doctest::Contains("wall_repulsion_range"), std::invalid_argument);
   p = sand_params<S>(0.01);
   S s(p);
   CHECK_THROWS_WITH_AS(s.add_wall({S::Point(0, 0)}, soil::kFreeSlipWall, S::Point(0, 0)),

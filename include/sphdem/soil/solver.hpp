@@ -46,6 +46,13 @@ struct SoilParams {
   Real xsph_eps = Real(0.5);         ///< option::Xsph: epsilon
   Real diffusion_delta = Real(0.1);  ///< option::DensityDiffusion: delta
   Real skin = Real(0.2);             ///< neighbour-grid skin, fraction of the support radius
+  /// Short-range repulsion of fixed wall particles (0: off). A soil particle closer than
+  /// r0 = wall_repulsion_range dx to a wall particle is pushed off it with the acceleration
+  /// wall_repulsion (c_p^2 + 4 u^2) ((r0/r)^4 - (r0/r)^2) / r along the pair, u its approach
+  /// speed to the wall particle's ghost velocity (docs/theory/soil.md, "Boundary"). With
+  /// range < 1 soil resting on a lattice wall (nearest wall particle dx away) never feels it.
+  Real wall_repulsion = Real(1);
+  Real wall_repulsion_range = Real(0.75);
 };
 
 namespace detail {
@@ -173,6 +180,10 @@ class SoilSolver {
       throw std::invalid_argument("SoilSolver: cfl must be in (0, 1], got " + num(p.cfl));
     if (!(p.skin >= Real(0) && p.skin <= Real(1)))
       throw std::invalid_argument("SoilSolver: skin must be in [0, 1], got " + num(p.skin));
+    if (!(p.wall_repulsion_range > Real(0) && p.wall_repulsion_range <= Real(1)))
+      throw std::invalid_argument("SoilSolver: wall_repulsion_range must be in (0, 1], got " + num(p.wall_repulsion_range));
+    if (!(p.wall_repulsion >= Real(0)))
+      throw std::invalid_argument("SoilSolver: wall_repulsion must be >= 0, got " + num(p.wall_repulsion));
     if (!(p.damping >= Real(0))) throw std::invalid_argument("SoilSolver: damping must be >= 0, got " + num(p.damping));
     h_ = p.h_over_dx * p.dx;
     support_ = Kernel::support * h_;
@@ -403,6 +414,8 @@ class SoilSolver {
     const Real eta2 = Real(0.01) * h * h;
     const Real as_n = params_.art_stress_n;
     const Real inv_wdx = Real(1) / Kernel::value(params_.dx, h);
+    const Real rep = params_.wall_repulsion;
+    const Real r0 = params_.wall_repulsion_range * params_.dx, r0sq = r0 * r0;
     Exec::for_each(n, SPHDEM_LAMBDA(int i) {
       (void)pR;
       (void)as_n;
@@ -439,6 +452,13 @@ class SoilSolver {
           T += (Ri + pR[nb[k]]) * std::pow(f, as_n);
         }
         acc.noalias() += rj.m * (T * gw);
+        // Walls stop what the pressure pushes through them (squeezed or dilating soil).
+        if (rj.kind != kSoil && r2 < r0sq && rep > Real(0)) {
+          // Stiffened by the approach speed, so a fast particle stops as close as a slow one.
+          const Real q2 = r0sq / r2;
+          const Real approach = vx < Real(0) ? vx * vx / r2 : Real(0);
+          acc += (rep * (c * c + Real(4) * approach) * (q2 * q2 - q2) / r2) * xij;
+        }
       }
       pa[i] = acc + g;
       pmu[i] = mu_max;
