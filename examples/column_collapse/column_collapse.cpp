@@ -39,6 +39,7 @@ poisson = 0.3
 friction_deg = 21.9
 cohesion = 0.0
 dilatancy_deg = 0.0
+max_dilation = 0.1   # dilatancy cut-off: psi acts while V / V0 - 1 < this
 softening = "none"   # none | exponential | regularised (2D, wendland_c2)
 [resolution]
 dx = 0.005
@@ -105,6 +106,7 @@ struct Inputs {
   int dim = 2;
   double width = 0.2, height = 0.1, depth = 0.05;
   double density = 2040, young = 5.84e6, poisson = 0.3, friction = 21.9, cohesion = 0, dilatancy = 0;
+  double max_dilation = 0.1;
   std::string softening = "none";
   double c_res = 0, phi_res = 0, eta_c = 0, eta_phi = 0, softening_length = 0;
   bool gradient_correction = false;
@@ -135,6 +137,7 @@ int simulate(const Inputs& in, sphdem::io::Scene& scene, std::chrono::steady_clo
   p.material.friction_deg = Real(in.friction);
   p.material.cohesion = Real(in.cohesion);
   p.material.dilatancy_deg = Real(in.dilatancy);
+  p.material.max_dilation = Real(in.max_dilation);
   if constexpr (Model::needs_plastic_strain)
     p.material.softening = {Real(in.c_res), Real(in.phi_res), Real(in.eta_c), Real(in.eta_phi)};
   if constexpr (std::is_same_v<typename Model::softening_type, soil::softening::Regularised>)
@@ -335,6 +338,7 @@ int run(int argc, char** argv) {
   in.friction = scene.get<double>("material.friction_deg", in.friction);
   in.cohesion = scene.get<double>("material.cohesion", in.cohesion);
   in.dilatancy = scene.get<double>("material.dilatancy_deg", in.dilatancy);
+  in.max_dilation = scene.get<double>("material.max_dilation", in.max_dilation);
   in.softening = scene.get<std::string>("material.softening", in.softening);
   if (in.softening == "exponential" || in.softening == "regularised") {
     in.c_res = scene.get<double>("material.cohesion_residual", 0.0);

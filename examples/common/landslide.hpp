@@ -103,6 +103,7 @@ inline Sim::Soil::Params soil_params(const Scene& s, const SoilDefaults& d, doub
   p.material.cohesion = s.get<double>("material.cohesion", d.cohesion);
   p.material.friction_deg = s.get<double>("material.friction_deg", d.friction_deg);
   p.material.dilatancy_deg = s.get<double>("material.dilatancy_deg", d.dilatancy_deg);
+  p.material.max_dilation = s.get<double>("material.max_dilation", 0.1);
   p.material.softening.cohesion_residual = s.get<double>("material.cohesion_residual", d.cohesion_residual);
   p.material.softening.friction_residual_deg = s.get<double>("material.friction_residual_deg", d.friction_residual_deg);
   p.material.softening.eta_c = s.get<double>("material.softening_eta_c", d.eta_c);

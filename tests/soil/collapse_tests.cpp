@@ -108,3 +108,38 @@ TEST_CASE("planar collapse a = 1 (set 2): runout in the Lube-Lajeunesse band +-1
   CHECK(r >= 0.85 * lube);
   CHECK(r <= 1.15 * laj);
 }
+
+// Associated flow (psi = phi) without a critical state dilates a shearing flow without
+// bound: at dx = 5 mm the collapse still moved at 5.6 m/s after 1 s, with a quarter of the
+// particles at half the rest density. The dilatancy cut-off (max_dilation, default 0.1)
+// must bring it to rest like the psi = 0 column (max speed there ~1e-3 m/s at 1 s).
+namespace {
+double associated_collapse_speed_at_1s(double max_dilation) {
+  using S = soil::SoilSolver<kernel::WendlandC2<2, double>, soil::DruckerPrager<>, CollapseExec, double, 2>;
+  const double dx = 0.01;
+  S::Params p;
+  p.material.young = kSet2.young;
+  p.material.poisson = kSet2.poisson;
+  p.material.friction_deg = kSet2.phi;
+  p.material.dilatancy_deg = kSet2.phi;
+  p.material.max_dilation = max_dilation;
+  p.density = kSet2.rho;
+  p.dx = dx;
+  S s(p);
+  soil::ColumnGeometry<double> g;
+  g.dx = dx;
+  const auto x0 = soil::build_column(s, g);
+  soil::set_geostatic_stress(s, [&](const S::Point&) { return 0.1; }, soil::k0_elastic(kSet2.poisson));
+  while (s.time() < 1.0) s.step(s.stable_dt());
+  const auto v = CollapseExec::to_host(s.v());
+  double vmax = 0;
+  for (std::size_t i = 0; i < x0.size(); ++i) vmax = std::max(vmax, v[i].norm());
+  MESSAGE("psi = phi, max_dilation " << max_dilation << ": max speed at 1 s " << vmax << " m/s");
+  return vmax;
+}
+}  // namespace
+
+TEST_CASE("collapse with psi = phi comes to rest under the dilatancy cut-off, not without it (set 2, dx = 10 mm)") {
+  CHECK(associated_collapse_speed_at_1s(0.1) < 0.05);
+  CHECK(associated_collapse_speed_at_1s(1e9) > 0.05);
+}

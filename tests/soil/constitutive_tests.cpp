@@ -124,6 +124,29 @@ TEST_CASE("perfectly plastic return is the closed-form non-associated return") {
   CHECK(std::sqrt(second_invariant_dev(s0)) == doctest::Approx(-a * I1).epsilon(1e-12));
 }
 
+TEST_CASE("dilatancy cut-off: the return is dilatant below max_dilation and isochoric beyond it") {
+  // Plaxis-style cut-off (critical state): psi acts while V / V0 - 1 < max_dilation.
+  using Model = DruckerPrager<softening::None>;
+  auto p = sand<Model>(30.0, 0.0, 10.0);
+  p.max_dilation = 0.05;
+  Stress<double> trial = Stress<double>::Zero();
+  trial(0, 0) = -100e3;
+  trial(1, 1) = -300e3;
+  trial(2, 2) = -200e3;
+  trial(0, 1) = trial(1, 0) = 150e3;
+  const double I1 = first_invariant(trial);
+  double kappa = 0;
+  Stress<double> below = trial, beyond = trial;
+  Model::return_map(p, below, kappa, 0.005, 1.049);
+  Model::return_map(p, beyond, kappa, 0.005, 1.051);
+  CHECK(first_invariant(below) < I1 - 1e3);  // psi = 10: plastic dilation under constraint
+  CHECK(first_invariant(beyond) == doctest::Approx(I1).epsilon(1e-14));
+  const double a = dp_alpha(30 * kDeg);
+  CHECK(std::sqrt(second_invariant_dev(beyond)) == doctest::Approx(-a * I1).epsilon(1e-12));
+  p.max_dilation = -0.1;
+  CHECK_THROWS_WITH_AS(Model::validate(p), doctest::Contains("max_dilation"), std::invalid_argument);
+}
+
 TEST_CASE("tension cracking as in Bui 2008: stress beyond the apex goes to the apex") {
   using Model = DruckerPrager<softening::None>;
   // Cohesive: apex at I1 = k_c / alpha.

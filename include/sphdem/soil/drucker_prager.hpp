@@ -44,6 +44,10 @@ struct DruckerPrager {
     Real friction_deg = Real(0);   ///< peak friction angle phi [deg]
     Real cohesion = Real(0);       ///< peak cohesion c [Pa]
     Real dilatancy_deg = Real(0);  ///< dilatancy angle psi [deg]
+    /// Dilatancy cut-off (critical state): psi acts only while the volume has grown by less
+    /// than this fraction, V / V0 - 1 = rho0 / rho - 1 < max_dilation. Without it a constant
+    /// psi dilates a shearing flow without bound.
+    Real max_dilation = Real(0.1);
     typename Softening::template Params<Real> softening{};
   };
   static constexpr bool needs_plastic_strain = Softening::active;
@@ -61,6 +65,9 @@ struct DruckerPrager {
     if (!(p.dilatancy_deg >= Real(0)) || p.dilatancy_deg > p.friction_deg)
       throw std::invalid_argument(std::string(name) + ": dilatancy_deg must be in [0, friction_deg], got " +
                                   std::to_string(static_cast<double>(p.dilatancy_deg)));
+    if (!(p.max_dilation >= Real(0)))
+      throw std::invalid_argument(std::string(name) + ": max_dilation must be >= 0, got " +
+                                  std::to_string(static_cast<double>(p.max_dilation)));
     if (p.friction_deg == Real(0) && p.cohesion == Real(0))
       throw std::invalid_argument(std::string(name) + ": friction_deg and cohesion are both 0 (no strength)");
     Softening::validate(p.softening, p.cohesion, p.friction_deg);
@@ -81,8 +88,11 @@ struct DruckerPrager {
     return dp_alpha(phi) * first_invariant(s) + std::sqrt(second_invariant_dev(s)) - dp_kc(c, phi);
   }
 
+  /// `volume_ratio` = V / V0 = rho0 / rho of the particle (the solver passes it): at or beyond
+  /// 1 + max_dilation the flow is isochoric (psi = 0).
   template <class Real>
-  SPHDEM_INLINE static void return_map(const Params<Real>& p, Stress<Real>& sig, Real& kappa, Real dx) {
+  SPHDEM_INLINE static void return_map(const Params<Real>& p, Stress<Real>& sig, Real& kappa, Real dx,
+                                       Real volume_ratio = Real(1)) {
     const Real K = bulk_modulus(p);
     const Real G = shear_modulus(p);
     const Real sqrt3 = Real(1.7320508075688772);
@@ -90,7 +100,7 @@ struct DruckerPrager {
     Softening::strength(p.softening, p.cohesion, p.friction_deg * deg<Real>(), kappa, dx, c, dc, phi, dphi);
     Real a = dp_alpha(phi);
     Real kc = dp_kc(c, phi);
-    const Real apsi = dp_alpha(p.dilatancy_deg * deg<Real>());
+    const Real apsi = volume_ratio - Real(1) < p.max_dilation ? dp_alpha(p.dilatancy_deg * deg<Real>()) : Real(0);
     Real I1 = first_invariant(sig);
     Stress<Real> s = deviator(sig);
     const Real q = std::sqrt(Real(0.5) * s.cwiseProduct(s).sum());

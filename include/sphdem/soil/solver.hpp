@@ -10,6 +10,7 @@
 #include <stdexcept>
 #include <string>
 #include <type_traits>
+#include <utility>
 #include <vector>
 
 #include "sphdem/core/macros.hpp"
@@ -56,6 +57,16 @@ struct SoilParams {
 };
 
 namespace detail {
+/// True when Model::return_map also takes the volume ratio rho0 / rho (DruckerPrager's
+/// dilatancy cut-off); user models with the four-argument form keep working.
+template <class Model, class Real, class = void>
+struct takes_volume_ratio : std::false_type {};
+template <class Model, class Real>
+struct takes_volume_ratio<Model, Real,
+                          std::void_t<decltype(Model::return_map(std::declval<const typename Model::template Params<Real>&>(),
+                                                                 std::declval<Stress<Real>&>(), std::declval<Real&>(),
+                                                                 Real(0), Real(0)))>> : std::true_type {};
+
 /// What a neighbour contributes, packed so one pair reads one record.
 template <class Real, int Dim>
 struct NeighbourRecord {
@@ -568,6 +579,7 @@ class SoilSolver {
     const auto mat = params_.material;
     const Real K = bulk_modulus(mat), G = shear_modulus(mat);
     const Real dx = params_.dx;
+    const Real rho0 = params_.density;
     const Real h = h_, supp2 = support_ * support_;
     const Real xsph_eps = params_.xsph_eps;
     const Real diff = Real(2) * params_.diffusion_delta * h_ * c_;
@@ -624,7 +636,10 @@ class SoilSolver {
       StressT trial = s + dt * rate;
       Real kap = Real(0);
       if constexpr (needs_plastic_strain) kap = pkap[i];
-      Constitutive::return_map(mat, trial, kap, dx);
+      if constexpr (detail::takes_volume_ratio<Constitutive, Real>::value)
+        Constitutive::return_map(mat, trial, kap, dx, rho0 / prho[i]);
+      else
+        Constitutive::return_map(mat, trial, kap, dx);
       if constexpr (needs_plastic_strain) pkap[i] = kap;
       ps[i] = trial;
     });
