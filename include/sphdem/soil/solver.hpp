@@ -67,6 +67,15 @@ struct takes_volume_ratio<Model, Real,
                                                                  std::declval<Stress<Real>&>(), std::declval<Real&>(),
                                                                  Real(0), Real(0)))>> : std::true_type {};
 
+/// The model's return mapping, with the volume ratio when it takes one (outside the sweep's
+/// lambda: nvcc refuses a first capture inside `if constexpr`).
+template <class Model, class Real>
+SPHDEM_INLINE void return_map(const typename Model::template Params<Real>& mat, Stress<Real>& trial, Real& kappa,
+                              Real dx, Real volume_ratio) {
+  if constexpr (takes_volume_ratio<Model, Real>::value) Model::return_map(mat, trial, kappa, dx, volume_ratio);
+  else Model::return_map(mat, trial, kappa, dx);
+}
+
 /// What a neighbour contributes, packed so one pair reads one record.
 template <class Real, int Dim>
 struct NeighbourRecord {
@@ -636,10 +645,7 @@ class SoilSolver {
       StressT trial = s + dt * rate;
       Real kap = Real(0);
       if constexpr (needs_plastic_strain) kap = pkap[i];
-      if constexpr (detail::takes_volume_ratio<Constitutive, Real>::value)
-        Constitutive::return_map(mat, trial, kap, dx, rho0 / prho[i]);
-      else
-        Constitutive::return_map(mat, trial, kap, dx);
+      detail::return_map<Constitutive>(mat, trial, kap, dx, rho0 / prho[i]);
       if constexpr (needs_plastic_strain) pkap[i] = kap;
       ps[i] = trial;
     });
