@@ -103,14 +103,14 @@ inline Sim::Soil::Params soil_params(const Scene& s, const SoilDefaults& d, doub
   p.material.cohesion = s.get<double>("material.cohesion", d.cohesion);
   p.material.friction_deg = s.get<double>("material.friction_deg", d.friction_deg);
   p.material.dilatancy_deg = s.get<double>("material.dilatancy_deg", d.dilatancy_deg);
-  p.material.max_dilation = s.get<double>("material.max_dilation", 0.1);
+  p.material.max_dilation = s.get<double>("material.max_dilation", p.material.max_dilation);
   p.material.softening.cohesion_residual = s.get<double>("material.cohesion_residual", d.cohesion_residual);
   p.material.softening.friction_residual_deg = s.get<double>("material.friction_residual_deg", d.friction_residual_deg);
   p.material.softening.eta_c = s.get<double>("material.softening_eta_c", d.eta_c);
   p.material.softening.eta_phi = s.get<double>("material.softening_eta_phi", d.eta_phi);
   p.visc_alpha = s.get<double>("numerics.visc_alpha", 0.1);
-  p.wall_repulsion = s.get<double>("numerics.wall_repulsion", 1.0);
-  p.wall_repulsion_range = s.get<double>("numerics.wall_repulsion_range", 0.75);
+  p.wall_repulsion = s.get<double>("numerics.wall_repulsion", p.wall_repulsion);
+  p.wall_repulsion_range = s.get<double>("numerics.wall_repulsion_range", p.wall_repulsion_range);
   p.cfl = s.get<double>("numerics.cfl", 0.2);
   p.h_over_dx = s.get<double>("numerics.h_over_dx", 1.5);
   return p;

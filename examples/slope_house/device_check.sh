@@ -2,7 +2,7 @@
 # On the GPU machine (carry .carry/studies, built as README.md says): slope_house and
 # terrain_landslide on CUDA against TBB at a tiny resolution (compare_backends.py), slope_house
 # to each end time in CHECK_ENDS (s, default "0.3 2.0"). Logs and series in $OUT/chk.tgz.
-# Not yet run on a card: no GPU machine could be started in the sessions that wrote it.
+# First run on a card: fourth session, H100 (docs/results.md, "The studies on the GPU").
 set -o pipefail; nvidia-smi -L
 C=$PWD/.carry/studies; export LD_LIBRARY_PATH=$C/lib:${LD_LIBRARY_PATH:-}; R="--set rocks.library=data/rocks"; mkdir -p chk
 T="--set resolution.dx=1.2 --set time.settle=0.1 --set rocks.content=0.05 $R"

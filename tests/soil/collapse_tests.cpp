@@ -37,10 +37,11 @@ struct Outcome {
   double runout = 0, height = 0, angle = 0;
 };
 
-Outcome collapse(const Material& m, double width, double height) {
-  using S = soil::SoilSolver<kernel::WendlandC2<2, double>, soil::DruckerPrager<>, CollapseExec, double, 2>;
-  const double dx = 0.005;
-  S::Params p;
+using Collapse = soil::SoilSolver<kernel::WendlandC2<2, double>, soil::DruckerPrager<>, CollapseExec, double, 2>;
+
+/// Cohesionless Drucker-Prager of `m` at spacing dx (psi = 0 unless changed).
+Collapse::Params collapse_params(const Material& m, double dx) {
+  Collapse::Params p;
   p.material.young = m.young;
   p.material.poisson = m.poisson;
   p.material.friction_deg = m.phi;
@@ -48,7 +49,13 @@ Outcome collapse(const Material& m, double width, double height) {
   p.material.dilatancy_deg = 0;
   p.density = m.rho;
   p.dx = dx;
-  S s(p);
+  return p;
+}
+
+Outcome collapse(const Material& m, double width, double height) {
+  using S = Collapse;
+  const double dx = 0.005;
+  S s(collapse_params(m, dx));
   soil::ColumnGeometry<double> g;
   g.width = width;
   g.height = height;
@@ -115,16 +122,11 @@ TEST_CASE("planar collapse a = 1 (set 2): runout in the Lube-Lajeunesse band +-1
 // must bring it to rest like the psi = 0 column (max speed there ~1e-3 m/s at 1 s).
 namespace {
 double associated_collapse_speed_at_1s(double max_dilation) {
-  using S = soil::SoilSolver<kernel::WendlandC2<2, double>, soil::DruckerPrager<>, CollapseExec, double, 2>;
+  using S = Collapse;
   const double dx = 0.01;
-  S::Params p;
-  p.material.young = kSet2.young;
-  p.material.poisson = kSet2.poisson;
-  p.material.friction_deg = kSet2.phi;
+  auto p = collapse_params(kSet2, dx);
   p.material.dilatancy_deg = kSet2.phi;
   p.material.max_dilation = max_dilation;
-  p.density = kSet2.rho;
-  p.dx = dx;
   S s(p);
   soil::ColumnGeometry<double> g;
   g.dx = dx;

@@ -45,8 +45,10 @@ soil::ColumnGeometry<double> tiny_column(double dx) {
 }
 
 template <class S>
-S small_collapse(int steps, double dx = 0.01) {
-  S s(sand_params<S>(dx));
+S small_collapse(int steps, double dx = 0.01, double wall_repulsion = 1) {
+  auto p = sand_params<S>(dx);
+  p.wall_repulsion = wall_repulsion;
+  S s(p);
   soil::build_column(s, tiny_column(dx));
   soil::set_geostatic_stress(s, [](const auto&) { return 0.05; }, soil::k0_elastic(0.3));
   for (int k = 0; k < steps; ++k) s.step(s.stable_dt());
@@ -163,15 +165,8 @@ TEST_CASE("wall repulsion keeps soil thrown at a floor above its surface, and co
   CHECK(lowest_after_impact(100, 1) > 0.0);
   // A column on a lattice floor (nearest wall particle dx away) never comes within range.
   using S = Solver2<exec::Serial>;
-  auto a = small_collapse<S>(100);
-  S b([] {
-    auto p = sand_params<S>(0.01);
-    p.wall_repulsion = 0;
-    return p;
-  }());
-  soil::build_column(b, tiny_column(0.01));
-  soil::set_geostatic_stress(b, [](const auto&) { return 0.05; }, soil::k0_elastic(0.3));
-  for (int k = 0; k < 100; ++k) b.step(b.stable_dt());
+  const auto a = small_collapse<S>(100);
+  const auto b = small_collapse<S>(100, 0.01, 0);
   double diff = 0;
   for (std::size_t i = 0; i < a.x().size(); ++i) diff = std::max(diff, (a.x()[i] - b.x()[i]).norm());
   CHECK(diff == 0.0);
