@@ -13,6 +13,7 @@
 #include "sphdem/neighbor/cell_grid.hpp"
 #include "sphdem/soil/boundary.hpp"
 #include "sphdem/soil/stress.hpp"
+#include "sphdem/sph/terms/viscosity.hpp"
 
 namespace sphdem::coupling {
 
@@ -51,13 +52,13 @@ SPHDEM_INLINE Vec<Real, 3> pair_force(Real vab, const soil::Stress<Real>& sa, co
   return (sa + sb) * gw * vab - gw * visc;
 }
 /// m_ab Pi_ab of the artificial viscosity (zero for separating pairs); symmetric in a, b.
+/// The soil's Monaghan term (sph/terms/viscosity.hpp) with beta = 0 and rho_ab = rho0.
 template <class Real>
 SPHDEM_INLINE Real viscous_term(Real m_ab, Real rho0, const Vec<Real, 3>& vab_rel, const Vec<Real, 3>& d, Real r2,
-                                Real h, Real alpha, Real c) {
+                                const sph::terms::MonaghanViscosity::Params<Real>& visc) {
+  using Visc = sph::terms::MonaghanViscosity;
   const Real vx = vab_rel.dot(d);
-  if (!(vx < Real(0))) return Real(0);
-  const Real mu = h * vx / (r2 + Real(0.01) * h * h);
-  return m_ab * (-alpha * c * mu) / rho0;
+  return m_ab * Visc::rho_pi(visc, vx, Visc::mu(visc, vx, r2)) / rho0;
 }
 
 /// A DEM particle left out of the coupling: one of a fixed non-building body when
@@ -151,8 +152,7 @@ class StressCoupling {
     const int* pk = Exec::ptr(soil.kind());
     V3* pa = Exec::ptr(soil.accel());
     const Real rho0 = soil.params().density;
-    const Real c = soil.wave_speed();
-    const Real alpha = params_.visc_alpha;
+    const auto visc = sph::terms::MonaghanViscosity::make(params_.visc_alpha, Real(0), soil.wave_speed(), h);
     const Real sscale = params_.stress_scale;
     const bool couple_fixed = params_.couple_fixed;
     const Index* bof = Exec::ptr(dem.body_of());
@@ -162,7 +162,7 @@ class StressCoupling {
     // Interface spring: soil particle (diameter dx) against DEM particle, k = E_soil dx.
     const Real d0 = params_.interface_distance > Real(0) ? params_.interface_distance : soil.dx();
     const Real kp = params_.interface_stiffness >= Real(0) ? params_.interface_stiffness
-                                                           : Real(soil.params().material.young) * soil.dx();
+                                                           : Real(Soil::constitutive_type::reference_modulus(soil.params().material)) * soil.dx();
 
     // Pass 1: Shepard-interpolated soil stress at each DEM particle (0 with no soil around).
     Exec::for_each(nd, SPHDEM_LAMBDA(int k) {
@@ -199,8 +199,8 @@ class StressCoupling {
         if (r2 >= supp2 || r2 == Real(0)) return;
         const Real gf = Kernel::grad_factor(sqrt(r2), h);
         const Real vj = pm[j] / prho[j];
-        const Real visc = detail::viscous_term(pm[j] * rho0 * pvol[k], rho0, V3(pvd[k] - pvs[j]), d, r2, h, alpha, c);
-        f += detail::pair_force(pvol[k] * vj * sscale, sk, pss[j], d, gf, visc);
+        const Real vterm = detail::viscous_term(pm[j] * rho0 * pvol[k], rho0, V3(pvd[k] - pvs[j]), d, r2, visc);
+        f += detail::pair_force(pvol[k] * vj * sscale, sk, pss[j], d, gf, vterm);
         const Real r = sqrt(r2);
         if (r < d0) f += d * (kp * (d0 - r) / r);
       });
@@ -219,8 +219,8 @@ class StressCoupling {
         if (r2 >= supp2 || r2 == Real(0)) return;
         const Real r = sqrt(r2);
         const Real gf = Kernel::grad_factor(r, h);
-        const Real visc = detail::viscous_term(pm[i] * rho0 * pvol[k], rho0, V3(pvs[i] - pvd[k]), d, r2, h, alpha, c);
-        f += detail::pair_force(pvol[k] * vi * sscale, psig[k], pss[i], d, gf, visc);
+        const Real vterm = detail::viscous_term(pm[i] * rho0 * pvol[k], rho0, V3(pvs[i] - pvd[k]), d, r2, visc);
+        f += detail::pair_force(pvol[k] * vi * sscale, psig[k], pss[i], d, gf, vterm);
         if (r < d0) f += d * (kp * (d0 - r) / r);
       });
       pa[i] += f / pm[i];

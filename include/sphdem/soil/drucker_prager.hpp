@@ -6,6 +6,7 @@
 #include <string>
 
 #include "sphdem/core/macros.hpp"
+#include "sphdem/soil/constitutive.hpp"
 #include "sphdem/soil/linear_elastic.hpp"
 #include "sphdem/soil/softening.hpp"
 #include "sphdem/soil/stress.hpp"
@@ -23,6 +24,22 @@ template <class Real>
 SPHDEM_INLINE Real dp_kc(Real c, Real phi) {
   const Real t = std::tan(phi);
   return Real(3) * c / std::sqrt(Real(9) + Real(12) * t * t);
+}
+
+/// \brief The end of Bui et al. 2008's return, reusable by any model with a Drucker-Prager
+/// cone sqrt(J2) <= kc - a I1: tension cracking (I1 moved back to the apex kc / a) and the
+/// deviator s scaled back onto the cone; returns s + I1 / 3 I.
+template <class Real>
+SPHDEM_INLINE Stress<Real> dp_apex_and_scale(Real a, Real kc, Real I1, Stress<Real> s) {
+  if (a > Real(0) && -a * I1 + kc < Real(0)) I1 = kc / a;
+  const Real qmax = -a * I1 + kc;
+  const Real qs = std::sqrt(Real(0.5) * s.cwiseProduct(s).sum());
+  if (qs > qmax) s *= qmax > Real(0) ? qmax / qs : Real(0);
+  Stress<Real> sig = s;
+  sig(0, 0) += I1 / Real(3);
+  sig(1, 1) += I1 / Real(3);
+  sig(2, 2) += I1 / Real(3);
+  return sig;
 }
 
 /// \brief Drucker-Prager with non-associated flow (dilatancy psi), tension
@@ -88,6 +105,17 @@ struct DruckerPrager {
     return dp_alpha(phi) * first_invariant(s) + std::sqrt(second_invariant_dev(s)) - dp_kc(c, phi);
   }
 
+  /// Jaumann elastic predictor, then the return of return_map.
+  template <class Real>
+  SPHDEM_INLINE static void update(const Params<Real>& p, PointState<Real>& st, const Stress<Real>& L, Real dt) {
+    st.stress = jaumann_elastic_trial<Real>(bulk_modulus(p), shear_modulus(p), st.stress, L, dt);
+    return_map(p, st.stress, st.kappa, st.dx, st.volume_ratio);
+  }
+  template <class Real>
+  static Real wave_speed(const Params<Real>& p, Real rho0) { return elastic_wave_speed(p, rho0); }
+  template <class Real>
+  static Real reference_modulus(const Params<Real>& p) { return p.young; }
+
   /// `volume_ratio` = V / V0 = rho0 / rho of the particle (the solver passes it): at or beyond
   /// 1 + max_dilation the flow is isochoric (psi = 0).
   template <class Real>
@@ -108,50 +136,49 @@ struct DruckerPrager {
     if (f > Real(0)) {
       // Plastic multiplier: sigma = trial - dl (3 K apsi I + G s / sqrt(J2)).
       Real dl = f / (Real(9) * K * a * apsi + G);
-      if constexpr (Softening::active) {
-        for (int it = 0; it < 30; ++it) {
-          const Real kap = kappa + dl / sqrt3;
-          Softening::strength(p.softening, p.cohesion, p.friction_deg * deg<Real>(), kap, dx, c, dc, phi, dphi);
-          const Real t = std::tan(phi);
-          const Real w = Real(9) + Real(12) * t * t;
-          const Real sec2 = Real(1) + t * t;
-          const Real rw = Real(1) / std::sqrt(w);
-          a = t * rw;
-          kc = Real(3) * c * rw;
-          const Real da = sec2 * Real(9) * rw / w * dphi;
-          const Real dkc = Real(3) * dc * rw - Real(36) * c * t * sec2 * rw / w * dphi;
-          const Real I1n = I1 - Real(9) * K * apsi * dl;
-          const Real F = a * I1n + q - G * dl - kc;
-          const Real dF = -Real(9) * K * a * apsi - G + (da * I1n - dkc) / sqrt3;
-          const Real step = F / dF;
-          dl -= step;
-          if (dl < Real(0)) dl = Real(0);
-          if (std::abs(step) <= Real(1e-13) * (std::abs(dl) + Real(1e-300))) break;
-        }
-        kappa += dl / sqrt3;
-        Softening::strength(p.softening, p.cohesion, p.friction_deg * deg<Real>(), kappa, dx, c, dc, phi, dphi);
-        a = dp_alpha(phi);
-        kc = dp_kc(c, phi);
-      } else {
-        kappa += dl / sqrt3;
-      }
+      if constexpr (Softening::active) dl = softening_multiplier(p, K, G, apsi, I1, q, dx, dl, kappa, a, kc);
+      else kappa += dl / sqrt3;
       I1 -= Real(9) * K * apsi * dl;
       const Real qn = q - G * dl;
       s *= qn > Real(0) ? qn / q : Real(0);
     }
-    // Bui 2008: tension cracking (shift the normal stresses back to the apex)...
-    if (a > Real(0) && -a * I1 + kc < Real(0)) I1 = kc / a;
-    // ... and scaling the deviator back onto the yield surface.
-    const Real qmax = -a * I1 + kc;
-    const Real qs = std::sqrt(Real(0.5) * s.cwiseProduct(s).sum());
-    if (qs > qmax) s *= qmax > Real(0) ? qmax / qs : Real(0);
-    sig = s;
-    sig(0, 0) += I1 / Real(3);
-    sig(1, 1) += I1 / Real(3);
-    sig(2, 2) += I1 / Real(3);
+    sig = dp_apex_and_scale(a, kc, I1, s);
   }
 
  private:
+  /// Newton on the multiplier dl with the strength softening along kappa + dl / sqrt(3);
+  /// advances kappa and returns a, kc at the new kappa.
+  template <class Real>
+  SPHDEM_INLINE static Real softening_multiplier(const Params<Real>& p, Real K, Real G, Real apsi, Real I1, Real q,
+                                                 Real dx, Real dl, Real& kappa, Real& a, Real& kc) {
+    const Real sqrt3 = Real(1.7320508075688772);
+    Real c, dc, phi, dphi;
+    for (int it = 0; it < 30; ++it) {
+      const Real kap = kappa + dl / sqrt3;
+      Softening::strength(p.softening, p.cohesion, p.friction_deg * deg<Real>(), kap, dx, c, dc, phi, dphi);
+      const Real t = std::tan(phi);
+      const Real w = Real(9) + Real(12) * t * t;
+      const Real sec2 = Real(1) + t * t;
+      const Real rw = Real(1) / std::sqrt(w);
+      a = t * rw;
+      kc = Real(3) * c * rw;
+      const Real da = sec2 * Real(9) * rw / w * dphi;
+      const Real dkc = Real(3) * dc * rw - Real(36) * c * t * sec2 * rw / w * dphi;
+      const Real I1n = I1 - Real(9) * K * apsi * dl;
+      const Real F = a * I1n + q - G * dl - kc;
+      const Real dF = -Real(9) * K * a * apsi - G + (da * I1n - dkc) / sqrt3;
+      const Real step = F / dF;
+      dl -= step;
+      if (dl < Real(0)) dl = Real(0);
+      if (std::abs(step) <= Real(1e-13) * (std::abs(dl) + Real(1e-300))) break;
+    }
+    kappa += dl / sqrt3;
+    Softening::strength(p.softening, p.cohesion, p.friction_deg * deg<Real>(), kappa, dx, c, dc, phi, dphi);
+    a = dp_alpha(phi);
+    kc = dp_kc(c, phi);
+    return dl;
+  }
+
   template <class Real>
   SPHDEM_INLINE static constexpr Real deg() { return Real(3.14159265358979323846) / Real(180); }
 };

@@ -6,14 +6,12 @@
 #include <string>
 
 #include "sphdem/core/macros.hpp"
+#include "sphdem/soil/constitutive.hpp"
 #include "sphdem/soil/stress.hpp"
 
 namespace sphdem::soil {
 
 namespace detail {
-/// Empty stand-in for per-particle storage a policy does not need.
-struct Empty {};
-
 template <class Real>
 void check_elastic(Real young, Real poisson, const char* model) {
   if (!(young > Real(0)) || !std::isfinite(static_cast<double>(young)))
@@ -25,22 +23,8 @@ void check_elastic(Real young, Real poisson, const char* model) {
 }
 }  // namespace detail
 
-/// \brief Linear elasticity (Hooke's law with the Jaumann rate applied by the
-/// solver). No plastic state: `needs_plastic_strain == false`.
-///
-/// A constitutive policy provides (see docs/theory/soil.md):
-/// \code
-///   template <class Real> struct Params { Real young, poisson; ... };   // trivially copyable
-///   static constexpr bool needs_plastic_strain;                         // store kappa per particle?
-///   static constexpr const char* name;
-///   template <class Real> static void validate(const Params<Real>&);    // host: throws naming the field
-///   template <class Real> SPHDEM_INLINE static void return_map(const Params<Real>&, Stress<Real>& trial,
-///                                                                Real& kappa, Real dx);
-/// \endcode
-/// `return_map` receives the elastic trial stress (tension positive) and
-/// corrects it in place; kappa is the equivalent plastic shear strain (a dummy
-/// when `needs_plastic_strain` is false), dx the particle spacing (used by
-/// regularised softening).
+/// \brief Linear elasticity (Hooke's law by the Jaumann rate). No plastic state:
+/// `needs_plastic_strain == false`. The policy a model provides: soil/constitutive_concept.hpp.
 struct LinearElastic {
   template <class Real>
   struct Params {
@@ -54,14 +38,17 @@ struct LinearElastic {
   static void validate(const Params<Real>& p) { detail::check_elastic(p.young, p.poisson, name); }
 
   template <class Real>
+  SPHDEM_INLINE static void update(const Params<Real>& p, PointState<Real>& st, const Stress<Real>& L, Real dt) {
+    st.stress = jaumann_elastic_trial<Real>(bulk_modulus(p), shear_modulus(p), st.stress, L, dt);
+  }
+  template <class Real>
+  static Real wave_speed(const Params<Real>& p, Real rho0) { return elastic_wave_speed(p, rho0); }
+  template <class Real>
+  static Real reference_modulus(const Params<Real>& p) { return p.young; }
+
+  /// No correction of the elastic trial stress (kept for point tests).
+  template <class Real>
   SPHDEM_INLINE static void return_map(const Params<Real>&, Stress<Real>&, Real&, Real) {}
 };
-
-/// Bulk modulus K = E / (3 (1 - 2 nu)).
-template <class P>
-SPHDEM_INLINE auto bulk_modulus(const P& p) { return p.young / (3 * (1 - 2 * p.poisson)); }
-/// Shear modulus G = E / (2 (1 + nu)).
-template <class P>
-SPHDEM_INLINE auto shear_modulus(const P& p) { return p.young / (2 * (1 + p.poisson)); }
 
 }  // namespace sphdem::soil

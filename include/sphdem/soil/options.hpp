@@ -1,11 +1,22 @@
 #pragma once
 /// \file
-/// \brief Optional stabilisers of the soil solver, as order-free option tags.
+/// \brief Options of the soil solver, as order-free types.
 ///
-/// `SoilSolver<..., option::Xsph, option::ArtificialStress>`: each tag switches
-/// on a term with `if constexpr`; without the tag the term, its pre-pass and
-/// its storage do not exist. Their coefficients live in SoilParams.
+/// `SoilSolver<..., option::Xsph, option::ArtificialStress>`: each built-in tag switches on a
+/// term of sph/terms/ with `if constexpr`; without the tag the term, its pre-pass and its
+/// storage do not exist. Their coefficients live in SoilParams.
+///
+/// Options are open: a user's type is an option when it declares a momentum term,
+/// \code
+///   struct MyDrag {
+///     static constexpr bool momentum_term = true;
+///     template <class Real, int Dim>   // called for every pair of a soil particle i, after the built-in terms
+///     SPHDEM_INLINE static void momentum(const sph::terms::MomentumPair<Real, Dim>& p, Vec<Real, Dim>& accel_i);
+///   };
+/// \endcode
 #include <type_traits>
+
+#include "sphdem/core/macros.hpp"
 
 namespace sphdem::soil::option {
 
@@ -25,17 +36,35 @@ struct DensityDiffusion {};
 /// \brief Kernel gradient correction of the velocity gradient (Bonet & Lok 1999):
 /// L_i <- L_i M_i^-1, M_i = sum_j V_j (x_j - x_i) (grad W_ij)^T, so a linear velocity
 /// field gives its exact gradient also near free surfaces. Particles whose moment
-/// is ill-conditioned (det M <= 0.2, a thin neighbourhood) keep the plain gradient.
+/// is ill-conditioned (det M <= 0.2, a thin neighborhood) keep the plain gradient.
 struct GradientCorrection {};
 
 namespace detail {
 template <class T, class... Ts>
 inline constexpr bool contains = (std::is_same_v<T, Ts> || ...);
 
+template <class T, class = void>
+struct is_momentum_term : std::false_type {};
 template <class T>
-inline constexpr bool is_option =
+struct is_momentum_term<T, std::enable_if_t<T::momentum_term>> : std::true_type {};
+
+template <class T>
+inline constexpr bool is_builtin =
     std::is_same_v<T, ArtificialStress> || std::is_same_v<T, Xsph> || std::is_same_v<T, DensityDiffusion> ||
     std::is_same_v<T, GradientCorrection>;
+
+template <class T>
+inline constexpr bool is_option = is_builtin<T> || is_momentum_term<T>::value;
+
+/// A user momentum option's pair contribution (built-in tags: nothing here).
+template <class T, class Pair, class Acc>
+SPHDEM_INLINE void add_momentum(const Pair& p, Acc& acc) {
+  if constexpr (is_momentum_term<T>::value) T::momentum(p, acc);
+  else {
+    (void)p;
+    (void)acc;
+  }
+}
 
 template <class... Ts>
 struct Unique : std::true_type {};

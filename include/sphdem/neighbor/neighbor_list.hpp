@@ -1,0 +1,74 @@
+#pragma once
+/// \file
+/// \brief Compressed neighbor lists built from a cell grid (count, scan, fill).
+#include "sphdem/core/macros.hpp"
+#include "sphdem/core/types.hpp"
+#include "sphdem/exec/ops.hpp"
+#include "sphdem/neighbor/cell_grid.hpp"
+#include "sphdem/neighbor/pair_sweep.hpp"
+
+namespace sphdem::neighbor {
+
+namespace detail {
+/// Candidates of i within radius that `accept(i, j)` keeps, in the grid's candidate order.
+template <class Real, int Dim, class Accept, class F>
+SPHDEM_INLINE void listed_candidates(const CellGridView<Real, Dim>& grid, const Vec<Real, Dim>* x, Index i,
+                                     Real r2max, const Accept& accept, F&& f) {
+  const Vec<Real, Dim> xi = x[i];
+  grid.for_each_candidate(xi, [&](Index j) {
+    if (j == i || !accept(i, j)) return;
+    if ((xi - x[j]).squaredNorm() < r2max) f(j);
+  });
+}
+}  // namespace detail
+
+/// \brief Neighbor lists of every particle within `radius` (self excluded), on backend Exec.
+template <class Exec, class Real, int Dim>
+class NeighborList {
+ public:
+  template <class T>
+  using vector = typename Exec::template vector<T>;
+  using Point = Vec<Real, Dim>;
+
+  /// Lists of x's particles from `grid` (built on x with cells >= radius); `accept(i, j)`
+  /// (device-callable, by value) filters pairs, e.g. walls list only soil.
+  template <class Accept>
+  void build(const CellGridView<Real, Dim>& grid, const vector<Point>& x, Real radius, const Accept& accept) {
+    const Index n = static_cast<Index>(x.size());
+    count_.resize(n);
+    if (n == 0) {
+      offset_.assign(1, 0);
+      index_.resize(0);
+      return;
+    }
+    const Point* px = Exec::ptr(x);
+    Index* cnt = Exec::ptr(count_);
+    const Real r2max = radius * radius;
+    Exec::for_each(n, SPHDEM_LAMBDA(int i) {
+      Index c = 0;
+      detail::listed_candidates(grid, px, i, r2max, accept, [&](Index) { ++c; });
+      cnt[i] = c;
+    });
+    offset_.resize(n + 1);
+    Exec::exclusive_scan(count_, offset_, Index(0));
+    // exclusive_scan sizes the output to n: append the total.
+    const Index total = Exec::reduce(n, Index(0), SPHDEM_LAMBDA(int i) { return cnt[i]; }, exec::Plus{});
+    offset_.resize(n + 1);
+    Index* po = Exec::ptr(offset_);
+    Exec::for_each(1, SPHDEM_LAMBDA(int) { po[n] = total; });
+    index_.resize(total);
+    Index* nbp = Exec::ptr(index_);
+    Exec::for_each(n, SPHDEM_LAMBDA(int i) {
+      Index k = po[i];
+      detail::listed_candidates(grid, px, i, r2max, accept, [&](Index j) { nbp[k++] = j; });
+    });
+  }
+
+  NeighborListView view() const { return {Exec::ptr(offset_), Exec::ptr(index_)}; }
+  Index total() const { return static_cast<Index>(index_.size()); }
+
+ private:
+  vector<Index> count_, offset_, index_;
+};
+
+}  // namespace sphdem::neighbor

@@ -1,0 +1,110 @@
+#pragma once
+/// \file
+/// \brief The one pair sweep of the particle methods: loop, cut-off, W and grad W, cell order.
+///
+/// A pass is a small functor `pass(i, pairs)` run for every particle i on a backend; it asks
+/// `pairs.for_each(i, x_i, f)` for its neighbors and gets each pair inside the support as a
+/// PairGeometry (x_ij, r, W, grad_i W). Sources: a neighbor list (NeighborListView) or a cell
+/// grid (GridPairs). The physics lives in the terms (sph/terms/), never in the loop.
+#include <cmath>
+#include <type_traits>
+
+#include "sphdem/core/macros.hpp"
+#include "sphdem/core/types.hpp"
+#include "sphdem/neighbor/cell_grid.hpp"
+
+namespace sphdem::neighbor {
+
+/// One pair (i, j) inside the support: x_ij = x_i - x_j, grad_i W_ij = x_ij grad_factor.
+template <class Real, int Dim>
+struct PairGeometry {
+  Index j;
+  Vec<Real, Dim> xij;
+  Real r2, r;
+  Real w;              ///< W(r, h)
+  Real fw;             ///< grad_factor (dW/dr) / r
+  Vec<Real, Dim> gw;   ///< grad_i W_ij
+};
+
+namespace detail {
+/// The pair geometry of x_ij with r2 = |x_ij|^2 < support^2 (unused parts are dead code).
+template <class Kernel, class Real, int Dim>
+SPHDEM_INLINE PairGeometry<Real, Dim> pair_geometry(Index j, const Vec<Real, Dim>& xij, Real r2, Real h) {
+  PairGeometry<Real, Dim> p;
+  p.j = j;
+  p.xij = xij;
+  p.r2 = r2;
+  p.r = std::sqrt(r2);
+  p.w = Kernel::value(p.r, h);
+  p.fw = Kernel::grad_factor(p.r, h);
+  p.gw = xij * p.fw;
+  return p;
+}
+}  // namespace detail
+
+/// Compressed neighbor lists: particle i's neighbors are index[offset[i] .. offset[i + 1]).
+struct NeighborListView {
+  const Index* offset = nullptr;
+  const Index* index = nullptr;
+};
+
+/// Pairs from a neighbor list (lists built with a skin: the sweep applies the exact cut-off).
+template <class Kernel, class Real, int Dim>
+struct ListPairs {
+  NeighborListView list{};
+  const Vec<Real, Dim>* x = nullptr;  ///< positions of the neighbors
+  Real h = 0, support2 = 0;
+
+  template <class F>
+  SPHDEM_INLINE void for_each(Index i, const Vec<Real, Dim>& xi, F&& f) const {
+    for (Index k = list.offset[i]; k < list.offset[i + 1]; ++k) {
+      const Index j = list.index[k];
+      const Vec<Real, Dim> xij = xi - x[j];
+      const Real r2 = xij.squaredNorm();
+      if (r2 >= support2) continue;
+      f(detail::pair_geometry<Kernel, Real, Dim>(j, xij, r2, h));
+    }
+  }
+};
+
+/// Pairs from a cell grid of another particle set (e.g. DEM particles around a soil particle).
+/// `Skip(j)` leaves candidates out; coincident points (r = 0) are never pairs.
+template <class Kernel, class Real, int Dim, class Skip>
+struct GridPairs {
+  CellGridView<Real, Dim> grid{};
+  const Vec<Real, Dim>* x = nullptr;
+  Real h = 0, support2 = 0;
+  Skip skip{};
+
+  template <class F>
+  SPHDEM_INLINE void for_each(Index, const Vec<Real, Dim>& xi, F&& f) const {
+    grid.for_each_candidate(xi, [&](Index j) {
+      if (skip(j)) return;
+      const Vec<Real, Dim> xij = xi - x[j];
+      const Real r2 = xij.squaredNorm();
+      if (r2 >= support2 || r2 == Real(0)) return;
+      f(detail::pair_geometry<Kernel, Real, Dim>(j, xij, r2, h));
+    });
+  }
+};
+
+/// Runs `pass(i, pairs)` for every particle on backend Exec, in cell order when `order` (a
+/// permutation, e.g. CellGrid::sorted_ids()) is given: neighboring threads then share cells.
+/// Each particle's sum runs in its own list order, so the order of particles changes no bit.
+template <class Exec, class Pairs, class Pass>
+void sweep(Index n, const Index* order, const Pairs& pairs, const Pass& pass) {
+  if (n == 0) return;
+  Exec::for_each(n, SPHDEM_LAMBDA(int s) {
+    const Index i = order ? order[s] : static_cast<Index>(s);
+    pass(i, pairs);
+  });
+}
+
+/// Runs `body(i)` for every particle on backend Exec (a pass without pairs).
+template <class Exec, class Body>
+void for_each_particle(Index n, const Body& body) {
+  if (n == 0) return;
+  Exec::for_each(n, SPHDEM_LAMBDA(int i) { body(static_cast<Index>(i)); });
+}
+
+}  // namespace sphdem::neighbor

@@ -1,0 +1,269 @@
+#pragma once
+/// \file
+/// \brief The passes of one SoilSolver step, as functors run by neighbor::sweep. Each pass
+/// composes the per-pair terms of sph/terms/; the solver runs them in the one order of
+/// docs/theory/soil.md ("Time integration") and keeps them private.
+#include <cmath>
+#include <limits>
+
+#include "sphdem/core/macros.hpp"
+#include "sphdem/core/types.hpp"
+#include "sphdem/exec/ops.hpp"
+#include "sphdem/neighbor/pair_sweep.hpp"
+#include "sphdem/soil/boundary.hpp"
+#include "sphdem/soil/constitutive.hpp"
+#include "sphdem/soil/options.hpp"
+#include "sphdem/soil/stress.hpp"
+#include "sphdem/soil/time_step.hpp"
+#include "sphdem/sph/terms/artificial_stress.hpp"
+#include "sphdem/sph/terms/continuity.hpp"
+#include "sphdem/sph/terms/momentum.hpp"
+#include "sphdem/sph/terms/record.hpp"
+#include "sphdem/sph/terms/viscosity.hpp"
+
+namespace sphdem::soil::detail {
+
+/// Pass 1: every particle's record; walls get the Shepard-extrapolated soil stress and density
+/// (with the body-force correction), mirrored for free slip. Walls list soil neighbors only.
+template <class Real, int Dim, bool ArtStress>
+struct RecordPass {
+  using Point = Vec<Real, Dim>;
+  using Record = sph::terms::Record<Real, Dim>;
+  const Point *x, *v, *vg, *normal;
+  const Real *rho, *m;
+  const int* kind;
+  Stress<Real>* stress;
+  Record* rec;
+  Mat<Real, Dim>* art;  ///< R of the artificial stress (ArtStress only)
+  Point g;
+  Real rho0, art_eps;
+
+  template <class Pairs>
+  SPHDEM_INLINE void operator()(Index i, const Pairs& pairs) const {
+    if (kind[i] == kSoil) {
+      write(i, stress[i], x[i], v[i], rho[i], kSoil);
+      return;
+    }
+    Real sw = 0, srho = 0, sg = 0;
+    Stress<Real> ss = Stress<Real>::Zero();
+    pairs.for_each(i, x[i], [&](const auto& p) {
+      sw += p.w;
+      ss += p.w * stress[p.j];
+      srho += p.w * rho[p.j];
+      sg += p.w * rho[p.j] * g.dot(p.xij);
+    });
+    Stress<Real> sb = Stress<Real>::Zero();
+    Real rb = rho0;
+    if (sw > Real(0)) {
+      const Real inv = Real(1) / sw;
+      sb = ss * inv;
+      // rho g.(x_b - x_j): pressure grows toward a wall below the soil; never
+      // tension (a wall particle above the free surface would pull soil up).
+      const Real corr = sg > Real(0) ? sg * inv : Real(0);
+      sb(0, 0) -= corr;
+      sb(1, 1) -= corr;
+      sb(2, 2) -= corr;
+      rb = srho * inv;
+    }
+    if (kind[i] == kFreeSlipWall) {
+      Stress<Real> refl = Stress<Real>::Identity();
+      refl.template topLeftCorner<Dim, Dim>() -= Real(2) * normal[i] * normal[i].transpose();
+      sb = refl * sb * refl;
+    }
+    stress[i] = sb;
+    write(i, sb, x[i], vg[i], rb, kind[i]);
+  }
+
+  SPHDEM_INLINE void write(Index i, const Stress<Real>& s, const Point& xi, const Point& vi, Real rhoi, int k) const {
+    Record r;
+    const Real inv2 = Real(1) / (rhoi * rhoi);
+    r.s = s.template topLeftCorner<Dim, Dim>() * inv2;
+    r.x = xi;
+    r.v = vi;
+    r.m = m[i];
+    r.rho = rhoi;
+    r.vol = m[i] / rhoi;
+    r.kind = k;
+    if constexpr (ArtStress)
+      art[i] = sph::terms::ArtificialStress::particle_tensor<Real, Dim>(s.template topLeftCorner<Dim, Dim>(), art_eps,
+                                                                        inv2);
+    rec[i] = r;
+  }
+};
+
+/// Pass 2: momentum of soil particles from the stress, the artificial viscosity, the
+/// artificial stress (option), the wall repulsion and user momentum options; mu_max for dt.
+template <class Real, int Dim, bool ArtStress, class... Options>
+struct MomentumPass {
+  using Point = Vec<Real, Dim>;
+  using Tensor = Mat<Real, Dim>;
+  const sph::terms::Record<Real, Dim>* rec;
+  const int* kind;
+  const Tensor* art;
+  Point* accel;
+  Real* mu_max;
+  Point g;
+  typename sph::terms::MonaghanViscosity::Params<Real> visc;
+  typename sph::terms::ArtificialStress::Params<Real> art_params;
+  typename sph::terms::WallRepulsion::Params<Real> repulsion;
+
+  template <class Pairs>
+  SPHDEM_INLINE void operator()(Index i, const Pairs& pairs) const {
+    using namespace sph::terms;
+    if (kind[i] != kSoil) {
+      accel[i] = Point::Zero();
+      mu_max[i] = Real(0);
+      return;
+    }
+    const Record<Real, Dim> ri = rec[i];
+    Point acc = Point::Zero();
+    Real mmax = 0;
+    pairs.for_each(i, ri.x, [&](const auto& g) {
+      const Record<Real, Dim>& rj = rec[g.j];
+      const MomentumPair<Real, Dim> p{ri, rj, g, (ri.v - rj.v).dot(g.xij)};
+      Tensor T = StressMomentum::pair_tensor(p);
+      const Real mu = MonaghanViscosity::mu(visc, p.vx, g.r2);
+      MonaghanViscosity::add_to_pair_tensor(visc, p.vx, mu, ri.rho, rj.rho, T);
+      const Real amu = mu < Real(0) ? -mu : mu;
+      mmax = amu > mmax ? amu : mmax;
+      if constexpr (ArtStress) ArtificialStress::add_to_pair_tensor(art_params, art[i], art[g.j], g.w, T);
+      StressMomentum::accelerate(p, T, acc);
+      WallRepulsion::accelerate(repulsion, p, rj.kind != kSoil, acc);
+      (option::detail::add_momentum<Options>(p, acc), ...);
+    });
+    accel[i] = acc + g;
+    mu_max[i] = mmax;
+  }
+};
+
+/// Ghost velocities of the wall particles from the soil's velocities (Shepard average):
+/// no slip -v~, free slip v~ mirrored in the wall normal. Soil: its own velocity.
+template <class Real, int Dim>
+struct WallVelocityPass {
+  using Point = Vec<Real, Dim>;
+  const Point *v, *normal;
+  Point* vg;
+  const int* kind;
+  const Point* x;
+
+  template <class Pairs>
+  SPHDEM_INLINE void operator()(Index i, const Pairs& pairs) const {
+    if (kind[i] == kSoil) {
+      vg[i] = v[i];
+      return;
+    }
+    Real sw = 0;
+    Point sv = Point::Zero();
+    pairs.for_each(i, x[i], [&](const auto& p) {
+      sw += p.w;
+      sv += p.w * v[p.j];
+    });
+    const Point vt = sw > Real(0) ? Point(sv / sw) : Point(Point::Zero());
+    if (kind[i] == kFreeSlipWall) {
+      const Point nrm = normal[i];
+      vg[i] = vt - Real(2) * vt.dot(nrm) * nrm;  // mirror: tangential kept, normal reversed
+    } else {
+      vg[i] = -vt;  // zero velocity at the wall
+    }
+  }
+};
+
+/// Pass 4: velocity gradient and continuity at the new state (plus an outside gradient term,
+/// density diffusion, XSPH), then the constitutive update of stress (and kappa).
+template <class Model, class Real, int Dim, class GradientTerm, bool Xsph, bool Diffusion, bool Correction>
+struct StressPass {
+  using Point = Vec<Real, Dim>;
+  using Tensor = Mat<Real, Dim>;
+  const Point *x, *v, *vg;
+  const sph::terms::Record<Real, Dim>* rec;
+  const int* kind;
+  Real* rho;
+  Stress<Real>* stress;
+  Real* kappa;  ///< nullptr unless Model::needs_plastic_strain
+  Point* xsph;
+  typename Model::template Params<Real> material;
+  GradientTerm term;
+  sph::terms::DensityDiffusion::Params<Real> diffusion;
+  Real xsph_eps, dx, rho0, dt;
+
+  template <class Pairs>
+  SPHDEM_INLINE void operator()(Index i, const Pairs& pairs) const {
+    using namespace sph::terms;
+    if (kind[i] != kSoil) return;
+    const Point xi = x[i];  // the drifted position
+    const Point vi = v[i];
+    const Real rhoi = rec[i].rho;  // rho at t_n: neighbors read rec, not rho
+    Tensor L = Tensor::Zero();
+    Tensor M = Tensor::Zero();  // kernel-gradient moment (Correction)
+    Real drho = 0;
+    Point xs = Point::Zero();
+    pairs.for_each(i, xi, [&](const auto& g) {
+      const Record<Real, Dim>& rj = rec[g.j];
+      const bool soil_j = rj.kind == kSoil;
+      const Point vij = vi - vg[g.j];  // soil: v; walls: the ghost velocity
+      // Continuity with the wall's own (zero) velocity; the gradient with the ghost velocity.
+      Continuity::add(drho, rj.m, soil_j ? vij : vi, g.gw);
+      VelocityGradient::add(L, rj.vol, vij, g.gw);
+      if constexpr (Correction) GradientCorrection::add_moment(M, rj.vol, g.xij, g.gw);
+      if constexpr (Diffusion)
+        if (soil_j) DensityDiffusion::add(diffusion, drho, rhoi, rj.rho, g.fw, rj.vol);
+      if constexpr (Xsph)
+        if (soil_j) Xsph::add(xs, rj.m, rhoi, rj.rho, g.w, vij);
+    });
+    term(i, xi, vi, L, drho);
+    if constexpr (Xsph) xsph[i] = xsph_eps * xs;
+    rho[i] = rhoi + dt * drho;
+    if constexpr (Correction) GradientCorrection::correct(L, M);
+    PointState<Real> st{stress[i], Real(0), rho0 / rho[i], dx};
+    if constexpr (Model::needs_plastic_strain) st.kappa = kappa[i];
+    Model::update(material, st, embed3<Real, Dim>(L), dt);
+    if constexpr (Model::needs_plastic_strain) kappa[i] = st.kappa;
+    stress[i] = st.stress;
+  }
+};
+
+/// v += dt a (with the gravity-loading damping), x += dt (v + XSPH correction); soil only.
+template <class Real, int Dim, bool Xsph>
+struct KickDrift {
+  using Point = Vec<Real, Dim>;
+  Point *x, *v, *vg;
+  const int* kind;
+  const Point *accel, *xsph;
+  Real dt, damp;
+  SPHDEM_INLINE void operator()(Index i) const {
+    if (kind[i] != kSoil) return;
+    Point a = accel[i];
+    if (damp > Real(0)) a -= damp * v[i];
+    const Point vn = v[i] + dt * a;
+    v[i] = vn;
+    vg[i] = vn;
+    if constexpr (Xsph) x[i] += dt * (vn + xsph[i]);
+    else x[i] += dt * vn;
+  }
+};
+
+/// Smallest stable step over the soil particles (infinity without soil).
+template <class Exec, class Real, int Dim>
+Real min_stable_dt(Index n, const Vec<Real, Dim>* accel, const Real* mu_max, const int* kind, Real cfl, Real h,
+                   Real c) {
+  const Real inf = std::numeric_limits<Real>::max();
+  return Exec::reduce(n, inf, SPHDEM_LAMBDA(int i) {
+    if (kind[i] != kSoil) return inf;
+    return stable_time_step(cfl, h, accel[i].norm(), c, mu_max[i]);
+  }, exec::Min{});
+}
+
+/// Largest squared displacement since the last neighbor build.
+template <class Exec, class Real, int Dim>
+Real max_moved2(Index n, const Vec<Real, Dim>* x, const Vec<Real, Dim>* x_build) {
+  if (n == 0) return Real(0);
+  return Exec::reduce(n, Real(0), SPHDEM_LAMBDA(int i) { return (x[i] - x_build[i]).squaredNorm(); }, exec::Max{});
+}
+
+/// Neighbor-list filter: soil particles list everyone, walls only soil.
+struct SoilListFilter {
+  const int* kind;
+  SPHDEM_INLINE bool operator()(Index i, Index j) const { return kind[i] == kSoil || kind[j] == kSoil; }
+};
+
+}  // namespace sphdem::soil::detail

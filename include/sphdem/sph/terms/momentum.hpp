@@ -1,0 +1,45 @@
+#pragma once
+/// \file
+/// \brief Momentum from the stress (Bui et al. 2008): dv_i/dt += sum_j m_j (s_i + s_j) grad_i W_ij,
+/// s = sigma / rho^2, and the short-range wall repulsion. docs/theory/soil.md.
+#include "sphdem/core/macros.hpp"
+#include "sphdem/core/types.hpp"
+#include "sphdem/sph/terms/record.hpp"
+
+namespace sphdem::sph::terms {
+
+/// \brief The pair stress tensor s_i + s_j, to which viscosity and artificial stress add,
+/// and its acceleration m_j T grad_i W_ij.
+struct StressMomentum {
+  template <class Real, int Dim>
+  SPHDEM_INLINE static Mat<Real, Dim> pair_tensor(const MomentumPair<Real, Dim>& p) { return p.i.s + p.j.s; }
+  template <class Real, int Dim>
+  SPHDEM_INLINE static void accelerate(const MomentumPair<Real, Dim>& p, const Mat<Real, Dim>& T,
+                                       Vec<Real, Dim>& acc) {
+    acc.noalias() += p.j.m * (T * p.g.gw);
+  }
+};
+
+/// \brief Repulsion of fixed wall particles closer than r0 (docs/theory/soil.md, "Boundary"):
+/// a += k (c^2 + 4 u^2) ((r0/r)^4 - (r0/r)^2) / r^2 x_ij, u the approach speed, so a fast
+/// particle stops as close as a slow one.
+struct WallRepulsion {
+  template <class Real>
+  struct Params {
+    Real strength = Real(0);  ///< k (0: off)
+    Real r0sq = Real(0);      ///< r0^2 [m^2]
+    Real c = Real(0);         ///< sound speed [m/s]
+  };
+  /// `wall_j`: j is a wall particle (soil-soil pairs never repel).
+  template <class Real, int Dim>
+  SPHDEM_INLINE static void accelerate(const Params<Real>& p, const MomentumPair<Real, Dim>& q, bool wall_j,
+                                       Vec<Real, Dim>& acc) {
+    const Real r2 = q.g.r2;
+    if (!(wall_j && r2 < p.r0sq && p.strength > Real(0))) return;
+    const Real q2 = p.r0sq / r2;
+    const Real approach = q.vx < Real(0) ? q.vx * q.vx / r2 : Real(0);
+    acc += (p.strength * (p.c * p.c + Real(4) * approach) * (q2 * q2 - q2) / r2) * q.g.xij;
+  }
+};
+
+}  // namespace sphdem::sph::terms

@@ -1,0 +1,31 @@
+#pragma once
+/// \file
+/// \brief What a particle offers its neighbors in the momentum sweep, packed so one pair reads
+/// one record; and the pair context the momentum terms see.
+#include "sphdem/core/types.hpp"
+#include "sphdem/neighbor/pair_sweep.hpp"
+
+namespace sphdem::sph::terms {
+
+/// One particle's record (soil or wall; walls carry their extrapolated state).
+template <class Real, int Dim>
+struct Record {
+  Mat<Real, Dim> s;    ///< sigma / rho^2 (in-plane block)
+  Vec<Real, Dim> x;    ///< position
+  Vec<Real, Dim> v;    ///< velocity; walls: the ghost velocity of the slip condition
+  Real m;              ///< mass
+  Real rho;            ///< density
+  Real vol;            ///< m / rho
+  int kind;            ///< soil::ParticleKind
+};
+
+/// A pair (i, j) of the momentum sweep as the terms see it.
+template <class Real, int Dim>
+struct MomentumPair {
+  const Record<Real, Dim>& i;
+  const Record<Real, Dim>& j;
+  const neighbor::PairGeometry<Real, Dim>& g;
+  Real vx;  ///< v_ij . x_ij (< 0: approaching)
+};
+
+}  // namespace sphdem::sph::terms
