@@ -13,7 +13,7 @@
 #include "sphdem/neighbor/cell_grid.hpp"
 #include "sphdem/soil/boundary.hpp"
 #include "sphdem/soil/stress.hpp"
-#include "sphdem/sph/terms/viscosity.hpp"
+#include "sphdem/sph/terms/coupling.hpp"
 
 namespace sphdem::coupling {
 
@@ -43,23 +43,8 @@ struct StressCouplingParams {
 };
 
 namespace detail {
-/// The pair force on a (soil or DEM) particle a from b; computed identically from both sides,
-/// so f_ab = -f_ba to the last bit: Va Vb (Sa + Sb) d gf - m_ab Pi d gf, d = x_a - x_b.
-template <class Real>
-SPHDEM_INLINE Vec<Real, 3> pair_force(Real vab, const soil::Stress<Real>& sa, const soil::Stress<Real>& sb,
-                                      const Vec<Real, 3>& d, Real gf, Real visc) {
-  const Vec<Real, 3> gw = d * gf;
-  return (sa + sb) * gw * vab - gw * visc;
-}
-/// m_ab Pi_ab of the artificial viscosity (zero for separating pairs); symmetric in a, b.
-/// The soil's Monaghan term (sph/terms/viscosity.hpp) with beta = 0 and rho_ab = rho0.
-template <class Real>
-SPHDEM_INLINE Real viscous_term(Real m_ab, Real rho0, const Vec<Real, 3>& vab_rel, const Vec<Real, 3>& d, Real r2,
-                                const sph::terms::MonaghanViscosity::Params<Real>& visc) {
-  using Visc = sph::terms::MonaghanViscosity;
-  const Real vx = vab_rel.dot(d);
-  return m_ab * Visc::rho_pi(visc, vx, Visc::mu(visc, vx, r2)) / rho0;
-}
+using sph::terms::pair_force;
+using sph::terms::viscous_term;
 
 /// A DEM particle left out of the coupling: one of a fixed non-building body when
 /// couple_fixed is false (e.g. a terrain whose soil side is already SPH boundary).
