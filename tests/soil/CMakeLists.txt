@@ -2,7 +2,7 @@
 # mechanics (seconds). Verification: geostatic column and column collapses
 # against published numbers (benchmarks.md B, C), coarse resolution.
 sphdem_add_test(NAME sphdem_soil_unit_tests
-  SOURCES main.cpp constitutive_tests.cpp solver_tests.cpp mu_i_tests.cpp
+  SOURCES main.cpp constitutive_tests.cpp solver_tests.cpp mu_i_tests.cpp terms_tests.cpp
   LINK $<TARGET_NAME_IF_EXISTS:sphdem::tbb>
   LABELS unit)
 
