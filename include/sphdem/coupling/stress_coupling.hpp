@@ -6,11 +6,13 @@
 /// with sigma_k of a DEM particle the Shepard average of the soil stress around it.
 #include <cmath>
 #include <stdexcept>
+#include <type_traits>
 
 #include "sphdem/core/macros.hpp"
 #include "sphdem/core/types.hpp"
 #include "sphdem/dem/body.hpp"
 #include "sphdem/neighbor/cell_grid.hpp"
+#include "sphdem/neighbor/pair_sweep.hpp"
 #include "sphdem/soil/boundary.hpp"
 #include "sphdem/soil/stress.hpp"
 #include "sphdem/sph/terms/coupling.hpp"
@@ -53,33 +55,115 @@ SPHDEM_INLINE bool left_out(const Body* bodies, const Index* body_of, Index k, b
   return !couple_fixed && bodies[body_of[k]].fixed && !bodies[body_of[k]].building;
 }
 
+/// Skips DEM particles left out of the coupling.
+template <class Body>
+struct SkipLeftOut {
+  const Body* bodies = nullptr;
+  const Index* body_of = nullptr;
+  bool couple_fixed = true;
+  SPHDEM_INLINE bool operator()(Index k) const { return left_out(bodies, body_of, k, couple_fixed); }
+};
+/// Skips wall particles of the soil.
+struct SkipWalls {
+  const int* kind = nullptr;
+  SPHDEM_INLINE bool operator()(Index j) const { return kind[j] != soil::kSoil; }
+};
+
 /// The DEM particles' share of a soil particle's velocity gradient and density rate
 /// (SoilSolver's GradientTerm): L -= V_k (v_i - v_k) grad W^T, drho += rho0 V_k (v_i - v_k).grad W.
 template <class Kernel, class Real, class Body>
 struct DemGradientTerm {
   using V3 = Vec<Real, 3>;
   bool active = false;
-  neighbor::CellGridView<Real, 3> grid{};
-  const V3* x = nullptr;
+  neighbor::GridPairs<Kernel, Real, 3, SkipLeftOut<Body>> pairs{};  ///< DEM particles around a soil particle
   const V3* v = nullptr;
   const Real* vol = nullptr;
-  const Index* body_of = nullptr;
-  const Body* bodies = nullptr;
-  bool couple_fixed = true;
-  Real rho0 = 0, h = 0, supp2 = 0;
+  Real rho0 = 0;
 
-  SPHDEM_HOST_DEVICE void operator()(Index, const V3& xi, const V3& vi, Mat<Real, 3>& L, Real& drho) const {
+  SPHDEM_HOST_DEVICE void operator()(Index i, const V3& xi, const V3& vi, Mat<Real, 3>& L, Real& drho) const {
     if (!active) return;
-    grid.for_each_candidate(xi, [&](Index k) {
-      if (left_out(bodies, body_of, k, couple_fixed)) return;
-      const V3 d = xi - x[k];
-      const Real r2 = d.squaredNorm();
-      if (r2 >= supp2 || r2 == Real(0)) return;
-      const V3 gw = d * Kernel::grad_factor(sqrt(r2), h);
-      const V3 vik = vi - v[k];
-      L.noalias() -= vol[k] * vik * gw.transpose();
-      drho += rho0 * vol[k] * vik.dot(gw);
+    pairs.for_each(i, xi, [&](const auto& g) {
+      const V3 vik = vi - v[g.j];
+      L.noalias() -= vol[g.j] * vik * g.gw.transpose();
+      drho += rho0 * vol[g.j] * vik.dot(g.gw);
     });
+  }
+};
+
+/// Pass 1: Shepard-interpolated soil stress at each DEM particle (0 with no soil around).
+template <class Real, class Skip>
+struct DemStressPass {
+  const Real *m, *rho;
+  const soil::Stress<Real>* stress;
+  const Vec<Real, 3>* x;  ///< DEM positions
+  soil::Stress<Real>* sigma;
+  Skip skip;
+  template <class Pairs>
+  SPHDEM_INLINE void operator()(Index k, const Pairs& soil_pairs) const {
+    using S3 = soil::Stress<Real>;
+    if (skip(k)) {
+      sigma[k] = S3::Zero();
+      return;
+    }
+    Real sw = 0;
+    S3 ss = S3::Zero();
+    soil_pairs.for_each(k, x[k], [&](const auto& g) {
+      const Real w = g.w * m[g.j] / rho[g.j];
+      sw += w;
+      ss += w * stress[g.j];
+    });
+    sigma[k] = sw > Real(0) ? S3(ss / sw) : S3(S3::Zero());
+  }
+};
+
+/// The coupling's pair data: both sides' arrays and the constants of the pair terms.
+template <class Real>
+struct CouplingPairData {
+  using V3 = Vec<Real, 3>;
+  const V3 *xd, *vd, *xs, *vs;
+  const Real *vol, *m, *rho;
+  const soil::Stress<Real> *sigma, *stress;
+  sph::terms::MonaghanViscosity::Params<Real> visc;
+  Real rho0, stress_scale, d0, kp;
+
+  /// Adds to f the force on DEM particle k from soil particle j (on_dem = false: on soil j from
+  /// k, g the pair seen from j): stress term, viscosity, interface spring; one function for both
+  /// sides, added term by term in the order of the sums.
+  template <class G>
+  SPHDEM_INLINE void add_force(Index k, Index j, const G& g, bool on_dem, V3& f) const {
+    const V3 vrel = on_dem ? V3(vd[k] - vs[j]) : V3(vs[j] - vd[k]);
+    const Real vterm = viscous_term(m[j] * rho0 * vol[k], rho0, vrel, g.xij, g.r2, visc);
+    f += pair_force(vol[k] * (m[j] / rho[j]) * stress_scale, sigma[k], stress[j], g.xij, g.fw, vterm);
+    if (g.r < d0) f += g.xij * (kp * (d0 - g.r) / g.r);
+  }
+};
+
+/// Pass 2: force on each DEM particle from the soil around it.
+template <class Real, class Skip>
+struct DemForcePass {
+  CouplingPairData<Real> d;
+  Vec<Real, 3>* ext;
+  Skip skip;
+  template <class Pairs>
+  SPHDEM_INLINE void operator()(Index k, const Pairs& soil_pairs) const {
+    Vec<Real, 3> f = Vec<Real, 3>::Zero();
+    if (!skip(k)) soil_pairs.for_each(k, d.xd[k], [&](const auto& g) { d.add_force(k, g.j, g, true, f); });
+    ext[k] = f;
+  }
+};
+
+/// Pass 3: the reaction on each soil particle from the DEM particles around it.
+template <class Real>
+struct SoilReactionPass {
+  CouplingPairData<Real> d;
+  const int* kind;
+  Vec<Real, 3>* accel;
+  template <class Pairs>
+  SPHDEM_INLINE void operator()(Index i, const Pairs& dem_pairs) const {
+    if (kind[i] != soil::kSoil) return;
+    Vec<Real, 3> f = Vec<Real, 3>::Zero();
+    dem_pairs.for_each(i, d.xs[i], [&](const auto& g) { d.add_force(g.j, i, g, false, f); });
+    accel[i] += f / d.m[i];
   }
 };
 
@@ -121,95 +205,36 @@ class StressCoupling {
     const Real supp = Real(Kernel::support) * h;
     const Real supp2 = supp * supp;
     dem_grid_.build(dem.x(), supp);
-    const auto dgrid = dem_grid_.view();
-    const auto sgrid = soil.grid().view();
-    sigma_.resize(nd);
-    S3* psig = Exec::ptr(sigma_);
-    const V3* pxd = Exec::ptr(dem.x());
-    const V3* pvd = Exec::ptr(dem.v());
-    const Real* pvol = Exec::ptr(dem.volume());
-    V3* pext = Exec::ptr(dem.external_force());
-    const V3* pxs = Exec::ptr(soil.x());
-    const V3* pvs = Exec::ptr(soil.v());
-    const Real* prho = Exec::ptr(soil.rho());
-    const Real* pm = Exec::ptr(soil.mass());
-    const S3* pss = Exec::ptr(soil.stress());
-    const int* pk = Exec::ptr(soil.kind());
-    V3* pa = Exec::ptr(soil.accel());
-    const Real rho0 = soil.params().density;
-    const auto visc = sph::terms::MonaghanViscosity::make(params_.visc_alpha, Real(0), soil.wave_speed(), h);
-    const Real sscale = params_.stress_scale;
-    const bool couple_fixed = params_.couple_fixed;
     const Index* bof = Exec::ptr(dem.body_of());
     const auto* pbody = Exec::ptr(dem.bodies());
-    auto skip = [=] SPHDEM_HOST_DEVICE(Index k) { return detail::left_out(pbody, bof, k, couple_fixed); };
-    if (params_.soil_gradient) term_ = {true, dgrid, pxd, pvd, pvol, bof, pbody, couple_fixed, rho0, h, supp2};
+    using Body = std::remove_cv_t<std::remove_pointer_t<decltype(pbody)>>;
+    const detail::SkipLeftOut<Body> skip{pbody, bof, params_.couple_fixed};
+    const int* pk = Exec::ptr(soil.kind());
+    const neighbor::GridPairs<Kernel, Real, 3, detail::SkipWalls> soil_pairs{soil.grid().view(), Exec::ptr(soil.x()), h,
+                                                                            supp2, {pk}};
+    const neighbor::GridPairs<Kernel, Real, 3, detail::SkipLeftOut<Body>> dem_pairs{dem_grid_.view(), Exec::ptr(dem.x()),
+                                                                                   h, supp2, skip};
+    const Real rho0 = soil.params().density;
+    if (params_.soil_gradient) term_ = {true, dem_pairs, Exec::ptr(dem.v()), Exec::ptr(dem.volume()), rho0};
+    sigma_.resize(nd);
     // Interface spring: soil particle (diameter dx) against DEM particle, k = E_soil dx.
     const Real d0 = params_.interface_distance > Real(0) ? params_.interface_distance : soil.dx();
-    const Real kp = params_.interface_stiffness >= Real(0) ? params_.interface_stiffness
-                                                           : Real(Soil::constitutive_type::reference_modulus(soil.params().material)) * soil.dx();
-
-    // Pass 1: Shepard-interpolated soil stress at each DEM particle (0 with no soil around).
-    Exec::for_each(nd, SPHDEM_LAMBDA(int k) {
-      const V3 xk = pxd[k];
-      if (skip(k)) {
-        psig[k] = S3::Zero();
-        return;
-      }
-      Real sw = 0;
-      S3 ss = S3::Zero();
-      sgrid.for_each_candidate(xk, [&](Index j) {
-        if (pk[j] != soil::kSoil) return;
-        const Real r2 = (xk - pxs[j]).squaredNorm();
-        if (r2 >= supp2) return;
-        const Real w = Kernel::value(sqrt(r2), h) * pm[j] / prho[j];
-        sw += w;
-        ss += w * pss[j];
-      });
-      psig[k] = sw > Real(0) ? S3(ss / sw) : S3(S3::Zero());
-    });
-    // Pass 2: force on each DEM particle from the soil around it.
-    Exec::for_each(nd, SPHDEM_LAMBDA(int k) {
-      const V3 xk = pxd[k];
-      const S3 sk = psig[k];
-      V3 f = V3::Zero();
-      if (skip(k)) {
-        pext[k] = f;
-        return;
-      }
-      sgrid.for_each_candidate(xk, [&](Index j) {
-        if (pk[j] != soil::kSoil) return;
-        const V3 d = xk - pxs[j];
-        const Real r2 = d.squaredNorm();
-        if (r2 >= supp2 || r2 == Real(0)) return;
-        const Real gf = Kernel::grad_factor(sqrt(r2), h);
-        const Real vj = pm[j] / prho[j];
-        const Real vterm = detail::viscous_term(pm[j] * rho0 * pvol[k], rho0, V3(pvd[k] - pvs[j]), d, r2, visc);
-        f += detail::pair_force(pvol[k] * vj * sscale, sk, pss[j], d, gf, vterm);
-        const Real r = sqrt(r2);
-        if (r < d0) f += d * (kp * (d0 - r) / r);
-      });
-      pext[k] = f;
-    });
-    // Pass 3: the reaction on each soil particle.
-    Exec::for_each(ns, SPHDEM_LAMBDA(int i) {
-      if (pk[i] != soil::kSoil) return;
-      const V3 xi = pxs[i];
-      const Real vi = pm[i] / prho[i];
-      V3 f = V3::Zero();
-      dgrid.for_each_candidate(xi, [&](Index k) {
-        if (skip(k)) return;
-        const V3 d = xi - pxd[k];
-        const Real r2 = d.squaredNorm();
-        if (r2 >= supp2 || r2 == Real(0)) return;
-        const Real r = sqrt(r2);
-        const Real gf = Kernel::grad_factor(r, h);
-        const Real vterm = detail::viscous_term(pm[i] * rho0 * pvol[k], rho0, V3(pvs[i] - pvd[k]), d, r2, visc);
-        f += detail::pair_force(pvol[k] * vi * sscale, psig[k], pss[i], d, gf, vterm);
-        if (r < d0) f += d * (kp * (d0 - r) / r);
-      });
-      pa[i] += f / pm[i];
-    });
+    const Real kp = params_.interface_stiffness >= Real(0)
+                        ? params_.interface_stiffness
+                        : Real(Soil::constitutive_type::reference_modulus(soil.params().material)) * soil.dx();
+    const detail::CouplingPairData<Real> data{
+        Exec::ptr(dem.x()), Exec::ptr(dem.v()), Exec::ptr(soil.x()), Exec::ptr(soil.v()), Exec::ptr(dem.volume()),
+        Exec::ptr(soil.mass()), Exec::ptr(soil.rho()), Exec::ptr(sigma_), Exec::ptr(soil.stress()),
+        sph::terms::MonaghanViscosity::make(params_.visc_alpha, Real(0), soil.wave_speed(), h), rho0,
+        params_.stress_scale, d0, kp};
+    auto shepard_pairs = soil_pairs;
+    shepard_pairs.skip_coincident = false;  // the Shepard sum counts a soil particle at r = 0
+    neighbor::sweep<Exec>(nd, nullptr, shepard_pairs,
+                          detail::DemStressPass<Real, detail::SkipLeftOut<Body>>{
+                              data.m, data.rho, data.stress, data.xd, Exec::ptr(sigma_), skip});
+    neighbor::sweep<Exec>(nd, nullptr, soil_pairs,
+                          detail::DemForcePass<Real, detail::SkipLeftOut<Body>>{data, Exec::ptr(dem.external_force()), skip});
+    neighbor::sweep<Exec>(ns, nullptr, dem_pairs, detail::SoilReactionPass<Real>{data, pk, Exec::ptr(soil.accel())});
   }
 
   /// Interpolated stress of every DEM particle from the last apply().

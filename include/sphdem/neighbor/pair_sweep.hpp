@@ -68,13 +68,15 @@ struct ListPairs {
 };
 
 /// Pairs from a cell grid of another particle set (e.g. DEM particles around a soil particle).
-/// `Skip(j)` leaves candidates out; coincident points (r = 0) are never pairs.
+/// `Skip(j)` leaves candidates out; coincident points (r = 0) are pairs only when
+/// skip_coincident is false (e.g. a Shepard sum, which needs no gradient).
 template <class Kernel, class Real, int Dim, class Skip>
 struct GridPairs {
   CellGridView<Real, Dim> grid{};
   const Vec<Real, Dim>* x = nullptr;
   Real h = 0, support2 = 0;
   Skip skip{};
+  bool skip_coincident = true;
 
   template <class F>
   SPHDEM_INLINE void for_each(Index, const Vec<Real, Dim>& xi, F&& f) const {
@@ -82,7 +84,7 @@ struct GridPairs {
       if (skip(j)) return;
       const Vec<Real, Dim> xij = xi - x[j];
       const Real r2 = xij.squaredNorm();
-      if (r2 >= support2 || r2 == Real(0)) return;
+      if (r2 >= support2 || (skip_coincident && r2 == Real(0))) return;
       f(detail::pair_geometry<Kernel, Real, Dim>(j, xij, r2, h));
     });
   }
