@@ -11,7 +11,7 @@ if(TARGET sphdem::thrust_tbb)
 endif()
 
 # The CI sanitizer pass is a Debug build, where unoptimised Eigen makes the
-# brute-force neighbour references take minutes; -O1 keeps ASan/UBSan useful
+# brute-force neighbor references take minutes; -O1 keeps ASan/UBSan useful
 # and brings them to seconds.
 foreach(t sphdem_core_tests sphdem_thrust_tbb_tests)
   if(TARGET ${t})

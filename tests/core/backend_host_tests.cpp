@@ -70,7 +70,7 @@ TEST_CASE("tbb reductions and scans match serial") {
 TEST_CASE("kd-tree radius search equals brute force") {
   const auto pts = suite::random_cloud<double, 3>(2000, 1.0, 21);
   neighbor::KdTree<double, 3> tree(pts);
-  const auto brute = suite::brute_neighbours<double, 3>(pts, 0.1);
+  const auto brute = suite::brute_neighbors<double, 3>(pts, 0.1);
   for (int i = 0; i < 2000; i += 37) CHECK(tree.within(pts[i], 0.1) == brute[i]);
   const std::vector<Vec<double, 3>> none;
   neighbor::KdTree<double, 3> empty(none);

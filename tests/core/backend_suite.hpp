@@ -27,9 +27,9 @@ std::vector<Point<Real, Dim>> random_cloud(int n, Real extent, unsigned seed) {
   return pts;
 }
 
-/// Neighbour sets from the grid, as sorted id lists per particle, on the host.
+/// Neighbor sets from the grid, as sorted id lists per particle, on the host.
 template <class Exec, class Real, int Dim>
-std::vector<std::vector<Index>> grid_neighbours(const std::vector<Point<Real, Dim>>& host, Real radius) {
+std::vector<std::vector<Index>> grid_neighbors(const std::vector<Point<Real, Dim>>& host, Real radius) {
   using Grid = sphdem::neighbor::CellGrid<Exec, Real, Dim>;
   typename Exec::template vector<Point<Real, Dim>> x;
   Exec::from_host(x, host);
@@ -73,7 +73,7 @@ std::vector<std::vector<Index>> grid_neighbours(const std::vector<Point<Real, Di
 }
 
 template <class Real, int Dim>
-std::vector<std::vector<Index>> brute_neighbours(const std::vector<Point<Real, Dim>>& pts, Real radius) {
+std::vector<std::vector<Index>> brute_neighbors(const std::vector<Point<Real, Dim>>& pts, Real radius) {
   const int n = static_cast<int>(pts.size());
   std::vector<std::vector<Index>> out(n);
   for (int i = 0; i < n; ++i)
@@ -87,18 +87,18 @@ void check_grid_equals_brute_force() {
   const Real radius = Real(0.1);
   SUBCASE("random cloud") {
     const auto pts = random_cloud<Real, Dim>(Dim == 2 ? 2000 : 3000, Real(1), 7);
-    CHECK(grid_neighbours<Exec, Real, Dim>(pts, radius) == brute_neighbours<Real, Dim>(pts, radius));
+    CHECK(grid_neighbors<Exec, Real, Dim>(pts, radius) == brute_neighbors<Real, Dim>(pts, radius));
   }
   SUBCASE("empty and single") {
-    CHECK(grid_neighbours<Exec, Real, Dim>({}, radius).empty());
+    CHECK(grid_neighbors<Exec, Real, Dim>({}, radius).empty());
     const std::vector<Point<Real, Dim>> one(1, Point<Real, Dim>::Constant(Real(0.3)));
-    const auto nb = grid_neighbours<Exec, Real, Dim>(one, radius);
+    const auto nb = grid_neighbors<Exec, Real, Dim>(one, radius);
     REQUIRE(nb.size() == 1);
     CHECK(nb[0] == std::vector<Index>{0});
   }
   SUBCASE("particles on cell faces and coincident") {
     // A lattice at exactly the cell size puts every particle on a cell face
-    // and every neighbour pair at exactly the radius.
+    // and every neighbor pair at exactly the radius.
     std::vector<Point<Real, Dim>> pts;
     const int m = Dim == 2 ? 12 : 6;
     for (int a = 0; a < m; ++a)
@@ -112,14 +112,14 @@ void check_grid_equals_brute_force() {
           if ((a + b + c) % 5 == 0) pts.push_back(p);  // coincident twin
         }
     const Real r = Real(0.125);
-    CHECK(grid_neighbours<Exec, Real, Dim>(pts, r) == brute_neighbours<Real, Dim>(pts, r));
+    CHECK(grid_neighbors<Exec, Real, Dim>(pts, r) == brute_neighbors<Real, Dim>(pts, r));
   }
   SUBCASE("domain spanning 1e5 support radii") {
     auto pts = random_cloud<Real, Dim>(1500, Real(1e5) * radius, 11);
-    // Clusters so that some pairs are neighbours despite the huge domain.
+    // Clusters so that some pairs are neighbors despite the huge domain.
     const auto near = random_cloud<Real, Dim>(500, radius * Real(3), 12);
     for (std::size_t k = 0; k < near.size(); ++k) pts.push_back(pts[k % 10] + near[k]);
-    CHECK(grid_neighbours<Exec, Real, Dim>(pts, radius) == brute_neighbours<Real, Dim>(pts, radius));
+    CHECK(grid_neighbors<Exec, Real, Dim>(pts, radius) == brute_neighbors<Real, Dim>(pts, radius));
   }
 }
 

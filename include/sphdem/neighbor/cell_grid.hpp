@@ -7,11 +7,11 @@
 /// cell ranges. When the box holds few enough cells (dense mode) the keys are
 /// 32-bit (a 4-pass radix sort on the GPU) and the ranges live in a dense
 /// offset array, one lookup per cell; otherwise, e.g. a domain spanning 1e5
-/// support radii, keys are 64-bit and each neighbour cell's range is found by
+/// support radii, keys are 64-bit and each neighbor cell's range is found by
 /// binary search in the sorted keys, so memory stays O(N).
 ///
 /// Sweeps are fastest when they run in sorted order (particle `sorted_ids[s]`
-/// at loop index s, so neighbouring threads share cells) and read candidate
+/// at loop index s, so neighboring threads share cells) and read candidate
 /// positions from `sorted_x` (contiguous per cell row): a visitor f(j, xj)
 /// passed to for_each_candidate gets both; for_each_candidate_slot gives the
 /// sorted slot, for data the caller also keeps in cell order. See
@@ -161,6 +161,21 @@ class CellGrid {
     view_.inv_cell = Real(1) / cell_size;
     if (n == 0) return;
     const Point* px = Exec::ptr(x);
+    const double cells = set_box(px, n, cell_size);
+    view_.dense = cells <= 8.0 * n + 4096.0 && cells < 4.0e9;
+    ids_.resize(n);
+    sorted_x_.resize(n);
+    if (view_.dense) sort_dense(px, n, cells);
+    else sort_sparse(px, n);
+    const Index* ids = Exec::ptr(ids_);
+    Point* sx = Exec::ptr(sorted_x_);
+    Exec::for_each(n, SPHDEM_LAMBDA(int s) { sx[s] = px[ids[s]]; });
+    view_.sorted_ids = ids;
+    view_.sorted_x = sx;
+  }
+
+  /// Origin and cell counts from the bounding box (one fused reduction); returns the cell count.
+  double set_box(const Point* px, Index n, Real cell_size) {
     using Box = detail::Box<Real, Dim>;
     Box init;
     for (int d = 0; d < Dim; ++d) {
@@ -187,57 +202,55 @@ class CellGrid {
       cells *= static_cast<double>(view_.dims[d]);
     }
     if (cells > 1.8e19) throw std::invalid_argument("CellGrid::build: domain has too many cells for a 64-bit key");
-    view_.dense = cells <= 8.0 * n + 4096.0 && cells < 4.0e9;
+    return cells;
+  }
 
-    ids_.resize(n);
-    sorted_x_.resize(n);
+  /// Dense mode: 32-bit keys, sorted ids, and the offsets of every cell.
+  void sort_dense(const Point* px, Index n, double cells) {
     Index* ids = Exec::ptr(ids_);
     const auto v = view_;
-    if (view_.dense) {
-      keys32_.resize(n);
-      std::uint32_t* keys = Exec::ptr(keys32_);
-      Exec::for_each(n, SPHDEM_LAMBDA(int i) {
-        std::int64_t c[Dim];
-        for (int d = 0; d < Dim; ++d) c[d] = v.coord(px[i][d], d);
-        keys[i] = static_cast<std::uint32_t>(v.key_of(c));
-        ids[i] = i;
-      });
-      Exec::sort_by_key(keys32_, ids_);
-      keys = Exec::ptr(keys32_);  // a backend may sort into new storage
-      ids = Exec::ptr(ids_);
-      // Offsets of every cell, empty ones included, so that a row of adjacent
-      // cells is one contiguous range. Slot s opens the cells after its
-      // predecessor's key up to its own: each offset is written exactly once.
-      const auto ncell = static_cast<std::uint32_t>(cells);
-      offset_.resize(static_cast<std::size_t>(ncell) + 1);
-      Index* offset = Exec::ptr(offset_);
-      Exec::for_each(n, SPHDEM_LAMBDA(int s) {
-        const std::uint32_t first = s == 0 ? 0u : keys[s - 1] + 1u;
-        for (std::uint32_t c = first; c <= keys[s]; ++c) offset[c] = s;
-        if (s == n - 1)
-          for (std::uint32_t c = keys[s] + 1u; c <= ncell; ++c) offset[c] = n;
-      });
-      keys64_ = vector<std::uint64_t>();
-      view_.cell_offset = offset;
-    } else {
-      keys64_.resize(n);
-      std::uint64_t* keys = Exec::ptr(keys64_);
-      Exec::for_each(n, SPHDEM_LAMBDA(int i) {
-        std::int64_t c[Dim];
-        for (int d = 0; d < Dim; ++d) c[d] = v.coord(px[i][d], d);
-        keys[i] = v.key_of(c);
-        ids[i] = i;
-      });
-      Exec::sort_by_key(keys64_, ids_);
-      ids = Exec::ptr(ids_);
-      keys32_ = vector<std::uint32_t>();
-      offset_ = vector<Index>();
-      view_.sorted_keys = Exec::ptr(keys64_);
-    }
-    Point* sx = Exec::ptr(sorted_x_);
-    Exec::for_each(n, SPHDEM_LAMBDA(int s) { sx[s] = px[ids[s]]; });
-    view_.sorted_ids = ids;
-    view_.sorted_x = sx;
+    keys32_.resize(n);
+    std::uint32_t* keys = Exec::ptr(keys32_);
+    Exec::for_each(n, SPHDEM_LAMBDA(int i) {
+      std::int64_t c[Dim];
+      for (int d = 0; d < Dim; ++d) c[d] = v.coord(px[i][d], d);
+      keys[i] = static_cast<std::uint32_t>(v.key_of(c));
+      ids[i] = i;
+    });
+    Exec::sort_by_key(keys32_, ids_);
+    keys = Exec::ptr(keys32_);  // a backend may sort into new storage
+    // Offsets of every cell, empty ones included, so that a row of adjacent
+    // cells is one contiguous range. Slot s opens the cells after its
+    // predecessor's key up to its own: each offset is written exactly once.
+    const auto ncell = static_cast<std::uint32_t>(cells);
+    offset_.resize(static_cast<std::size_t>(ncell) + 1);
+    Index* offset = Exec::ptr(offset_);
+    Exec::for_each(n, SPHDEM_LAMBDA(int s) {
+      const std::uint32_t first = s == 0 ? 0u : keys[s - 1] + 1u;
+      for (std::uint32_t c = first; c <= keys[s]; ++c) offset[c] = s;
+      if (s == n - 1)
+        for (std::uint32_t c = keys[s] + 1u; c <= ncell; ++c) offset[c] = n;
+    });
+    keys64_ = vector<std::uint64_t>();
+    view_.cell_offset = offset;
+  }
+
+  /// Sparse mode: 64-bit keys kept sorted for binary search.
+  void sort_sparse(const Point* px, Index n) {
+    Index* ids = Exec::ptr(ids_);
+    const auto v = view_;
+    keys64_.resize(n);
+    std::uint64_t* keys = Exec::ptr(keys64_);
+    Exec::for_each(n, SPHDEM_LAMBDA(int i) {
+      std::int64_t c[Dim];
+      for (int d = 0; d < Dim; ++d) c[d] = v.coord(px[i][d], d);
+      keys[i] = v.key_of(c);
+      ids[i] = i;
+    });
+    Exec::sort_by_key(keys64_, ids_);
+    keys32_ = vector<std::uint32_t>();
+    offset_ = vector<Index>();
+    view_.sorted_keys = Exec::ptr(keys64_);
   }
 
   const CellGridView<Real, Dim>& view() const { return view_; }

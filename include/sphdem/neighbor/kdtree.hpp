@@ -1,6 +1,6 @@
 #pragma once
 /// \file
-/// \brief Host kd-tree over a point set (nanoflann), for neighbour queries and
+/// \brief Host kd-tree over a point set (nanoflann), for neighbor queries and
 /// geometry work (nearest surface point, overlap tests) on the host.
 #include <nanoflann.hpp>
 

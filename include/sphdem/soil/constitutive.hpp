@@ -9,6 +9,11 @@
 
 namespace sphdem::soil {
 
+namespace detail {
+/// Empty stand-in for per-particle storage a model or option does not need.
+struct Empty {};
+}  // namespace detail
+
 /// \brief One particle's constitutive state, updated in place by `Model::update`.
 template <class Real>
 struct PointState {

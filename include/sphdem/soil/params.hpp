@@ -29,7 +29,7 @@ struct SoilParams {
   Real art_stress_n = Real(2.55);    ///< option::ArtificialStress: exponent n
   Real xsph_eps = Real(0.5);         ///< option::Xsph: epsilon
   Real diffusion_delta = Real(0.1);  ///< option::DensityDiffusion: delta
-  Real skin = Real(0.2);             ///< neighbour-grid skin, fraction of the support radius
+  Real skin = Real(0.2);             ///< neighbor-grid skin, fraction of the support radius
   /// Short-range repulsion of fixed wall particles (0: off). A soil particle closer than
   /// r0 = wall_repulsion_range dx to a wall particle is pushed off it with the acceleration
   /// wall_repulsion (c_p^2 + 4 u^2) ((r0/r)^4 - (r0/r)^2) / r along the pair, u its approach

@@ -29,11 +29,6 @@
 
 namespace sphdem::soil {
 
-namespace detail {
-/// Empty stand-in for per-particle storage a policy does not need.
-struct Empty {};
-}  // namespace detail
-
 /// \brief Elastoplastic soil by SPH: continuity, momentum with the full stress
 /// tensor, and the constitutive model's stress update.
 ///
@@ -92,11 +87,7 @@ class SoilSolver {
 
   // ---- particles -------------------------------------------------------
   /// Adds soil particles at rest, mass rho0 dx^Dim, zero stress.
-  void add_soil(const std::vector<Point>& pts) {
-    std::vector<Point> n(pts.size());
-    for (auto& ni : n) ni.setZero();
-    append(pts, kSoil, n);
-  }
+  void add_soil(const std::vector<Point>& pts) { append(pts, kSoil, std::vector<Point>(pts.size(), Point::Zero())); }
 
   /// Adds fixed wall particles of one kind; `normal` points from the wall into the soil.
   void add_wall(const std::vector<Point>& pts, ParticleKind kind, const Point& normal) {
@@ -139,7 +130,7 @@ class SoilSolver {
   Real h() const { return h_; }
   Real dx() const { return params_.dx; }
   Real support() const { return support_; }
-  /// P-wave speed sqrt((K + 4G/3) / rho0) used by the time step and the viscosity.
+  /// Constitutive::wave_speed (the P-wave speed of the elastic models): time step, viscosity.
   Real wave_speed() const { return c_; }
   Real time() const { return time_; }
   long steps() const { return steps_; }
@@ -154,10 +145,7 @@ class SoilSolver {
   const Grid& grid() const { return grid_; }
   Grid& grid() { return grid_; }
   /// Rebuilds the grid now (e.g. after moving particles from outside).
-  void invalidate_grid() {
-    rebuild_ = true;
-    ghost_dirty_ = true;
-  }
+  void invalidate_grid() { rebuild_ = ghost_dirty_ = true; }
 
   // ---- time stepping ----------------------------------------------------
   /// Stable time step from the last rate evaluation (initially from gravity and
@@ -172,9 +160,7 @@ class SoilSolver {
   Real dt() const { return dt_; }
 
   void step() { step(dt_); }
-  void step(Real dt) {
-    step(dt, [](SoilSolver&) {});
-  }
+  void step(Real dt) { step(dt, [](SoilSolver&) {}); }
 
   /// One step (docs/theory/soil.md, "Time integration"):
   /// 1. wall stress from the soil, momentum -> accel() (gravity included);

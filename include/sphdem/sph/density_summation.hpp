@@ -1,7 +1,7 @@
 #pragma once
 /// \file
 /// \brief Density by kernel summation, rho_i = sum_j m_j W(r_ij, h): the sample
-/// neighbour sweep used to compare backends and to benchmark the grid.
+/// neighbor sweep used to compare backends and to benchmark the grid.
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -13,7 +13,7 @@ namespace sphdem::sph {
 
 /// \tparam Kernel a kernel policy (sphdem/kernel/kernels.hpp).
 /// `grid` must have been built from `x`. The loop runs in the grid's cell order
-/// (neighbouring threads share candidate cells) and reads candidate positions
+/// (neighboring threads share candidate cells) and reads candidate positions
 /// and masses in that order (contiguous); results land at the original ids.
 template <class Kernel, class Exec, class Real, int Dim>
 void density_summation(const typename Exec::template vector<Vec<Real, Dim>>& x,
