@@ -2,7 +2,10 @@
 // power of its own pair forces, and the one viscosity shared with the soil-body coupling.
 #include <doctest/doctest.h>
 
+#include "sphdem/exec/serial.hpp"
 #include "sphdem/kernel/kernels.hpp"
+#include "sphdem/soil/linear_elastic.hpp"
+#include "sphdem/soil/solver.hpp"
 #include "sphdem/neighbor/pair_sweep.hpp"
 #include "sphdem/sph/terms/coupling.hpp"
 #include "sphdem/sph/terms/momentum.hpp"
@@ -68,4 +71,33 @@ TEST_CASE("The coupling's viscous term is the soil's Monaghan term with beta = 0
   const double mu = h * vx / (r2 + 0.01 * h * h);
   CHECK(viscous_term(m_ab, rho0, v, d, r2, vp) == doctest::Approx(m_ab * (-1.0 * 40.0 * mu) / rho0).epsilon(1e-15));
   CHECK(viscous_term(m_ab, rho0, Vec<double, 3>(-v), d, r2, vp) == 0.0);
+}
+
+namespace {
+/// A user's momentum option (no edit to sphdem): a pair repulsion k W_ij x_ij.
+struct PairPush {
+  static constexpr bool momentum_term = true;
+  template <class Real, int Dim>
+  SPHDEM_INLINE static void momentum(const MomentumPair<Real, Dim>& p, Vec<Real, Dim>& acc) {
+    acc += Real(50) * p.g.w * p.g.xij;
+  }
+};
+}  // namespace
+
+TEST_CASE("A user momentum option joins the momentum sweep: two particles at rest feel k W x_ij") {
+  using S = soil::SoilSolver<K, soil::LinearElastic, exec::Serial, double, 2, PairPush>;
+  S::Params p;
+  p.material.young = 1e6;
+  p.material.poisson = 0.3;
+  p.density = 2000;
+  p.dx = 0.01;
+  p.gravity[1] = 0;
+  S s(p);
+  s.add_soil({P2(0, 0), P2(0.008, 0.003)});
+  s.step(0.1 * s.stable_dt());  // zero stress, velocity: only the option accelerates
+  const auto a = exec::Serial::to_host(s.accel());
+  const P2 x01(-0.008, -0.003);
+  const double w = K::value(x01.norm(), s.h());
+  CHECK((a[0] - 50 * w * x01).norm() <= 1e-12 * (50 * w * x01).norm());
+  CHECK((a[0] + a[1]).norm() <= 1e-12 * a[0].norm());  // antisymmetric pair term
 }

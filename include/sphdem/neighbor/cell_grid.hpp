@@ -207,18 +207,10 @@ class CellGrid {
 
   /// Dense mode: 32-bit keys, sorted ids, and the offsets of every cell.
   void sort_dense(const Point* px, Index n, double cells) {
-    Index* ids = Exec::ptr(ids_);
-    const auto v = view_;
     keys32_.resize(n);
-    std::uint32_t* keys = Exec::ptr(keys32_);
-    Exec::for_each(n, SPHDEM_LAMBDA(int i) {
-      std::int64_t c[Dim];
-      for (int d = 0; d < Dim; ++d) c[d] = v.coord(px[i][d], d);
-      keys[i] = static_cast<std::uint32_t>(v.key_of(c));
-      ids[i] = i;
-    });
+    fill_keys(px, n, Exec::ptr(keys32_));
     Exec::sort_by_key(keys32_, ids_);
-    keys = Exec::ptr(keys32_);  // a backend may sort into new storage
+    const std::uint32_t* keys = Exec::ptr(keys32_);  // a backend may sort into new storage
     // Offsets of every cell, empty ones included, so that a row of adjacent
     // cells is one contiguous range. Slot s opens the cells after its
     // predecessor's key up to its own: each offset is written exactly once.
@@ -235,18 +227,23 @@ class CellGrid {
     view_.cell_offset = offset;
   }
 
-  /// Sparse mode: 64-bit keys kept sorted for binary search.
-  void sort_sparse(const Point* px, Index n) {
+  /// keys[i] = the cell key of particle i, ids[i] = i.
+  template <class Key>
+  void fill_keys(const Point* px, Index n, Key* keys) {
     Index* ids = Exec::ptr(ids_);
     const auto v = view_;
-    keys64_.resize(n);
-    std::uint64_t* keys = Exec::ptr(keys64_);
     Exec::for_each(n, SPHDEM_LAMBDA(int i) {
       std::int64_t c[Dim];
       for (int d = 0; d < Dim; ++d) c[d] = v.coord(px[i][d], d);
-      keys[i] = v.key_of(c);
+      keys[i] = static_cast<Key>(v.key_of(c));
       ids[i] = i;
     });
+  }
+
+  /// Sparse mode: 64-bit keys kept sorted for binary search.
+  void sort_sparse(const Point* px, Index n) {
+    keys64_.resize(n);
+    fill_keys(px, n, Exec::ptr(keys64_));
     Exec::sort_by_key(keys64_, ids_);
     keys32_ = vector<std::uint32_t>();
     offset_ = vector<Index>();

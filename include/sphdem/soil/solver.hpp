@@ -26,6 +26,9 @@
 #include "sphdem/soil/passes.hpp"
 #include "sphdem/soil/stress.hpp"
 #include "sphdem/soil/time_step.hpp"
+// The built-in models, for code that includes only the solver (it names none of them).
+#include "sphdem/soil/drucker_prager.hpp"
+#include "sphdem/soil/linear_elastic.hpp"
 
 namespace sphdem::soil {
 
@@ -153,10 +156,7 @@ class SoilSolver {
   Real stable_dt() const { return stable_dt_; }
 
   /// Sets the time step of step(); refused above stable_dt().
-  void set_dt(Real dt) {
-    check_dt(dt, "set_dt");
-    dt_ = dt;
-  }
+  void set_dt(Real dt) { check_dt(dt, "set_dt"); dt_ = dt; }
   Real dt() const { return dt_; }
 
   void step() { step(dt_); }
