@@ -8,6 +8,7 @@
 
 #include "sphdem/coupling/stress_coupling.hpp"
 #include "sphdem/dem/contact_input.hpp"
+#include "sphdem/dem/contact_law_concept.hpp"
 #include "sphdem/dem/no_contact.hpp"
 #include "sphdem/dem/rigid_body_system.hpp"
 #include "sphdem/soil/solver.hpp"
@@ -29,6 +30,7 @@ struct NoDem {};
 /// \tparam Contact dem::HertzMindlin<...>, dem::LinearSpringDashpot<...> or dem::NoContact.
 template <class Kernel, class Constitutive, class Contact, class Exec, class Real, int Dim, class... SoilOptions>
 class Solver {
+  static_assert(dem::ContactLawCheck<Contact, Real>::value, "sphdem::Solver: Contact is not a contact law (see the requirement above)");
  public:
   using Soil = soil::SoilSolver<Kernel, Constitutive, Exec, Real, Dim, SoilOptions...>;
   static constexpr bool has_dem = Contact::enabled;

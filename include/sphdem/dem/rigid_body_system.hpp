@@ -13,9 +13,11 @@
 #include "sphdem/core/macros.hpp"
 #include "sphdem/core/types.hpp"
 #include "sphdem/dem/body.hpp"
+#include "sphdem/dem/contact_law_concept.hpp"
 #include "sphdem/dem/contact_input.hpp"
 #include "sphdem/dem/quaternion.hpp"
 #include "sphdem/dem/wall.hpp"
+#include "sphdem/exec/backend_concept.hpp"
 #include "sphdem/exec/ops.hpp"
 #include "sphdem/neighbor/cell_grid.hpp"
 
@@ -34,6 +36,8 @@ inline constexpr int kContactSlots = 12;
 /// \tparam Contact a contact law (HertzMindlin, LinearSpringDashpot) with `force(params, input, spring)`.
 template <class Contact, class Exec, class Real>
 class RigidBodySystem {
+  static_assert(ContactLawCheck<Contact, Real>::value, "RigidBodySystem: Contact is not a contact law (see the requirement above)");
+  static_assert(exec::BackendCheck<Exec>::value, "RigidBodySystem: Exec is not a backend (see the requirement above)");
   static_assert(Contact::enabled, "RigidBodySystem needs a contact law; NoContact means no RigidBodySystem at all");
 
  public:

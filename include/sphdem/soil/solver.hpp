@@ -15,7 +15,9 @@
 
 #include "sphdem/core/macros.hpp"
 #include "sphdem/core/types.hpp"
+#include "sphdem/exec/backend_concept.hpp"
 #include "sphdem/exec/ops.hpp"
+#include "sphdem/kernel/kernel_concept.hpp"
 #include "sphdem/neighbor/cell_grid.hpp"
 #include "sphdem/soil/boundary.hpp"
 #include "sphdem/soil/drucker_prager.hpp"
@@ -165,6 +167,8 @@ template <class Kernel, class Constitutive, class Exec, class Real, int Dim, cla
 class SoilSolver {
   static_assert(Dim == 2 || Dim == 3, "SoilSolver: Dim must be 2 (plane strain) or 3");
   static_assert(std::is_floating_point_v<Real>, "SoilSolver: Real must be float or double");
+  static_assert(kernel::KernelCheck<Kernel, Real, Dim>::value, "SoilSolver: Kernel is not a kernel policy (see the requirement above)");
+  static_assert(exec::BackendCheck<Exec>::value, "SoilSolver: Exec is not a backend (see the requirement above)");
   static_assert((option::detail::is_option<Options> && ...),
                 "SoilSolver: every Option must be soil::option::ArtificialStress, Xsph, DensityDiffusion or GradientCorrection");
   static_assert(option::detail::Unique<Options...>::value, "SoilSolver: an option is given twice");
