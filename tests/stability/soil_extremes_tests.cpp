@@ -3,6 +3,7 @@
 // below the floor (y < 0), or is refused at once with a one-line error naming the input.
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <memory>
@@ -152,18 +153,21 @@ TEST_CASE("a time step above the stable one is refused with both numbers; the st
   check_bounded(stab::run_checked(s, 0.3, 0.5), "dt = 0.5 stable");
 }
 
-TEST_CASE("forced unstable (linear elastic, E x1000, no artificial viscosity, cfl 1): the guard stops it at the first bad step") {
-  // Without viscosity the acoustic modes at cfl 1 grow until a particle is ejected at 1e8 m/s
-  // (still finite: measured, the run never produces a NaN, so a NaN check alone would let it
-  // run on). The guard's limit is the P-wave speed: no soil particle may outrun the waves.
+namespace {
+/// Linear elastic column, E x1000, no artificial viscosity, at `cfl`, run until `guard` stops
+/// it (or 0.2 s); returns the guard's message and checks what it names.
+std::string run_unstable(double cfl, bool limit_is_wave_speed) {
   using Le = Column2<soil::LinearElastic>;
   auto p = stab::default_sand<Le>(0.01);
   p.material.young *= 1000;
   p.visc_alpha = 0;
-  p.cfl = 1;
+  p.cfl = cfl;
   Le s(p);
   stab::build_at_rest(s, stab::tiny_column(), 0.3);
-  analysis::FiniteGuard guard(s.wave_speed());
+  double top = 0;  // highest initial soil particle
+  for (Index i = 0; i < s.soil_count(); ++i) top = std::max(top, s.x()[i][1]);
+  const double limit = limit_is_wave_speed ? s.wave_speed() : stab::free_fall_bound(top);
+  analysis::FiniteGuard guard(limit);
   std::vector<Le::Point> last_good_x;
   std::string msg;
   long bad_step = -1;
@@ -178,17 +182,27 @@ TEST_CASE("forced unstable (linear elastic, E x1000, no artificial viscosity, cf
     bad_step = e.where().step;
     CHECK(e.where().owner == "soil particle");
     CHECK(e.where().field == "speed");
-    CHECK(e.where().value > s.wave_speed());
+    CHECK(e.where().value > limit);
     CHECK(e.where().time == doctest::Approx(s.time()));
   }
-  MESSAGE("guard: " << msg);
+  MESSAGE("cfl " << cfl << ", guard: " << msg);
   REQUIRE(bad_step > 0);
   CHECK(guard.last_good_step() == bad_step - 1);  // stopped at the first bad step
-  CHECK(msg.find("soil particle") != std::string::npos);
   CHECK(msg.find("above the limit") != std::string::npos);
   CHECK(msg.find("t = ") != std::string::npos);
   CHECK(msg.find('\n') == std::string::npos);
   for (const auto& q : last_good_x) CHECK(q.allFinite());
+  return msg;
+}
+}  // namespace
+
+TEST_CASE("forced unstable (linear elastic, E x1000, no artificial viscosity): the guard stops it at the first bad step") {
+  // At the default cfl 0.2 the column at rest rings up from 2e-5 m/s, x1.9 per 1000 steps, to
+  // 37 m/s by t = 0.03 s (with visc_alpha 0.1 it stays below 1e-9 m/s). It stays finite (at
+  // cfl 1 a particle is ejected at 1e8 m/s and still no NaN), so the guard also takes a speed
+  // limit: the free-fall bound of the scene, or the P-wave speed that no soil may outrun.
+  run_unstable(0.2, false);
+  run_unstable(1.0, true);
 }
 
 TEST_CASE("the NaN guard names the particle, the field and the time of the first non-finite value") {
