@@ -85,47 +85,57 @@ std::vector<std::array<double, 2>> negative_intervals(F f, double a, double b, i
 }
 }  // namespace detail
 
-/// Bishop's simplified factor of safety of one circle:
-/// F = sum [c b + (W - u b) tan(phi)] / m_alpha / sum W sin(alpha),
-/// m_alpha = cos(alpha) + sin(alpha) tan(phi) / F, iterated from the ordinary-method value.
-inline BishopResult bishop_fs(const SlopeSection& s, const Circle& c, const BishopOptions& opt = {}) {
-  BishopResult res;
-  res.circle = c;
-  if (!(c.r > 0)) {
-    res.reason = "radius <= 0";
-    return res;
-  }
+namespace detail {
+/// Finds the one interval [xa, xb] where the arc lies below the ground; false (with
+/// res.reason) when there is none, more than one, or the arc ends below the ground.
+inline bool slip_interval(const SlopeSection& s, const Circle& c, double& xa, double& xb, BishopResult& res) {
   const double x0 = std::max(c.xc - c.r, s.surface.x_min());
   const double x1 = std::min(c.xc + c.r, s.surface.x_max());
   if (!(x1 > x0)) {
     res.reason = "circle outside the profile";
-    return res;
+    return false;
   }
-  // Where the arc lies below the ground.
   auto below = [&](double x) { return c.lower(x) - s.surface(x); };
-  const auto iv = detail::negative_intervals(below, x0, x1, 400);
+  const auto iv = negative_intervals(below, x0, x1, 400);
   if (iv.empty()) {
     res.reason = "circle does not cut the ground";
-    return res;
+    return false;
   }
   if (iv.size() > 1) {
     res.reason = "circle cuts the ground more than twice";
-    return res;
+    return false;
   }
-  const double xa = iv[0][0], xb = iv[0][1];
+  xa = iv[0][0];
+  xb = iv[0][1];
   // An arc that ends below the ground (at the circle's side or the profile's end) would need a
   // vertical cut: not a valid slip surface.
   const double eps = 1e-9 * c.r;
   if (below(xa) < -eps * 1e3 || below(xb) < -eps * 1e3) {
     res.reason = "arc ends below the ground (circle side or profile end)";
-    return res;
+    return false;
   }
-  res.x_entry = xa;
-  res.x_exit = xb;
-  const int n = opt.slices;
+  return true;
+}
+
+/// Weight per unit plan area of the column from y_base up to y_top at x: sum over layers of
+/// gamma * thickness.
+inline double column_weight(const SlopeSection& s, double x, double y_base, double y_top) {
+  double w = 0, top = y_top;
+  for (std::size_t k = 0; k < s.layers.size() && top > y_base; ++k) {
+    const double bot = std::max(s.layers[k].bottom(x), y_base);
+    if (top > bot) w += s.layers[k].unit_weight * (top - bot);
+    top = std::min(top, s.layers[k].bottom(x));
+  }
+  return w;
+}
+
+/// Fills the equal-width slices of [xa, xb] (geometry, weight, base layer, pore pressure),
+/// adds the sliding area to res.area and sum W (x - xc) to drive_dir; false
+/// (with res.reason) when the circle cuts the firm base.
+inline bool cut_slices(const SlopeSection& s, const Circle& c, double xa, double xb, std::vector<Slice>& sl,
+                       double& drive_dir, BishopResult& res) {
+  const int n = static_cast<int>(sl.size());
   const double b = (xb - xa) / n;
-  std::vector<Slice> sl(static_cast<std::size_t>(n));
-  double drive_dir = 0;
   for (int i = 0; i < n; ++i) {
     Slice& q = sl[static_cast<std::size_t>(i)];
     q.x = xa + (i + 0.5) * b;
@@ -134,15 +144,9 @@ inline BishopResult bishop_fs(const SlopeSection& s, const Circle& c, const Bish
     q.y_top = s.surface(q.x);
     if (q.y_base < s.firm_base()(q.x)) {
       res.reason = "circle cuts the firm base";
-      return res;
+      return false;
     }
-    // Weight: sum over layers of gamma * thickness between base and ground.
-    double w = 0, top = q.y_top;
-    for (std::size_t k = 0; k < s.layers.size() && top > q.y_base; ++k) {
-      const double bot = std::max(s.layers[k].bottom(q.x), q.y_base);
-      if (top > bot) w += s.layers[k].unit_weight * (top - bot);
-      top = std::min(top, s.layers[k].bottom(q.x));
-    }
+    const double w = column_weight(s, q.x, q.y_base, q.y_top);
     q.weight = w * b;
     q.layer = s.layer_at(q.x, q.y_base + 1e-12 * c.r);
     if (q.layer < 0) q.layer = static_cast<int>(s.layers.size()) - 1;
@@ -151,9 +155,15 @@ inline BishopResult bishop_fs(const SlopeSection& s, const Circle& c, const Bish
     drive_dir += q.weight * (q.x - c.xc);
     res.area += (q.y_top - q.y_base) * b;
   }
-  res.direction = drive_dir < 0 ? +1 : -1;  // mass moves away from the side with the moment
+  return true;
+}
+
+/// Sets each slice's base inclination for the sliding direction res.direction, the driving
+/// sum W sin(alpha) and res.fs_ordinary (Fellenius); false (with res.reason) without a driving moment.
+inline bool ordinary_fs(const SlopeSection& s, const Circle& c, std::vector<Slice>& sl, double& drive,
+                        BishopResult& res) {
   const double sgn = -static_cast<double>(res.direction);  // sin(alpha) = sgn (x - xc) / r
-  double num_ord = 0, drive = 0;
+  double num_ord = 0;
   for (auto& q : sl) {
     const double sa = sgn * (q.x - c.xc) / c.r;
     q.alpha = std::asin(std::clamp(sa, -1.0, 1.0));
@@ -166,10 +176,17 @@ inline BishopResult bishop_fs(const SlopeSection& s, const Circle& c, const Bish
   }
   if (!(drive > 0)) {
     res.reason = "no driving moment";
-    return res;
+    return false;
   }
   res.fs_ordinary = num_ord / drive;
-  double F = std::max(res.fs_ordinary, 1e-3);
+  return true;
+}
+
+/// Fixed-point iteration of Bishop's F from the ordinary-method value; false (with
+/// res.reason) when m_alpha gets too small or the iteration does not converge.
+inline bool bishop_iterate(const SlopeSection& s, const std::vector<Slice>& sl, double drive,
+                           const BishopOptions& opt, double& F, BishopResult& res) {
+  F = std::max(res.fs_ordinary, 1e-3);
   for (int it = 1; it <= opt.max_iterations; ++it) {
     double num = 0;
     double min_m = std::numeric_limits<double>::infinity();
@@ -182,7 +199,7 @@ inline BishopResult bishop_fs(const SlopeSection& s, const Circle& c, const Bish
     }
     if (!(min_m > opt.min_m_alpha)) {
       res.reason = "m_alpha <= " + std::to_string(opt.min_m_alpha) + " at a slice (steep toe)";
-      return res;
+      return false;
     }
     const double F_new = num / drive;
     res.iterations = it;
@@ -195,8 +212,35 @@ inline BishopResult bishop_fs(const SlopeSection& s, const Circle& c, const Bish
   }
   if (!res.valid) {
     res.reason = "iteration did not converge";
+    return false;
+  }
+  return true;
+}
+}  // namespace detail
+
+/// Bishop's simplified factor of safety of one circle:
+/// F = sum [c b + (W - u b) tan(phi)] / m_alpha / sum W sin(alpha),
+/// m_alpha = cos(alpha) + sin(alpha) tan(phi) / F, iterated from the ordinary-method value.
+inline BishopResult bishop_fs(const SlopeSection& s, const Circle& c, const BishopOptions& opt = {}) {
+  BishopResult res;
+  res.circle = c;
+  if (!(c.r > 0)) {
+    res.reason = "radius <= 0";
     return res;
   }
+  double xa = 0, xb = 0;
+  if (!detail::slip_interval(s, c, xa, xb, res)) return res;
+  res.x_entry = xa;
+  res.x_exit = xb;
+  const int n = opt.slices;
+  std::vector<Slice> sl(static_cast<std::size_t>(n));
+  double drive_dir = 0;
+  if (!detail::cut_slices(s, c, xa, xb, sl, drive_dir, res)) return res;
+  res.direction = drive_dir < 0 ? +1 : -1;  // mass moves away from the side with the moment
+  double drive = 0;
+  if (!detail::ordinary_fs(s, c, sl, drive, res)) return res;
+  double F = 0;
+  if (!detail::bishop_iterate(s, sl, drive, opt, F, res)) return res;
   res.fs = F;
   res.slices = n;
   if (opt.keep_slices) res.slice_data = std::move(sl);
