@@ -265,11 +265,9 @@ struct SearchResult {
   CircleSearch grid;  ///< the grid actually used (after automatic choices)
 };
 
-/// Searches for the circle of minimum Bishop FS. For every trial centre the radius is
-/// minimised separately: `nr` radii over the range plus the radii through each vertex of the
-/// ground profile (critical circles often pass through the toe, where FS(r) has a kink), then a
-/// golden-section refinement. The centre is refined by a compass search from the grid optimum.
-inline SearchResult search_critical_circle(const SlopeSection& s, CircleSearch g = {}) {
+namespace detail {
+/// Fills the automatic centre box of the grid from the section's extent and height.
+inline void complete_search_box(const SlopeSection& s, CircleSearch& g) {
   const double X0 = s.surface.x_min(), X1 = s.surface.x_max();
   const double L = X1 - X0;
   const double ytop = s.surface.y_max(), ylow = s.surface.y_min();
@@ -282,11 +280,26 @@ inline SearchResult search_critical_circle(const SlopeSection& s, CircleSearch g
     g.yc_min = ytop + 0.1 * H;
     g.yc_max = ytop + std::max(2.0 * H, 0.5 * L);
   }
-  const bool auto_r = g.r_min == 0 && g.r_max == 0;
+}
+
+/// The trial evaluations of one search, with its bookkeeping in `out`.
+struct CircleSearcher {
+  const SlopeSection& s;
+  CircleSearch g;
+  double L = 0, H = 0;
+  bool auto_r = false;
   SearchResult out;
-  out.grid = g;
-  const double inf = std::numeric_limits<double>::infinity();
-  auto evaluate = [&](const Circle& c) {
+  static constexpr double inf = std::numeric_limits<double>::infinity();
+
+  CircleSearcher(const SlopeSection& sec, const CircleSearch& grid) : s(sec), g(grid) {
+    L = s.surface.x_max() - s.surface.x_min();
+    H = std::max(s.surface.y_max() - s.surface.y_min(), 1e-3 * L);
+    auto_r = g.r_min == 0 && g.r_max == 0;
+    out.grid = g;
+  }
+
+  /// Bishop FS of c (inf when invalid or shallower than min_depth); keeps the best.
+  double evaluate(const Circle& c) {
     ++out.circles_tried;
     BishopResult r = bishop_fs(s, c, g.bishop);
     if (r.valid && g.min_depth > 0) {
@@ -303,16 +316,16 @@ inline SearchResult search_critical_circle(const SlopeSection& s, CircleSearch g
     if (r.valid) ++out.circles_valid;
     if (r.valid && r.fs < out.best.fs) out.best = r;
     return r.valid ? r.fs : inf;
-  };
-  auto radius_range = [&](double xc, double yc) {
+  }
+
+  std::array<double, 2> radius_range(double xc, double yc) const {
     if (!auto_r) return std::array<double, 2>{g.r_min, g.r_max};
     // From just touching the ground below the centre to tangent to the lowest firm base.
     return std::array<double, 2>{std::max(1e-3 * H, yc - s.surface(xc)), yc - s.firm_base().y_min()};
-  };
-  // min over r of FS(xc, yc, r); returns {fs, r}.
-  auto best_radius = [&](double xc, double yc) {
-    const auto [r0, r1] = radius_range(xc, yc);
-    if (!(r1 > r0)) return std::array<double, 2>{inf, 0.0};
+  }
+
+  /// `nr` radii over (r0, r1] plus those through the profile's vertices, sorted.
+  std::vector<double> trial_radii(double xc, double yc, double r0, double r1) const {
     std::vector<double> rs;
     for (int k = 0; k < g.nr; ++k) rs.push_back(g.nr == 1 ? r1 : r0 + (r1 - r0) * (k + 1.0) / g.nr);
     for (const auto& p : s.surface.points()) {
@@ -320,6 +333,37 @@ inline SearchResult search_critical_circle(const SlopeSection& s, CircleSearch g
       if (rv > r0 && rv <= r1) rs.push_back(rv);
     }
     std::sort(rs.begin(), rs.end());
+    return rs;
+  }
+
+  /// Golden-section search of FS(r) on [a, b], 25 steps; returns {fs, r} of the better last probe.
+  std::array<double, 2> golden_section(double xc, double yc, double a, double b) {
+    const double gr = 0.5 * (std::sqrt(5.0) - 1.0);
+    double c1 = b - gr * (b - a), c2 = a + gr * (b - a);
+    double f1 = evaluate({xc, yc, c1}), f2 = evaluate({xc, yc, c2});
+    for (int it = 0; it < 25; ++it) {
+      if (f1 < f2) {
+        b = c2;
+        c2 = c1;
+        f2 = f1;
+        c1 = b - gr * (b - a);
+        f1 = evaluate({xc, yc, c1});
+      } else {
+        a = c1;
+        c1 = c2;
+        f1 = f2;
+        c2 = a + gr * (b - a);
+        f2 = evaluate({xc, yc, c2});
+      }
+    }
+    return std::array<double, 2>{std::min(f1, f2), f1 < f2 ? c1 : c2};
+  }
+
+  /// min over r of FS(xc, yc, r); returns {fs, r}.
+  std::array<double, 2> best_radius(double xc, double yc) {
+    const auto [r0, r1] = radius_range(xc, yc);
+    if (!(r1 > r0)) return std::array<double, 2>{inf, 0.0};
+    const std::vector<double> rs = trial_radii(xc, yc, r0, r1);
     double fbest = inf, rbest = 0;
     std::size_t ibest = 0;
     for (std::size_t i = 0; i < rs.size(); ++i) {
@@ -332,48 +376,36 @@ inline SearchResult search_critical_circle(const SlopeSection& s, CircleSearch g
     }
     if (!(fbest < inf)) return std::array<double, 2>{inf, 0.0};
     // Golden section on each side of the best sample (the minimum may sit on a kink).
-    const double gr = 0.5 * (std::sqrt(5.0) - 1.0);
     for (int side = 0; side < 2; ++side) {
-      double a = side == 0 ? (ibest > 0 ? rs[ibest - 1] : r0) : rbest;
-      double b = side == 0 ? rbest : (ibest + 1 < rs.size() ? rs[ibest + 1] : r1);
-      double c1 = b - gr * (b - a), c2 = a + gr * (b - a);
-      double f1 = evaluate({xc, yc, c1}), f2 = evaluate({xc, yc, c2});
-      for (int it = 0; it < 25; ++it) {
-        if (f1 < f2) {
-          b = c2;
-          c2 = c1;
-          f2 = f1;
-          c1 = b - gr * (b - a);
-          f1 = evaluate({xc, yc, c1});
-        } else {
-          a = c1;
-          c1 = c2;
-          f1 = f2;
-          c2 = a + gr * (b - a);
-          f2 = evaluate({xc, yc, c2});
-        }
-      }
-      const double fm = std::min(f1, f2);
+      const double a = side == 0 ? (ibest > 0 ? rs[ibest - 1] : r0) : rbest;
+      const double b = side == 0 ? rbest : (ibest + 1 < rs.size() ? rs[ibest + 1] : r1);
+      const auto [fm, rm] = golden_section(xc, yc, a, b);
       if (fm < fbest) {
         fbest = fm;
-        rbest = f1 < f2 ? c1 : c2;
+        rbest = rm;
       }
     }
     return std::array<double, 2>{fbest, rbest};
-  };
-  double fc = inf;
-  Circle c;
-  for (int i = 0; i < g.nx; ++i)
-    for (int j = 0; j < g.ny; ++j) {
-      const double xc = g.nx == 1 ? g.xc_min : g.xc_min + (g.xc_max - g.xc_min) * i / (g.nx - 1);
-      const double yc = g.ny == 1 ? g.yc_min : g.yc_min + (g.yc_max - g.yc_min) * j / (g.ny - 1);
-      const auto [f, r] = best_radius(xc, yc);
-      if (f < fc) {
-        fc = f;
-        c = {xc, yc, r};
+  }
+
+  /// Best centre of the nx x ny grid; fc gets its FS.
+  Circle grid_scan(double& fc) {
+    Circle c;
+    for (int i = 0; i < g.nx; ++i)
+      for (int j = 0; j < g.ny; ++j) {
+        const double xc = g.nx == 1 ? g.xc_min : g.xc_min + (g.xc_max - g.xc_min) * i / (g.nx - 1);
+        const double yc = g.ny == 1 ? g.yc_min : g.yc_min + (g.yc_max - g.yc_min) * j / (g.ny - 1);
+        const auto [f, r] = best_radius(xc, yc);
+        if (f < fc) {
+          fc = f;
+          c = {xc, yc, r};
+        }
       }
-    }
-  if (g.refine && fc < inf) {
+    return c;
+  }
+
+  /// Compass search of the centre from c, halving the step down to 1e-4 of the profile length.
+  void compass_refine(Circle& c, double& fc) {
     double step = std::max({(g.xc_max - g.xc_min) / std::max(g.nx - 1, 1),
                             (g.yc_max - g.yc_min) / std::max(g.ny - 1, 1), 1e-3 * L});
     const double stop = 1e-4 * L;
@@ -392,6 +424,20 @@ inline SearchResult search_critical_circle(const SlopeSection& s, CircleSearch g
       if (!improved) step *= 0.5;
     }
   }
+};
+}  // namespace detail
+
+/// Searches for the circle of minimum Bishop FS. For every trial centre the radius is
+/// minimised separately: `nr` radii over the range plus the radii through each vertex of the
+/// ground profile (critical circles often pass through the toe, where FS(r) has a kink), then a
+/// golden-section refinement. The centre is refined by a compass search from the grid optimum.
+inline SearchResult search_critical_circle(const SlopeSection& s, CircleSearch g = {}) {
+  detail::complete_search_box(s, g);
+  detail::CircleSearcher search(s, g);
+  double fc = detail::CircleSearcher::inf;
+  Circle c = search.grid_scan(fc);
+  if (g.refine && fc < detail::CircleSearcher::inf) search.compass_refine(c, fc);
+  SearchResult& out = search.out;
   if (out.best.valid) {
     BishopOptions o = g.bishop;
     o.keep_slices = true;
