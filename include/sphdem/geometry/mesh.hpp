@@ -68,31 +68,28 @@ inline std::uint64_t edge_key(int a, int b) {
 }
 }  // namespace detail
 
-/// Merges vertices closer than `tol` (absolute length; <= 0 picks 1e-9 of the box diagonal),
-/// drops triangles that become degenerate (repeated index or zero area) and unused vertices.
-/// Returns the number of triangles dropped through `dropped` when given.
-inline TriangleMesh weld(const TriangleMesh& in, double tol = -1.0, int* dropped = nullptr) {
-  const Aabb box = bounding_box(in);
-  const double diag = in.vertices.empty() ? 1.0 : box.extent().norm();
-  if (tol <= 0) tol = 1e-9 * diag;
+namespace detail {
+struct WeldKeyHash {
+  std::size_t operator()(const std::array<long long, 3>& k) const {
+    return static_cast<std::size_t>(k[0] * 73856093LL ^ k[1] * 19349663LL ^ k[2] * 83492791LL);
+  }
+};
+
+/// Merges vertices closer than `tol` into `out.vertices`; returns each input vertex's index there.
+inline std::vector<int> weld_vertices(const std::vector<Eigen::Vector3d>& vertices, const Eigen::Vector3d& lo,
+                                      double tol, TriangleMesh& out) {
   // Snap to a grid of cell size tol: a point within tol of p lies in p's cell or in the
   // neighbour on the near side along each axis, so 8 cells are searched.
   const double inv = 1.0 / tol;
-  struct KeyHash {
-    std::size_t operator()(const std::array<long long, 3>& k) const {
-      return static_cast<std::size_t>(k[0] * 73856093LL ^ k[1] * 19349663LL ^ k[2] * 83492791LL);
-    }
-  };
-  std::unordered_map<std::array<long long, 3>, std::vector<int>, KeyHash> grid;
-  grid.reserve(in.vertices.size());
-  std::vector<int> remap(in.vertices.size(), -1);
-  TriangleMesh out;
-  for (std::size_t i = 0; i < in.vertices.size(); ++i) {
-    const auto& p = in.vertices[i];
+  std::unordered_map<std::array<long long, 3>, std::vector<int>, WeldKeyHash> grid;
+  grid.reserve(vertices.size());
+  std::vector<int> remap(vertices.size(), -1);
+  for (std::size_t i = 0; i < vertices.size(); ++i) {
+    const auto& p = vertices[i];
     std::array<long long, 3> c{};
     std::array<int, 3> side{};
     for (int a = 0; a < 3; ++a) {
-      const double f = (p[a] - box.lo[a]) * inv;
+      const double f = (p[a] - lo[a]) * inv;
       c[a] = static_cast<long long>(std::floor(f));
       side[a] = (f - std::floor(f)) < 0.5 ? -1 : 1;
     }
@@ -115,9 +112,15 @@ inline TriangleMesh weld(const TriangleMesh& in, double tol = -1.0, int* dropped
     }
     remap[i] = found;
   }
+  return remap;
+}
+
+/// Appends the remapped triangles to `out`, skipping those with a repeated index or area
+/// (twice) <= area_tol; returns how many were skipped.
+inline int weld_triangles(const std::vector<std::array<int, 3>>& triangles, const std::vector<int>& remap,
+                          double area_tol, TriangleMesh& out) {
   int n_drop = 0;
-  const double area_tol = 1e-14 * diag * diag;
-  for (const auto& t : in.triangles) {
+  for (const auto& t : triangles) {
     const std::array<int, 3> r{remap.at(t[0]), remap.at(t[1]), remap.at(t[2])};
     if (r[0] == r[1] || r[1] == r[2] || r[0] == r[2]) {
       ++n_drop;
@@ -132,7 +135,11 @@ inline TriangleMesh weld(const TriangleMesh& in, double tol = -1.0, int* dropped
     }
     out.triangles.push_back(r);
   }
-  // Drop unused vertices.
+  return n_drop;
+}
+
+/// Drops unused vertices, renumbering the rest in order of first use.
+inline TriangleMesh drop_unused_vertices(TriangleMesh&& out) {
   std::vector<int> used(out.vertices.size(), -1);
   TriangleMesh packed;
   for (auto& t : out.triangles)
@@ -144,8 +151,22 @@ inline TriangleMesh weld(const TriangleMesh& in, double tol = -1.0, int* dropped
       v = used[v];
     }
   packed.triangles = std::move(out.triangles);
-  if (dropped) *dropped = n_drop;
   return packed;
+}
+}  // namespace detail
+
+/// Merges vertices closer than `tol` (absolute length; <= 0 picks 1e-9 of the box diagonal),
+/// drops triangles that become degenerate (repeated index or zero area) and unused vertices.
+/// Returns the number of triangles dropped through `dropped` when given.
+inline TriangleMesh weld(const TriangleMesh& in, double tol = -1.0, int* dropped = nullptr) {
+  const Aabb box = bounding_box(in);
+  const double diag = in.vertices.empty() ? 1.0 : box.extent().norm();
+  if (tol <= 0) tol = 1e-9 * diag;
+  TriangleMesh out;
+  const std::vector<int> remap = detail::weld_vertices(in.vertices, box.lo, tol, out);
+  const int n_drop = detail::weld_triangles(in.triangles, remap, 1e-14 * diag * diag, out);
+  if (dropped) *dropped = n_drop;
+  return detail::drop_unused_vertices(std::move(out));
 }
 
 /// Counts boundary, non-manifold and inconsistently oriented edges and the components.
