@@ -283,20 +283,23 @@ inline double winding_number_tris(const std::vector<Eigen::Vector3d>& v, const s
 }
 }  // namespace detail
 
-inline int orient_outward(TriangleMesh& m) {
-  const std::vector<std::array<int, 3>> original = m.triangles;
+namespace detail {
+inline bool has_directed_edge(const std::array<int, 3>& t, int a, int b) {
+  for (int k = 0; k < 3; ++k)
+    if (t[k] == a && t[(k + 1) % 3] == b) return true;
+  return false;
+}
+
+/// Flood fill over shared edges from each unvisited seed, flipping neighbours to agree with it.
+/// Returns each triangle's shell; the shell count goes to `n_comp`.
+inline std::vector<int> unify_winding(TriangleMesh& m, int& n_comp) {
   std::unordered_map<std::uint64_t, std::vector<int>> edge_tris;
   edge_tris.reserve(m.triangles.size() * 2);
   for (int t = 0; t < static_cast<int>(m.triangles.size()); ++t)
     for (int k = 0; k < 3; ++k)
-      edge_tris[detail::edge_key(m.triangles[t][k], m.triangles[t][(k + 1) % 3])].push_back(t);
-  auto has_directed = [](const std::array<int, 3>& t, int a, int b) {
-    for (int k = 0; k < 3; ++k)
-      if (t[k] == a && t[(k + 1) % 3] == b) return true;
-    return false;
-  };
+      edge_tris[edge_key(m.triangles[t][k], m.triangles[t][(k + 1) % 3])].push_back(t);
   std::vector<int> comp(m.triangles.size(), -1);
-  int n_comp = 0;
+  n_comp = 0;
   std::vector<int> stack;
   for (int seed = 0; seed < static_cast<int>(m.triangles.size()); ++seed) {
     if (comp[seed] >= 0) continue;
@@ -307,10 +310,10 @@ inline int orient_outward(TriangleMesh& m) {
       stack.pop_back();
       for (int k = 0; k < 3; ++k) {
         const int a = m.triangles[t][k], b = m.triangles[t][(k + 1) % 3];
-        for (int u : edge_tris[detail::edge_key(a, b)]) {
+        for (int u : edge_tris[edge_key(a, b)]) {
           if (u == t || comp[u] >= 0) continue;
           // A consistent neighbour traverses the shared edge b->a.
-          if (has_directed(m.triangles[u], a, b)) std::swap(m.triangles[u][1], m.triangles[u][2]);
+          if (has_directed_edge(m.triangles[u], a, b)) std::swap(m.triangles[u][1], m.triangles[u][2]);
           comp[u] = n_comp;
           stack.push_back(u);
         }
@@ -318,36 +321,61 @@ inline int orient_outward(TriangleMesh& m) {
     }
     ++n_comp;
   }
-  std::vector<std::vector<int>> members(n_comp);
-  for (std::size_t t = 0; t < m.triangles.size(); ++t) members[comp[t]].push_back(static_cast<int>(t));
+  return comp;
+}
+
+/// Six times the signed volume of each shell, about the mesh's first vertex.
+inline std::vector<double> shell_volumes6(const TriangleMesh& m, const std::vector<int>& comp, int n_comp) {
   std::vector<double> vol(n_comp, 0.0);
   const Eigen::Vector3d o = m.vertices.empty() ? Eigen::Vector3d::Zero() : m.vertices.front();
   for (std::size_t t = 0; t < m.triangles.size(); ++t) {
     const auto& tr = m.triangles[t];
     vol[comp[t]] += (m.vertices[tr[0]] - o).dot((m.vertices[tr[1]] - o).cross(m.vertices[tr[2]] - o));
   }
-  // Nesting depth: how many other shells contain a vertex of this shell.
+  return vol;
+}
+
+/// Nesting depth: how many other shells contain a vertex of this shell.
+inline std::vector<int> shell_depths(const TriangleMesh& m, const std::vector<int>& comp, int n_comp) {
+  std::vector<std::vector<int>> members(n_comp);
+  for (std::size_t t = 0; t < m.triangles.size(); ++t) members[comp[t]].push_back(static_cast<int>(t));
   std::vector<int> depth(n_comp, 0);
   if (n_comp > 1)
     for (int c = 0; c < n_comp; ++c) {
       const Eigen::Vector3d p = m.vertices[m.triangles[members[c][0]][0]];
       for (int d = 0; d < n_comp; ++d)
-        if (d != c && std::abs(detail::winding_number_tris(m.vertices, m.triangles, members[d], p)) > 0.5) ++depth[c];
+        if (d != c && std::abs(winding_number_tris(m.vertices, m.triangles, members[d], p)) > 0.5) ++depth[c];
     }
-  for (std::size_t t = 0; t < m.triangles.size(); ++t) {
-    const bool want_positive = depth[comp[t]] % 2 == 0;
-    if ((vol[comp[t]] > 0) != want_positive) std::swap(m.triangles[t][1], m.triangles[t][2]);
-  }
+  return depth;
+}
+
+/// Triangles whose winding differs between `original` and `now`.
+inline int count_winding_changes(const std::vector<std::array<int, 3>>& original,
+                                 const std::vector<std::array<int, 3>>& now) {
   int changed = 0;
-  for (std::size_t t = 0; t < m.triangles.size(); ++t) {
+  for (std::size_t t = 0; t < now.size(); ++t) {
     const auto& a = original[t];
-    const auto& b = m.triangles[t];
+    const auto& b = now[t];
     // Same cyclic order <=> unchanged winding.
     const bool same = (a == b) || (a[0] == b[1] && a[1] == b[2] && a[2] == b[0]) ||
                       (a[0] == b[2] && a[1] == b[0] && a[2] == b[1]);
     if (!same) ++changed;
   }
   return changed;
+}
+}  // namespace detail
+
+inline int orient_outward(TriangleMesh& m) {
+  const std::vector<std::array<int, 3>> original = m.triangles;
+  int n_comp = 0;
+  const std::vector<int> comp = detail::unify_winding(m, n_comp);
+  const std::vector<double> vol = detail::shell_volumes6(m, comp, n_comp);
+  const std::vector<int> depth = detail::shell_depths(m, comp, n_comp);
+  for (std::size_t t = 0; t < m.triangles.size(); ++t) {
+    const bool want_positive = depth[comp[t]] % 2 == 0;
+    if ((vol[comp[t]] > 0) != want_positive) std::swap(m.triangles[t][1], m.triangles[t][2]);
+  }
+  return detail::count_winding_changes(original, m.triangles);
 }
 
 /// Keeps only the shell of largest |volume| (drops cavities and loose fragments of a scan).
