@@ -68,31 +68,28 @@ inline std::uint64_t edge_key(int a, int b) {
 }
 }  // namespace detail
 
-/// Merges vertices closer than `tol` (absolute length; <= 0 picks 1e-9 of the box diagonal),
-/// drops triangles that become degenerate (repeated index or zero area) and unused vertices.
-/// Returns the number of triangles dropped through `dropped` when given.
-inline TriangleMesh weld(const TriangleMesh& in, double tol = -1.0, int* dropped = nullptr) {
-  const Aabb box = bounding_box(in);
-  const double diag = in.vertices.empty() ? 1.0 : box.extent().norm();
-  if (tol <= 0) tol = 1e-9 * diag;
+namespace detail {
+struct WeldKeyHash {
+  std::size_t operator()(const std::array<long long, 3>& k) const {
+    return static_cast<std::size_t>(k[0] * 73856093LL ^ k[1] * 19349663LL ^ k[2] * 83492791LL);
+  }
+};
+
+/// Merges vertices closer than `tol` into `out.vertices`; returns each input vertex's index there.
+inline std::vector<int> weld_vertices(const std::vector<Eigen::Vector3d>& vertices, const Eigen::Vector3d& lo,
+                                      double tol, TriangleMesh& out) {
   // Snap to a grid of cell size tol: a point within tol of p lies in p's cell or in the
   // neighbour on the near side along each axis, so 8 cells are searched.
   const double inv = 1.0 / tol;
-  struct KeyHash {
-    std::size_t operator()(const std::array<long long, 3>& k) const {
-      return static_cast<std::size_t>(k[0] * 73856093LL ^ k[1] * 19349663LL ^ k[2] * 83492791LL);
-    }
-  };
-  std::unordered_map<std::array<long long, 3>, std::vector<int>, KeyHash> grid;
-  grid.reserve(in.vertices.size());
-  std::vector<int> remap(in.vertices.size(), -1);
-  TriangleMesh out;
-  for (std::size_t i = 0; i < in.vertices.size(); ++i) {
-    const auto& p = in.vertices[i];
+  std::unordered_map<std::array<long long, 3>, std::vector<int>, WeldKeyHash> grid;
+  grid.reserve(vertices.size());
+  std::vector<int> remap(vertices.size(), -1);
+  for (std::size_t i = 0; i < vertices.size(); ++i) {
+    const auto& p = vertices[i];
     std::array<long long, 3> c{};
     std::array<int, 3> side{};
     for (int a = 0; a < 3; ++a) {
-      const double f = (p[a] - box.lo[a]) * inv;
+      const double f = (p[a] - lo[a]) * inv;
       c[a] = static_cast<long long>(std::floor(f));
       side[a] = (f - std::floor(f)) < 0.5 ? -1 : 1;
     }
@@ -115,9 +112,15 @@ inline TriangleMesh weld(const TriangleMesh& in, double tol = -1.0, int* dropped
     }
     remap[i] = found;
   }
+  return remap;
+}
+
+/// Appends the remapped triangles to `out`, skipping those with a repeated index or area
+/// (twice) <= area_tol; returns how many were skipped.
+inline int weld_triangles(const std::vector<std::array<int, 3>>& triangles, const std::vector<int>& remap,
+                          double area_tol, TriangleMesh& out) {
   int n_drop = 0;
-  const double area_tol = 1e-14 * diag * diag;
-  for (const auto& t : in.triangles) {
+  for (const auto& t : triangles) {
     const std::array<int, 3> r{remap.at(t[0]), remap.at(t[1]), remap.at(t[2])};
     if (r[0] == r[1] || r[1] == r[2] || r[0] == r[2]) {
       ++n_drop;
@@ -132,7 +135,11 @@ inline TriangleMesh weld(const TriangleMesh& in, double tol = -1.0, int* dropped
     }
     out.triangles.push_back(r);
   }
-  // Drop unused vertices.
+  return n_drop;
+}
+
+/// Drops unused vertices, renumbering the rest in order of first use.
+inline TriangleMesh drop_unused_vertices(TriangleMesh&& out) {
   std::vector<int> used(out.vertices.size(), -1);
   TriangleMesh packed;
   for (auto& t : out.triangles)
@@ -144,8 +151,22 @@ inline TriangleMesh weld(const TriangleMesh& in, double tol = -1.0, int* dropped
       v = used[v];
     }
   packed.triangles = std::move(out.triangles);
-  if (dropped) *dropped = n_drop;
   return packed;
+}
+}  // namespace detail
+
+/// Merges vertices closer than `tol` (absolute length; <= 0 picks 1e-9 of the box diagonal),
+/// drops triangles that become degenerate (repeated index or zero area) and unused vertices.
+/// Returns the number of triangles dropped through `dropped` when given.
+inline TriangleMesh weld(const TriangleMesh& in, double tol = -1.0, int* dropped = nullptr) {
+  const Aabb box = bounding_box(in);
+  const double diag = in.vertices.empty() ? 1.0 : box.extent().norm();
+  if (tol <= 0) tol = 1e-9 * diag;
+  TriangleMesh out;
+  const std::vector<int> remap = detail::weld_vertices(in.vertices, box.lo, tol, out);
+  const int n_drop = detail::weld_triangles(in.triangles, remap, 1e-14 * diag * diag, out);
+  if (dropped) *dropped = n_drop;
+  return detail::drop_unused_vertices(std::move(out));
 }
 
 /// Counts boundary, non-manifold and inconsistently oriented edges and the components.
@@ -262,20 +283,23 @@ inline double winding_number_tris(const std::vector<Eigen::Vector3d>& v, const s
 }
 }  // namespace detail
 
-inline int orient_outward(TriangleMesh& m) {
-  const std::vector<std::array<int, 3>> original = m.triangles;
+namespace detail {
+inline bool has_directed_edge(const std::array<int, 3>& t, int a, int b) {
+  for (int k = 0; k < 3; ++k)
+    if (t[k] == a && t[(k + 1) % 3] == b) return true;
+  return false;
+}
+
+/// Flood fill over shared edges from each unvisited seed, flipping neighbours to agree with it.
+/// Returns each triangle's shell; the shell count goes to `n_comp`.
+inline std::vector<int> unify_winding(TriangleMesh& m, int& n_comp) {
   std::unordered_map<std::uint64_t, std::vector<int>> edge_tris;
   edge_tris.reserve(m.triangles.size() * 2);
   for (int t = 0; t < static_cast<int>(m.triangles.size()); ++t)
     for (int k = 0; k < 3; ++k)
-      edge_tris[detail::edge_key(m.triangles[t][k], m.triangles[t][(k + 1) % 3])].push_back(t);
-  auto has_directed = [](const std::array<int, 3>& t, int a, int b) {
-    for (int k = 0; k < 3; ++k)
-      if (t[k] == a && t[(k + 1) % 3] == b) return true;
-    return false;
-  };
+      edge_tris[edge_key(m.triangles[t][k], m.triangles[t][(k + 1) % 3])].push_back(t);
   std::vector<int> comp(m.triangles.size(), -1);
-  int n_comp = 0;
+  n_comp = 0;
   std::vector<int> stack;
   for (int seed = 0; seed < static_cast<int>(m.triangles.size()); ++seed) {
     if (comp[seed] >= 0) continue;
@@ -286,10 +310,10 @@ inline int orient_outward(TriangleMesh& m) {
       stack.pop_back();
       for (int k = 0; k < 3; ++k) {
         const int a = m.triangles[t][k], b = m.triangles[t][(k + 1) % 3];
-        for (int u : edge_tris[detail::edge_key(a, b)]) {
+        for (int u : edge_tris[edge_key(a, b)]) {
           if (u == t || comp[u] >= 0) continue;
           // A consistent neighbour traverses the shared edge b->a.
-          if (has_directed(m.triangles[u], a, b)) std::swap(m.triangles[u][1], m.triangles[u][2]);
+          if (has_directed_edge(m.triangles[u], a, b)) std::swap(m.triangles[u][1], m.triangles[u][2]);
           comp[u] = n_comp;
           stack.push_back(u);
         }
@@ -297,36 +321,61 @@ inline int orient_outward(TriangleMesh& m) {
     }
     ++n_comp;
   }
-  std::vector<std::vector<int>> members(n_comp);
-  for (std::size_t t = 0; t < m.triangles.size(); ++t) members[comp[t]].push_back(static_cast<int>(t));
+  return comp;
+}
+
+/// Six times the signed volume of each shell, about the mesh's first vertex.
+inline std::vector<double> shell_volumes6(const TriangleMesh& m, const std::vector<int>& comp, int n_comp) {
   std::vector<double> vol(n_comp, 0.0);
   const Eigen::Vector3d o = m.vertices.empty() ? Eigen::Vector3d::Zero() : m.vertices.front();
   for (std::size_t t = 0; t < m.triangles.size(); ++t) {
     const auto& tr = m.triangles[t];
     vol[comp[t]] += (m.vertices[tr[0]] - o).dot((m.vertices[tr[1]] - o).cross(m.vertices[tr[2]] - o));
   }
-  // Nesting depth: how many other shells contain a vertex of this shell.
+  return vol;
+}
+
+/// Nesting depth: how many other shells contain a vertex of this shell.
+inline std::vector<int> shell_depths(const TriangleMesh& m, const std::vector<int>& comp, int n_comp) {
+  std::vector<std::vector<int>> members(n_comp);
+  for (std::size_t t = 0; t < m.triangles.size(); ++t) members[comp[t]].push_back(static_cast<int>(t));
   std::vector<int> depth(n_comp, 0);
   if (n_comp > 1)
     for (int c = 0; c < n_comp; ++c) {
       const Eigen::Vector3d p = m.vertices[m.triangles[members[c][0]][0]];
       for (int d = 0; d < n_comp; ++d)
-        if (d != c && std::abs(detail::winding_number_tris(m.vertices, m.triangles, members[d], p)) > 0.5) ++depth[c];
+        if (d != c && std::abs(winding_number_tris(m.vertices, m.triangles, members[d], p)) > 0.5) ++depth[c];
     }
-  for (std::size_t t = 0; t < m.triangles.size(); ++t) {
-    const bool want_positive = depth[comp[t]] % 2 == 0;
-    if ((vol[comp[t]] > 0) != want_positive) std::swap(m.triangles[t][1], m.triangles[t][2]);
-  }
+  return depth;
+}
+
+/// Triangles whose winding differs between `original` and `now`.
+inline int count_winding_changes(const std::vector<std::array<int, 3>>& original,
+                                 const std::vector<std::array<int, 3>>& now) {
   int changed = 0;
-  for (std::size_t t = 0; t < m.triangles.size(); ++t) {
+  for (std::size_t t = 0; t < now.size(); ++t) {
     const auto& a = original[t];
-    const auto& b = m.triangles[t];
+    const auto& b = now[t];
     // Same cyclic order <=> unchanged winding.
     const bool same = (a == b) || (a[0] == b[1] && a[1] == b[2] && a[2] == b[0]) ||
                       (a[0] == b[2] && a[1] == b[0] && a[2] == b[1]);
     if (!same) ++changed;
   }
   return changed;
+}
+}  // namespace detail
+
+inline int orient_outward(TriangleMesh& m) {
+  const std::vector<std::array<int, 3>> original = m.triangles;
+  int n_comp = 0;
+  const std::vector<int> comp = detail::unify_winding(m, n_comp);
+  const std::vector<double> vol = detail::shell_volumes6(m, comp, n_comp);
+  const std::vector<int> depth = detail::shell_depths(m, comp, n_comp);
+  for (std::size_t t = 0; t < m.triangles.size(); ++t) {
+    const bool want_positive = depth[comp[t]] % 2 == 0;
+    if ((vol[comp[t]] > 0) != want_positive) std::swap(m.triangles[t][1], m.triangles[t][2]);
+  }
+  return detail::count_winding_changes(original, m.triangles);
 }
 
 /// Keeps only the shell of largest |volume| (drops cavities and loose fragments of a scan).
