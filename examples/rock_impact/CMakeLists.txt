@@ -1,5 +1,6 @@
 if(TARGET sphdem::io)
   add_executable(rock_impact rock_impact.cpp)
+  target_compile_definitions(rock_impact PRIVATE SPHDEM_EXAMPLE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
   target_link_libraries(rock_impact PRIVATE sphdem::io $<TARGET_NAME_IF_EXISTS:sphdem::tbb> sphdem_project_options)
   # The scanned stones of data/rocks (rocks.library overrides).
   target_compile_definitions(rock_impact PRIVATE SPHDEM_DATA_DIR="${PROJECT_SOURCE_DIR}/data")

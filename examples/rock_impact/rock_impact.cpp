@@ -11,9 +11,9 @@
 #include <string>
 #include <vector>
 
+#include "sphdem/analysis/impact_recorder.hpp"
 #include "sphdem/coupling/solver.hpp"
 #include "sphdem/dem/hertz_mindlin.hpp"
-#include "sphdem/dem/impact_recorder.hpp"
 #include "sphdem/dem/mesh_body.hpp"
 #include "sphdem/dem/primitives.hpp"
 #include "sphdem/io/csv.hpp"
@@ -88,30 +88,6 @@ soil_gradient = false        # rocks in the soil's velocity gradient and continu
 [numerics]
 threads = 0
 )";
-
-const char* kPlot = R"PY(import csv, json, sys
-import matplotlib
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt
-out = sys.argv[1]
-s = json.load(open(out + "/summary.json"))
-t, fx, fy, fz, f = [], [], [], [], []
-for r in csv.DictReader(open(out + "/impact_force.csv")):
-    t.append(float(r["t"])); fx.append(float(r["fx"]) / 1e3); fy.append(float(r["fy"]) / 1e3)
-    fz.append(float(r["fz"]) / 1e3); f.append(float(r["f"]) / 1e3)
-fig, ax = plt.subplots(figsize=(7.5, 4))
-ax.plot(t, f, "k-", lw=1.5, label="|F|")
-ax.plot(t, fx, "r-", lw=0.8, label="Fx (downslope)")
-ax.plot(t, fy, "g-", lw=0.8, label="Fy")
-ax.plot(t, fz, "b-", lw=0.8, label="Fz")
-ax.plot([s["peak_impact_time_s"]], [s["peak_impact_force_n"] / 1e3], "ko", ms=5)
-ax.annotate(" peak %.3g kN at %.3f s" % (s["peak_impact_force_n"] / 1e3, s["peak_impact_time_s"]),
-            (s["peak_impact_time_s"], s["peak_impact_force_n"] / 1e3), fontsize=8)
-ax.set_xlabel("t (s)"); ax.set_ylabel("impact force on the house (kN)")
-ax.set_title("F = sum m_k dv_k/dt, mean over %.3g s intervals" % s["inputs"]["time.force_interval"], fontsize=9)
-ax.legend(fontsize=8); ax.grid(alpha=0.3)
-fig.tight_layout(); fig.savefig(out + "/impact_force.png", dpi=120)
-)PY";
 
 using Real = double;
 using Kernel = sphdem::kernel::WendlandC2<3, Real>;
@@ -340,7 +316,9 @@ int simulate(const Inputs& in, sphdem::io::Scene& scene) {
     body_series.write(s.time(), pb, fb);
   };
 
-  dem::ImpactRecorder<typename Coupled::Dem> recorder(dem, in.force_interval, scene.path("impact_force.csv"));
+  analysis::ImpactRecorder<typename Coupled::Dem> recorder(dem, in.force_interval);
+  io::CsvWriter force_csv(scene.path("impact_force.csv"), {"t", "body", "fx", "fy", "fz", "f"});
+  std::size_t force_rows = 0;
   io::Summary sum(scene);
   io::Progress progress(in.t_end, "rock_impact");
   const double frame_dt = in.t_end / std::max(1, in.frames);
@@ -357,6 +335,7 @@ int simulate(const Inputs& in, sphdem::io::Scene& scene) {
     s.step(dt, [&](auto& d) {
       ++dem_steps;
       recorder.sample(d.time());
+      recorder.for_each_new(force_rows, [&](const std::vector<double>& h) { force_csv.row(h); });
     });
     const auto v = Exec::to_host(s.soil().v());
     for (const auto& vi : v) vmax_soil = std::max(vmax_soil, vi.norm());
@@ -389,7 +368,7 @@ int simulate(const Inputs& in, sphdem::io::Scene& scene) {
   std::printf("rock_impact: peak impact force %.4g N at t = %.3f s; house moved %.3f m; %ld soil steps, %ld DEM steps, %.1f s\n",
               peak.force, peak.time, sum["house_displacement_m"].template get<double>(), s.steps(), dem_steps,
               sum.elapsed_s());
-  io::run_python_code(kPlot, scene.path("plot_impact_force.py"), {out});
+  io::run_plot_script(std::string(SPHDEM_EXAMPLE_DIR) + "/plot_impact_force.py", scene.out_dir(), {out});
   return 0;
 }
 

@@ -7,22 +7,31 @@
 // contact (Tsuji damping, tanh friction); bedrock under the body and the
 // ground = fixed SPH boundary particles for the soil and planar DEM walls for
 // the bodies. Observables and their definitions: docs/results.md.
+//
+// This file: scene -> model (host) -> simulate_study (simulate.hpp, one backend per
+// program) -> report.
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <string>
 #include <vector>
 
-#include "../common/landslide.hpp"
+#include "../common/landslide_inputs.hpp"
+#include "study.hpp"
 #include "sphdem/io/driver.hpp"
 #include "sphdem/io/plot.hpp"
 #include "sphdem/model/mixture.hpp"
 #include "sphdem/model/rock_library.hpp"
-#include "sphdem/model/slope3d.hpp"
 
-using namespace landslide;
+using namespace slope_house;
 
 namespace {
+
+#ifdef SPHDEM_EXAMPLE_DIR
+const char* kExampleDir = SPHDEM_EXAMPLE_DIR;
+#else
+const char* kExampleDir = "examples/slope_house";
+#endif
 
 const char* kDefaultScene = R"(
 # Coarse default: about ten minutes on a 2-core machine. The paper's
@@ -43,117 +52,26 @@ size_max = 2.5
 // softening law are our documented choices (docs/results.md).
 const SoilDefaults kSoil{2000.0, 20e6, 0.3, 10e3, 21.3, 0.0, 3e3, 16.0, 20.0, 20.0};
 
-const char* kPlot = R"PY(
-import csv, glob, os, sys
-import matplotlib
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt
-out = sys.argv[1]
-toe = float(sys.argv[2])
-x_end = float(sys.argv[3]) if len(sys.argv) > 3 else None
-z_floor = float(sys.argv[4]) if len(sys.argv) > 4 else -1e300
-def load(path):
-    rows = list(csv.DictReader(open(path)))
-    return rows
-def kept(rows):
-    # Particles that fell through the bedrock are left out (counted in the title).
-    return [r for r in rows if float(r["z"]) >= z_floor]
-snaps = sorted(glob.glob(os.path.join(out, "snapshots", "soil_*.csv")))
-if snaps:
-    first = load(snaps[0])
-    xlo = min(float(r["x"]) for r in first) - 2
-    xhi = x_end + 1 if x_end else max(float(r["x"]) for r in first) + 20
-    zlo, zhi = -2, max(float(r["z"]) for r in first) + 2
-    pick = [snaps[int(round(k * (len(snaps) - 1) / 3.0))] for k in range(4)]
-    fig, axes = plt.subplots(4, 1, figsize=(10, 9), sharex=True)
-    vmax = max(max(float(r["speed"]) for r in kept(load(p))) for p in pick) or 1.0
-    for ax, path in zip(axes, pick):
-        rows = load(path)
-        keep = kept(rows)
-        x = [float(r["x"]) for r in keep]; z = [float(r["z"]) for r in keep]
-        s = [float(r["speed"]) for r in keep]
-        sc = ax.scatter(x, z, c=s, s=3, cmap="jet", vmin=0, vmax=vmax)
-        lost = len(rows) - len(keep)
-        ax.set_title("t = %.2f s%s" % (float(rows[0]["t"]), " (%d particles below the bedrock not shown)" % lost if lost else ""), fontsize=9)
-        ax.set_xlim(xlo, xhi); ax.set_ylim(zlo, zhi)
-        ax.set_aspect("equal"); ax.set_ylabel("z (m)")
-        ax.axvline(toe, color="gray", lw=0.5)
-    axes[-1].set_xlabel("x (m)")
-    fig.colorbar(sc, ax=axes, label="speed (m/s)", shrink=0.6)
-    fig.savefig(os.path.join(out, "velocity_field.png"), dpi=120)
-    rows = kept(load(snaps[-1]))
-    fig, ax = plt.subplots(figsize=(10, 3.2))
-    sc = ax.scatter([float(r["x"]) for r in rows], [float(r["z"]) for r in rows],
-                    c=[float(r["kappa"]) for r in rows], s=2, cmap="inferno_r")
-    ax.set_aspect("equal"); ax.set_xlabel("x (m)"); ax.set_ylabel("z (m)")
-    ax.set_xlim(xlo, xhi); ax.set_ylim(zlo, zhi)
-    ax.set_title("accumulated plastic shear strain at the end")
-    fig.colorbar(sc, ax=ax, label="kappa")
-    fig.tight_layout(); fig.savefig(os.path.join(out, "plastic_strain.png"), dpi=120)
-f = os.path.join(out, "impact_force.csv")
-if os.path.exists(f):
-    rows = load(f)
-    fig, ax = plt.subplots(figsize=(6, 3.4))
-    ax.plot([float(r["t"]) for r in rows], [float(r["f"]) / 1e3 for r in rows], label="|F|")
-    ax.plot([float(r["t"]) for r in rows], [float(r["fx"]) / 1e3 for r in rows], lw=0.7, label="Fx")
-    ax.axhline(3290, ls="--", color="gray", lw=1, label="paper, homogeneous peak")
-    ax.set_xlabel("t (s)"); ax.set_ylabel("impact force on the house (kN)")
-    ax.legend(fontsize=8); ax.grid(alpha=0.3)
-    fig.tight_layout(); fig.savefig(os.path.join(out, "impact_force.png"), dpi=130)
-)PY";
+/// Every scene value of the study.
+struct Inputs {
+  double dx = 0.6;
+  int boundary_layers = 4;
+  double side_wall_height = 3;
+  model::RockOptions rocks;
+  double rock_young = 10e9, rock_poisson = 0.25;
+  std::string library;
+  double house_density = 2400, house_young = 30e9, house_poisson = 0.2;
+  double dem_steps_per_contact = 250;
+  RunSettings run;
+};
 
-// The bedrock surface the bodies meet: ground, with the slip circle under the body.
-std::vector<Eigen::Vector2d> base_polyline(const model::Slope3D& slope, const model::SlidingBody& body) {
-  std::vector<Eigen::Vector2d> pts;
-  const auto& ground = slope.section.surface.points();
-  for (const auto& p : ground)
-    if (p.x() < body.x_entry()) pts.push_back(p);
-  const int n = 48;
-  for (int i = 0; i <= n; ++i) {
-    const double x = body.x_entry() + (body.x_exit() - body.x_entry()) * i / n;
-    pts.emplace_back(x, i == 0 || i == n ? slope.section.surface(x) : body.arc(x));
-  }
-  for (const auto& p : ground)
-    if (p.x() > body.x_exit()) pts.push_back(p);
-  return pts;
-}
-
-// Unit normal (x-z plane, pointing up into the soil) of the base segment nearest to p.
-Eigen::Vector3d base_normal(const std::vector<Eigen::Vector2d>& base, const Eigen::Vector3d& p) {
-  double best = 1e300;
-  Eigen::Vector3d n(0, 0, 1);
-  const Eigen::Vector2d q(p.x(), p.z());
-  for (std::size_t i = 0; i + 1 < base.size(); ++i) {
-    const Eigen::Vector2d a = base[i], b = base[i + 1], t = (b - a).normalized();
-    const double s = std::clamp((q - a).dot(b - a) / (b - a).squaredNorm(), 0.0, 1.0);
-    const double d = (q - (a + s * (b - a))).norm();
-    if (d < best) {
-      best = d;
-      n = Eigen::Vector3d(-t.y(), 0, t.x());
-    }
-  }
-  return n;
-}
-
-double tilt_deg(const Sim::Dem::Body& b) {
-  const auto r = dem::to_matrix(b.q);
-  const double c = std::clamp(static_cast<double>(r(2, 2)), -1.0, 1.0);
-  return std::acos(c) * 180.0 / M_PI;
-}
-
-int run(int argc, char** argv) {
-  auto scene = Scene::from_args(argc, argv, "slope_house", kDefaultScene);
-  [[maybe_unused]] const auto threads = limit_threads_from_env();  // SPHDEM_THREADS (TBB build)
-  const double dx = scene.get<double>("resolution.dx", 0.6);
+Inputs read_inputs(const io::Scene& scene) {
+  Inputs in;
+  in.dx = scene.get<double>("resolution.dx", 0.6);
   // Layers deep enough to cover the kernel support (2h = 3 dx) below the base.
-  const int boundary_layers = scene.get<int>("resolution.boundary_layers", 4);
-  const double side_wall_height = scene.get<double>("resolution.side_wall_height", 3.0);
-  const double t_end = scene.get<double>("time.end", 10.0);
-  const double t_settle = scene.get<double>("time.settle", 0.5);
-  const double settle_xi = scene.get<double>("time.settle_damping", 0.05);
-  const int frames = scene.get<int>("output.frames", 10);
-  const double force_interval = scene.get<double>("output.force_interval", 0.02);
-  model::RockOptions ro;
+  in.boundary_layers = scene.get<int>("resolution.boundary_layers", 4);
+  in.side_wall_height = scene.get<double>("resolution.side_wall_height", 3.0);
+  auto& ro = in.rocks;
   ro.content = scene.get<double>("rocks.content", 0.10);
   ro.seed = static_cast<std::uint64_t>(scene.get<int>("rocks.seed", 1));
   ro.size_min = scene.get<double>("rocks.size_min", 1.5);
@@ -163,182 +81,157 @@ int run(int argc, char** argv) {
   // The default body is thin (about 3 m deep) for 1.5-2.5 m rocks: a clearance of half a
   // coarse spacing leaves no room for 15 %, so the default is 0.1 m.
   ro.gap = scene.get<double>("rocks.gap", 0.1);
-  const double rock_young = scene.get<double>("rocks.young", 10e9);
-  const double rock_poisson = scene.get<double>("rocks.poisson", 0.25);
-  const std::string library = scene.get<std::string>("rocks.library", model::default_rock_dir().string());
-  const double house_density = scene.get<double>("house.density", 2400.0);
-  const double house_young = scene.get<double>("house.young", 30e9);
-  const double house_poisson = scene.get<double>("house.poisson", 0.2);
-  auto soil_p = soil_params(scene, kSoil, dx);
+  in.rock_young = scene.get<double>("rocks.young", 10e9);
+  in.rock_poisson = scene.get<double>("rocks.poisson", 0.25);
+  in.library = scene.get<std::string>("rocks.library", model::default_rock_dir().string());
+  in.house_density = scene.get<double>("house.density", 2400.0);
+  in.house_young = scene.get<double>("house.young", 30e9);
+  in.house_poisson = scene.get<double>("house.poisson", 0.2);
   // DEM sub-steps per Hertz contact time: 50 let rocks gain speed in rock-house impacts.
-  const double dem_steps_per_contact = scene.get<double>("numerics.dem_steps_per_contact", 250.0);
-  const auto contact = contact_settings(scene);
+  in.dem_steps_per_contact = scene.get<double>("numerics.dem_steps_per_contact", 250.0);
   // No spring: lower peaks and no spring-made ejections over the 31-run study (docs/results.md).
-  const auto coupling = coupling_settings(scene, true);
+  in.run = run_settings(scene, kSoil, in.dx, 10.0, 0.5, 10, 0.02, true);
   scene.reject_unknown();
-  if (!(dx > 0)) throw std::invalid_argument("resolution.dx must be > 0, got " + std::to_string(dx));
-  if (!(t_end > 0)) throw std::invalid_argument("time.end must be > 0");
+  if (!(in.dx > 0)) throw std::invalid_argument("resolution.dx must be > 0, got " + std::to_string(in.dx));
+  validate(in.run);
   if (!(ro.content >= 0 && ro.content <= 0.3))
     throw std::invalid_argument("rocks.content must be in [0, 0.3] (a fraction), got " + std::to_string(ro.content));
-  if (frames < 1) throw std::invalid_argument("output.frames must be >= 1");
+  if (!(in.dem_steps_per_contact >= 10))
+    throw std::invalid_argument("numerics.dem_steps_per_contact must be >= 10 (t_c / dt of the DEM sub-step)");
+  return in;
+}
 
-  // ---- model ------------------------------------------------------------------------------
-  model::Slope3D slope = model::default_paper_slope();
-  slope.house->density = house_density;
-  slope.soil_density = soil_p.density;
-  model::ParticleOptions po;
-  po.dx = dx;
-  po.boundary_layers = boundary_layers;
-  // Bedrock only where soil can go: from just behind the body to the end of the section.
-  {
-    const auto body = slope.body();
-    po.x_min = std::max(slope.section.surface.x_min(), body.x_entry() - 4 * dx);
-    po.x_max = slope.section.surface.x_max();
-  }
-  const model::RockLibrary lib = model::load_rock_library(library);
-  std::fprintf(stderr, "[slope_house] building the model (dx = %g m, rock content %g)\n", dx, ro.content);
-  const model::MixtureModel M = model::build_mixture(slope, lib, ro, po);
-  const auto base = base_polyline(slope, M.body);
-
-  Sim sim(soil_p, contact);
-  // With the spring (coupling.soil_gradient = false) its default is 0.1 E_soil dx: the
-  // coupling's own E_soil dx ejected soil between a rock and the house at 40-50 m/s.
-  coupling.apply(sim, 0.1 * soil_p.material.young * dx);
-  auto& soil = sim.soil();
-  std::vector<Point> pts, normals;
-  for (const auto& p : M.soil) pts.push_back(p);
-  soil.add_soil(pts);
-  pts.clear();
+/// Soil, bedrock and side-wall particles, and the free-slip end wall 25 m beyond the toe
+/// that keeps soil and rocks getting that far on the bedrock (the real ground goes on).
+void add_particles(Model& m, const model::MixtureModel& M, const std::vector<Eigen::Vector2d>& base, const Inputs& in) {
+  m.soil = M.soil;
   for (const auto& p : M.boundary) {
-    pts.push_back(p);
-    normals.push_back(base_normal(base, p));
+    m.bedrock.push_back(p);
+    m.bedrock_normals.push_back(model::nearest_segment_normal(base, p));
   }
-  soil.add_wall(pts, soil::kNoSlipWall, normals);
-  pts.clear();
-  normals.clear();
   for (const auto& p : M.walls) {
-    if (p.z() > slope.section.surface(p.x()) + side_wall_height) continue;  // soil never gets there
-    pts.push_back(p);
-    normals.push_back(Point(0, p.y() < 0 ? 1 : -1, 0));
+    if (p.z() > m.slope.section.surface(p.x()) + in.side_wall_height) continue;  // soil never gets there
+    m.sides.push_back(p);
+    m.side_normals.push_back(Point(0, p.y() < 0 ? 1 : -1, 0));
   }
-  if (!pts.empty()) soil.add_wall(pts, soil::kFreeSlipWall, normals);
-  // The model ends 25 m beyond the toe: a free-slip end wall keeps soil and rocks that get
-  // that far from falling off the bedrock (the real ground goes on).
-  const double x_end = slope.section.surface.x_max();
-  pts.clear();
-  for (int i = 0; i < boundary_layers; ++i)
-    for (double y = -(boundary_layers - 0.5) * dx; y < M.width + boundary_layers * dx; y += dx)
-      for (double z = -(boundary_layers - 0.5) * dx; z < side_wall_height; z += dx)
-        pts.emplace_back(x_end + (i + 0.5) * dx, y, z);
-  soil.add_wall(pts, soil::kFreeSlipWall, Point(-1, 0, 0));
+  const double x_end = m.slope.section.surface.x_max(), dx = in.dx;
+  const int n = in.boundary_layers;
+  for (int i = 0; i < n; ++i)
+    for (double y = -(n - 0.5) * dx; y < M.width + n * dx; y += dx)
+      for (double z = -(n - 0.5) * dx; z < in.side_wall_height; z += dx) m.end_wall.emplace_back(x_end + (i + 0.5) * dx, y, z);
+}
 
-  auto& dem = sim.dem();
-  const double r = 0.5 * dx;
-  auto add_part = [&](const model::RigidPart& part, double young, double poisson, bool building, const std::string& name) {
-    dem::BodySpec b;
-    b.name = name;
-    b.particles = part.fill;
-    b.particle_radius = r;
-    b.mass = part.props.mass;
-    b.com = part.props.centroid;
-    b.inertia = part.props.inertia;
-    b.young = young;
-    b.poisson = poisson;
-    b.building = building;
-    return dem.add_body(b);
-  };
+dem::BodySpec part_body(const model::RigidPart& part, double r, double young, double poisson, bool building,
+                        const std::string& name) {
+  dem::BodySpec b;
+  b.name = name;
+  b.particles = part.fill;
+  b.particle_radius = r;
+  b.mass = part.props.mass;
+  b.com = part.props.centroid;
+  b.inertia = part.props.inertia;
+  b.young = young;
+  b.poisson = poisson;
+  b.building = building;
+  return b;
+}
+
+/// Rocks and house as DEM bodies, the bedrock as DEM wall segments, end and side walls, and
+/// the DEM sub-step: t_c / numerics.dem_steps_per_contact of the stiffest likely contact (a
+/// light rock on the house at 10 m/s, particle against particle: R* = r / 2).
+void add_bodies(Model& m, const model::MixtureModel& M, const std::vector<Eigen::Vector2d>& base, const Inputs& in) {
+  const double r = 0.5 * in.dx;
   double rock_mass_min = 1e300;
   for (std::size_t k = 0; k < M.rocks.size(); ++k) {
-    add_part(M.rocks[k].part, rock_young, rock_poisson, false, "rock_" + std::to_string(k));
+    m.bodies.push_back(part_body(M.rocks[k].part, r, in.rock_young, in.rock_poisson, false, "rock_" + std::to_string(k)));
     rock_mass_min = std::min(rock_mass_min, M.rocks[k].part.props.mass);
   }
-  const int house_id = add_part(*M.house, house_young, house_poisson, true, "house");
+  m.house_id = static_cast<int>(m.bodies.size());
+  m.bodies.push_back(part_body(*M.house, r, in.house_young, in.house_poisson, true, "house"));
   for (std::size_t i = 0; i + 1 < base.size(); ++i) {
     const Eigen::Vector2d a = base[i], b = base[i + 1];
     const Eigen::Vector2d t = (b - a).normalized();
     const Eigen::Vector3d mid(0.5 * (a.x() + b.x()), 0.5 * M.width, 0.5 * (a.y() + b.y()));
-    dem.add_wall(Sim::Dem::Wall::make(mid, Eigen::Vector3d(-t.y(), 0, t.x()), 0.5 * (b - a).norm() + r,
-                                      0.5 * M.width + 4 * dx, Eigen::Vector3d(t.x(), 0, t.y())));
+    m.walls.push_back({mid, Eigen::Vector3d(-t.y(), 0, t.x()), 0.5 * (b - a).norm() + r, 0.5 * M.width + 4 * in.dx,
+                       Eigen::Vector3d(t.x(), 0, t.y())});
   }
-  dem.add_wall(Sim::Dem::Wall::make(Eigen::Vector3d(x_end, 0, 0), Eigen::Vector3d(-1, 0, 0)));
-  dem.add_wall(Sim::Dem::Wall::make(Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(0, 1, 0)));
-  dem.add_wall(Sim::Dem::Wall::make(Eigen::Vector3d(0, M.width, 0), Eigen::Vector3d(0, -1, 0)));
-
-  // DEM sub-step: t_c / numerics.dem_steps_per_contact (50) of the stiffest likely contact (a light rock on
-  // the house at 10 m/s, particle against particle: R* = r / 2).
-  const double e_house = 1.0 / ((1 - rock_poisson * rock_poisson) / rock_young +
-                                (1 - house_poisson * house_poisson) / house_young);
+  m.walls.push_back({Eigen::Vector3d(m.slope.section.surface.x_max(), 0, 0), Eigen::Vector3d(-1, 0, 0)});
+  m.walls.push_back({Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(0, 1, 0)});
+  m.walls.push_back({Eigen::Vector3d(0, M.width, 0), Eigen::Vector3d(0, -1, 0)});
+  const double e_house = 1.0 / ((1 - in.rock_poisson * in.rock_poisson) / in.rock_young +
+                                (1 - in.house_poisson * in.house_poisson) / in.house_young);
   const double m_light = std::min(rock_mass_min, M.house->props.mass);
-  const double tc = Contact::contact_time(e_house, 0.5 * r, 0.5 * m_light, 10.0);
-  if (!(dem_steps_per_contact >= 10))
-    throw std::invalid_argument("numerics.dem_steps_per_contact must be >= 10 (t_c / dt of the DEM sub-step)");
-  sim.set_dem_dt(tc / dem_steps_per_contact);
+  m.dem_dt = Contact::contact_time(e_house, 0.5 * r, 0.5 * m_light, 10.0) / in.dem_steps_per_contact;
+}
 
-  // ---- initial state: K0 stress, damped settling with the bodies held -----------------------
-  const double k0 = soil::k0_jaky<double>(soil_p.material.friction_deg);
-  soil::set_geostatic_stress(soil, [&](const Point& p) { return slope.section.surface(p.x()); }, k0);
-  const auto bodies0 = dem.bodies_host();
-  const long settle_steps =
-      settle(sim, t_settle, settle_xi, [&] { dem.set_bodies_host(bodies0); });  // rocks and house held in place
-  const double t0 = soil.time();
-  const double z_floor = bedrock_floor(sim);
-  std::fprintf(stderr, "[slope_house] settled in %ld steps; %d soil + %d boundary particles, %d bodies (%zu rocks)\n",
-               settle_steps, soil.soil_count(), soil.size() - soil.soil_count(), dem.n_bodies(), M.rocks.size());
+/// The paper's slope filled with soil and rocks (model::build_mixture), bedrock only where
+/// soil can go: from just behind the body to the end of the section.
+Model build_model(const Inputs& in, model::MixtureModel& M) {
+  Model m;
+  m.slope = model::default_paper_slope();
+  m.slope.house->density = in.house_density;
+  m.slope.soil_density = in.run.soil.density;
+  model::ParticleOptions po;
+  po.dx = in.dx;
+  po.boundary_layers = in.boundary_layers;
+  po.x_min = std::max(m.slope.section.surface.x_min(), m.slope.body().x_entry() - 4 * in.dx);
+  po.x_max = m.slope.section.surface.x_max();
+  const model::RockLibrary lib = model::load_rock_library(in.library);
+  std::fprintf(stderr, "[slope_house] building the model (dx = %g m, rock content %g)\n", in.dx, in.rocks.content);
+  M = model::build_mixture(m.slope, lib, in.rocks, po);
+  const auto base = model::bedrock_polyline(m.slope, M.body);
+  add_particles(m, M, base, in);
+  add_bodies(m, M, base, in);
+  // With the spring (coupling.soil_gradient = false) its default is 0.1 E_soil dx: the
+  // coupling's own E_soil dx ejected soil between a rock and the house at 40-50 m/s.
+  m.spring_default = 0.1 * in.run.soil.material.young * in.dx;
+  return m;
+}
 
-  // ---- run ----------------------------------------------------------------------------------
-  Summary summary(scene);
-  Frames out(scene);
-  out.write(sim, 0.0);
-  dem::ImpactRecorder<Sim::Dem> recorder(dem, force_interval);
-  io::CsvWriter force_csv(scene.path("impact_force.csv"), {"t", "fx", "fy", "fz", "f"});
-  io::CsvWriter series(scene.path("time_series.csv"), {"t", "front_x", "max_speed", "house_x", "house_tilt_deg", "escaped", "body_max_speed",
-                                                            "soil_speed_p99"});
-  std::size_t written = 0;
-  double vmax = 0, vmax_p99 = 0, next_series = 0;
-  const Eigen::Vector3d house_x0 = bodies0[house_id].x.template cast<double>();
-  const long steps = run_loop(sim, out, summary, "slope_house", t_end, frames, [&](double t, long step) {
-    recorder.sample(static_cast<double>(dem.time()));
-    flush_history(recorder, written, [&](const std::vector<double>& h) { force_csv.row({h[0] - t0, h[2], h[3], h[4], h[5]}); });
-    if (step % 10 == 0 || t >= next_series) vmax = std::max(vmax, max_speed(sim, z_floor));
-    if (t >= next_series) {
-      const auto b = dem.bodies_host()[house_id];
-      const double p99 = soil_speed_quantile(sim, 0.99, z_floor);
-      series.row({t, soil_front(sim, z_floor), max_speed(sim, z_floor), static_cast<double>(b.x.x()), tilt_deg(b),
-                  static_cast<double>(escaped_count(sim, z_floor)), body_max_speed(sim), p99});
-      vmax_p99 = std::max(vmax_p99, p99);
-      next_series += force_interval * 5;
-    }
-    return vmax;
-  });
-
-  const auto bodies = dem.bodies_host();
-  const auto peak = recorder.peak();
-  summary["peak_impact_force_n"] = peak.force;
-  summary["peak_impact_time_s"] = peak.time - t0;
-  const double front = soil_front(sim, z_floor);
-  summary["runout_m"] = front - slope.toe_x;
-  summary["front_x_m"] = front;
-  summary["escaped_particles"] = escaped_count(sim, z_floor);
+void report(io::Summary& summary, const Model& m, const model::MixtureModel& M, const Inputs& in, const Result& r) {
+  const auto& slope = m.slope;
+  summary["peak_impact_force_n"] = r.peak_force;
+  summary["peak_impact_time_s"] = r.peak_time;
+  summary["runout_m"] = r.front - slope.toe_x;
+  summary["front_x_m"] = r.front;
+  summary["escaped_particles"] = r.escaped;
   summary["toe_x_m"] = slope.toe_x;
-  summary["max_speed_mps"] = vmax;
-  summary["soil_speed_p99_max_mps"] = vmax_p99;
-  summary["house_displacement_m"] = (bodies[house_id].x.template cast<double>() - house_x0).norm();
-  summary["house_tilt_deg"] = tilt_deg(bodies[house_id]);
+  summary["max_speed_mps"] = r.max_speed;
+  summary["soil_speed_p99_max_mps"] = r.speed_p99_max;
+  summary["house_displacement_m"] = r.house_displacement;
+  summary["house_tilt_deg"] = r.house_tilt_deg;
   summary["house_mass_kg"] = M.house->props.mass;
-  summary["rock_content_target"] = ro.content;
+  summary["rock_content_target"] = in.rocks.content;
   summary["rock_content_achieved"] = M.content_mesh;
   summary["rock_content_particles"] = M.content_particles;
   summary["rocks"] = M.rocks.size();
   summary["body_volume_m3"] = M.body_volume;
   summary["slope_width_m"] = M.width;
-  summary["house_box_m"] = {slope.house_box().lo.x(), slope.house_box().lo.y(), slope.house_box().lo.z(),
-                            slope.house_box().hi.x(), slope.house_box().hi.y(), slope.house_box().hi.z()};
+  const auto hb = slope.house_box();
+  summary["house_box_m"] = {hb.lo.x(), hb.lo.y(), hb.lo.z(), hb.hi.x(), hb.hi.y(), hb.hi.z()};
   summary["factor_of_safety"] = slope.factor_of_safety();
-  write_run_keys(summary, sim, steps, settle_steps, t_end);
+  write_run_keys(summary, r.stats);
+}
+
+int run(int argc, char** argv) {
+  const auto scene = io::Scene::from_args(argc, argv, "slope_house", kDefaultScene);
+  const BackendScope backend;  // SPHDEM_THREADS (TBB build)
+  const Inputs in = read_inputs(scene);
+  model::MixtureModel M;
+  const Model m = build_model(in, M);
+  io::Summary summary(scene);
+  const Result r = simulate_study(m, in.run, [&](double t, long steps) {
+    summary["simulated_s"] = t;
+    summary["steps"] = steps;
+    summary.write();  // partial results survive a killed run
+  });
+  report(summary, m, M, in, r);
   summary.write();
-  io::run_python_code(kPlot, scene.path("plot_slope_house.py"), {scene.out_dir(), std::to_string(slope.toe_x), std::to_string(x_end), std::to_string(z_floor)});
+  const double x_end = m.slope.section.surface.x_max();
+  io::run_plot_script((std::filesystem::path(kExampleDir) / "plot_slope_house.py").string(), scene.out_dir(),
+                      {scene.out_dir(), std::to_string(m.slope.toe_x), std::to_string(x_end), std::to_string(r.z_floor)});
   std::printf("slope_house: peak impact force %.4g kN at t = %.3g s, runout %.3g m beyond the toe, max speed %.3g m/s\n",
-              peak.force / 1e3, peak.time - t0, front - slope.toe_x, vmax);
+              r.peak_force / 1e3, r.peak_time, r.front - m.slope.toe_x, r.max_speed);
   return 0;
 }
 

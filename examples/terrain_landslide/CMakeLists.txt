@@ -1,8 +1,10 @@
+# terrain_landslide.cpp: scene, model and report (host, g++); simulate.hpp: the simulation,
+# the same code instantiated once per backend (simulate_tbb.cpp, simulate_cuda.cu).
+set(TL_DEFS SPHDEM_DATA_DIR="${PROJECT_SOURCE_DIR}/data" SPHDEM_EXAMPLE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 if(TARGET sphdem::io AND TARGET sphdem::tbb)
-  add_executable(terrain_landslide terrain_landslide.cpp)
+  add_executable(terrain_landslide terrain_landslide.cpp simulate_tbb.cpp ../common/backend_tbb.cpp)
   target_link_libraries(terrain_landslide PRIVATE sphdem::io sphdem::tbb sphdem_project_options)
-  target_compile_definitions(terrain_landslide PRIVATE SPHDEM_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
-                             SPHDEM_EXAMPLE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+  target_compile_definitions(terrain_landslide PRIVATE ${TL_DEFS})
   if(COMMAND sphdem_add_smoke_test)
     sphdem_add_smoke_test(NAME terrain_landslide DRIVER terrain_landslide
       ARGS --set resolution.dx=20 --set time.end=0.3 --set time.settle=0.05
@@ -13,12 +15,10 @@ if(TARGET sphdem::io AND TARGET sphdem::tbb)
   endif()
 endif()
 # The same driver on exec::Cuda, built where nvcc is found; runs on the GPU machine.
-# landslide_host.cpp: the scene and summary, compiled by g++ (toml++ does not compile
-# under nvcc). No smoke test: CI has no GPU.
+# No smoke test: CI has no GPU.
 if(TARGET sphdem::io AND SPHDEM_HAVE_CUDA)
-  add_executable(terrain_landslide_cuda terrain_landslide_cuda.cu ../common/landslide_host.cpp)
+  add_executable(terrain_landslide_cuda terrain_landslide.cpp simulate_cuda.cu ../common/backend_cuda.cu)
   target_link_libraries(terrain_landslide_cuda PRIVATE sphdem::io sphdem::cuda sphdem_project_options)
   target_compile_features(terrain_landslide_cuda PRIVATE cxx_std_17 cuda_std_17)
-  target_compile_definitions(terrain_landslide_cuda PRIVATE SPHDEM_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
-                             SPHDEM_EXAMPLE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+  target_compile_definitions(terrain_landslide_cuda PRIVATE ${TL_DEFS})
 endif()

@@ -74,6 +74,17 @@ struct BodyState {
   int fixed = 0, building = 0;
 };
 
+/// Stops a body: no velocity, angular momentum or angular velocity, in the state and in the
+/// velocities the next contact sweep uses (settling removes a body's kinetic energy so).
+template <class Real>
+SPHDEM_INLINE void bring_to_rest(BodyState<Real>& b) {
+  b.v.setZero();
+  b.l.setZero();
+  b.omega.setZero();
+  b.v_sweep.setZero();
+  b.omega_sweep.setZero();
+}
+
 /// omega = R I_body^-1 R^T L.
 template <class Real>
 SPHDEM_INLINE Vec<Real, 3> angular_velocity(const Quat<Real>& q, const Mat<Real, 3>& inv_i, const Vec<Real, 3>& l) {

@@ -34,9 +34,26 @@ class CsvWriter {
     std::fflush(file_);
   }
 
+  /// A row of cells already formatted (text columns, or a number format of one's own).
+  void row_text(const std::vector<std::string>& cells) {
+    if (cells.size() != columns_)
+      throw std::logic_error("CsvWriter::row_text: " + std::to_string(cells.size()) + " cells for " +
+                             std::to_string(columns_) + " columns");
+    for (std::size_t i = 0; i < cells.size(); ++i) std::fprintf(file_, "%s%s", i ? "," : "", cells[i].c_str());
+    std::fprintf(file_, "\n");
+    std::fflush(file_);
+  }
+
  private:
   std::FILE* file_ = nullptr;
   std::size_t columns_;
 };
+
+/// `value` printed with the printf format `fmt` (one number conversion, e.g. "%.3f").
+inline std::string format_number(const char* fmt, double value) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, fmt, value);
+  return buf;
+}
 
 }  // namespace sphdem::io

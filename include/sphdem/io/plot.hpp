@@ -4,6 +4,8 @@
 /// Plotting is optional: without it a run still writes all its data.
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
+#include <system_error>
 #include <string>
 #include <vector>
 
@@ -50,22 +52,20 @@ inline bool run_python(const std::string& script, const std::vector<std::string>
   return rc == 0;
 }
 
-}  // namespace sphdem::io
-
-namespace sphdem::io {
-
-/// Writes `code` to `script_path` (kept beside the data so the plot can be
-/// redrawn later) and runs it with `args`.
-inline bool run_python_code(const std::string& code, const std::string& script_path,
+/// Copies the plot script `source` (a .py file beside the driver's source) into `out_dir`,
+/// so the plot can be redrawn from the data later, and runs the copy with `args`.
+inline bool run_plot_script(const std::string& source, const std::string& out_dir,
                             const std::vector<std::string>& args) {
-  if (std::FILE* f = std::fopen(script_path.c_str(), "w")) {
-    std::fputs(code.c_str(), f);
-    std::fclose(f);
-  } else {
-    std::fprintf(stderr, "note: cannot write plot script %s\n", script_path.c_str());
+  namespace fs = std::filesystem;
+  const fs::path copy = fs::path(out_dir) / fs::path(source).filename();
+  std::error_code ec;
+  fs::copy_file(source, copy, fs::copy_options::overwrite_existing, ec);
+  if (ec) {
+    std::fprintf(stderr, "note: cannot copy plot script %s to %s (%s); skipping the plot\n", source.c_str(),
+                 out_dir.c_str(), ec.message().c_str());
     return false;
   }
-  return run_python(script_path, args);
+  return run_python(copy.string(), args);
 }
 
 }  // namespace sphdem::io

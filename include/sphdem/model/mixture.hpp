@@ -218,12 +218,14 @@ inline std::vector<DrawnRock> draw_rocks_longest(double target, double dmin, dou
                               std::to_string(target) + " m3");
 }
 
+}  // namespace detail
+
+/// Radius of the sphere about `c` that holds every vertex of `m`.
 inline double bounding_radius(const geometry::TriangleMesh& m, const Eigen::Vector3d& c) {
   double r = 0;
   for (const auto& v : m.vertices) r = std::max(r, (v - c).norm());
   return r;
 }
-}  // namespace detail
 
 /// Places rocks in the body: a random sphere centre where a sphere of the rock's size fits
 /// (clear of the body's surfaces and the other rocks' spheres by `gap`), then a random library
@@ -316,7 +318,7 @@ std::vector<RockInstance> place_rocks(const Body& body, const RockLibrary& lib, 
         geometry::TriangleMesh m = sh.mesh;
         const Eigen::Matrix3d R = rot.toRotationMatrix();
         for (auto& v : m.vertices) v = c + scale * (R * (v - sh.props.centroid));
-        const double rb = detail::bounding_radius(m, c);
+        const double rb = bounding_radius(m, c);
         if (!valid(m, c, rb)) continue;
         Eigen::Vector3d shift = Eigen::Vector3d::Zero();
         const double v_mesh = geometry::mass_properties(m).volume;

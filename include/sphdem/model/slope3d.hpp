@@ -3,13 +3,15 @@
 /// \brief A 2D slope section extruded over a width, its sliding body (the soil above a slip
 /// circle), the house at the toe, and the paper's default slope. Coordinates: x along the
 /// section, y across the width (0..width), z up (the section's y).
-#include "sphdem/geometry/mesh.hpp"
-#include "sphdem/model/bishop.hpp"
-#include "sphdem/model/slope_profile.hpp"
-
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <optional>
+#include <vector>
+
+#include "sphdem/geometry/mesh.hpp"
+#include "sphdem/model/bishop.hpp"
+#include "sphdem/model/slope_profile.hpp"
 
 namespace sphdem::model {
 
@@ -224,6 +226,41 @@ inline Slope3D default_paper_slope(double end_length = 0) {
   s.house = HouseSpec{};
   s.soil_density = 2000;
   return s;
+}
+
+/// The bedrock surface the bodies meet (x-z section): the ground, with the slip circle
+/// (48 chords) under the body.
+inline std::vector<Eigen::Vector2d> bedrock_polyline(const Slope3D& slope, const SlidingBody& body) {
+  std::vector<Eigen::Vector2d> pts;
+  const auto& ground = slope.section.surface.points();
+  for (const auto& p : ground)
+    if (p.x() < body.x_entry()) pts.push_back(p);
+  const int n = 48;
+  for (int i = 0; i <= n; ++i) {
+    const double x = body.x_entry() + (body.x_exit() - body.x_entry()) * i / n;
+    pts.emplace_back(x, i == 0 || i == n ? slope.section.surface(x) : body.arc(x));
+  }
+  for (const auto& p : ground)
+    if (p.x() > body.x_exit()) pts.push_back(p);
+  return pts;
+}
+
+/// Unit normal (x-z plane, to the left of the polyline's direction: up into the soil for a
+/// surface drawn along +x) of the segment of `section` nearest to p.
+inline Eigen::Vector3d nearest_segment_normal(const std::vector<Eigen::Vector2d>& section, const Eigen::Vector3d& p) {
+  double best = 1e300;
+  Eigen::Vector3d n(0, 0, 1);
+  const Eigen::Vector2d q(p.x(), p.z());
+  for (std::size_t i = 0; i + 1 < section.size(); ++i) {
+    const Eigen::Vector2d a = section[i], b = section[i + 1], t = (b - a).normalized();
+    const double s = std::clamp((q - a).dot(b - a) / (b - a).squaredNorm(), 0.0, 1.0);
+    const double d = (q - (a + s * (b - a))).norm();
+    if (d < best) {
+      best = d;
+      n = Eigen::Vector3d(-t.y(), 0, t.x());
+    }
+  }
+  return n;
 }
 
 }  // namespace sphdem::model

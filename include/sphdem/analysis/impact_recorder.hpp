@@ -1,23 +1,22 @@
 #pragma once
 /// \file
 /// \brief Impact force history F(t) = sum_k m_k dv_k/dt of every body marked `building`.
+/// An observer: it computes and keeps the history; writing it is the driver's (io/).
 #include <Eigen/Core>
-#include <memory>
+#include <cstddef>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
-#include "sphdem/io/csv.hpp"
-
-namespace sphdem::dem {
+namespace sphdem::analysis {
 
 /// \brief Samples the impact force of building bodies every `interval` seconds.
 ///
-/// The value written is the mean force over the interval, impulse / interval, where the
+/// The value kept is the mean force over the interval, impulse / interval, where the
 /// impulse is accumulated from the integrator's own kicks: for a free body it equals
-/// M (V(t) - V(t - interval)) exactly, i.e. sum_k m_k dv_k/dt averaged (method.md section 4),
+/// M (V(t) - V(t - interval)) exactly, i.e. sum_k m_k dv_k/dt averaged (docs/theory/dem.md),
 /// gravity included; for a fixed building it is the contact + soil force that holds it.
-/// The CSV has one row per sample and building: t, body, fx, fy, fz, f.
+/// One history row per sample and building: t, body, fx, fy, fz, f.
 template <class System>
 class ImpactRecorder {
  public:
@@ -27,20 +26,17 @@ class ImpactRecorder {
     Eigen::Vector3d vector = Eigen::Vector3d::Zero();
   };
 
-  /// `csv_path` empty: no file, peaks only.
-  ImpactRecorder(System& system, double interval, const std::string& csv_path = "")
-      : system_(&system), interval_(interval) {
+  ImpactRecorder(System& system, double interval) : system_(&system), interval_(interval) {
     if (!(interval > 0)) throw std::invalid_argument("ImpactRecorder: interval must be > 0 s, got " + std::to_string(interval));
     const auto bodies = system.bodies_host();
     for (std::size_t b = 0; b < bodies.size(); ++b)
       if (bodies[b].building) ids_.push_back(static_cast<int>(b));
     peaks_.resize(ids_.size());
-    if (!csv_path.empty()) csv_ = std::make_unique<io::CsvWriter>(csv_path, std::vector<std::string>{"t", "body", "fx", "fy", "fz", "f"});
     last_ = static_cast<double>(system.time());
     system.reset_impulses();
   }
 
-  /// Call after each step with the current time; writes when an interval has elapsed.
+  /// Call after each step with the current time; samples when an interval has elapsed.
   void sample(double t) {
     if (t - last_ < interval_ * (1 - 1e-9)) return;
     const auto bodies = system_->bodies_host();
@@ -48,7 +44,6 @@ class ImpactRecorder {
     for (std::size_t k = 0; k < ids_.size(); ++k) {
       const Eigen::Vector3d f = bodies[ids_[k]].impulse.template cast<double>() / span;
       const double mag = f.norm();
-      if (csv_) csv_->row({t, static_cast<double>(ids_[k]), f.x(), f.y(), f.z(), mag});
       if (mag > peaks_[k].force) peaks_[k] = {mag, t, f};
       history_.push_back({t, static_cast<double>(ids_[k]), f.x(), f.y(), f.z(), mag});
     }
@@ -65,8 +60,22 @@ class ImpactRecorder {
       if (q.force > p.force) p = q;
     return p;
   }
-  /// Rows written so far (t, body, fx, fy, fz, f).
+  /// Rows sampled so far (t, body, fx, fy, fz, f).
   const std::vector<std::vector<double>>& history() const { return history_; }
+
+  /// Passes the rows added since `cursor` to `row` and moves the cursor past them.
+  template <class Row>
+  void for_each_new(std::size_t& cursor, Row&& row) const {
+    for (; cursor < history_.size(); ++cursor) row(history_[cursor]);
+  }
+
+  /// The (t, |F|) history of one body.
+  std::vector<std::pair<double, double>> series(int body, double t_offset = 0) const {
+    std::vector<std::pair<double, double>> s;
+    for (const auto& h : history_)
+      if (static_cast<int>(h[1]) == body) s.emplace_back(h[0] - t_offset, h[5]);
+    return s;
+  }
 
  private:
   System* system_;
@@ -75,7 +84,6 @@ class ImpactRecorder {
   std::vector<int> ids_;
   std::vector<Peak> peaks_;
   std::vector<std::vector<double>> history_;
-  std::unique_ptr<io::CsvWriter> csv_;
 };
 
-}  // namespace sphdem::dem
+}  // namespace sphdem::analysis

@@ -1,0 +1,97 @@
+#pragma once
+// The scene keys the landslide studies share, and the summary keys every study ends with.
+// Host only (io::Scene parses with toml++, which nvcc does not compile).
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "backend.hpp"
+#include "landslide_types.hpp"
+#include "sphdem/io/scene.hpp"
+#include "sphdem/io/summary.hpp"
+
+namespace landslide {
+
+inline SoilParams soil_params(const io::Scene& s, const SoilDefaults& d, double dx) {
+  SoilParams p;
+  p.density = s.get<double>("material.density", d.density);
+  p.dx = dx;
+  p.material.young = s.get<double>("material.young", d.young);
+  p.material.poisson = s.get<double>("material.poisson", d.poisson);
+  p.material.cohesion = s.get<double>("material.cohesion", d.cohesion);
+  p.material.friction_deg = s.get<double>("material.friction_deg", d.friction_deg);
+  p.material.dilatancy_deg = s.get<double>("material.dilatancy_deg", d.dilatancy_deg);
+  p.material.max_dilation = s.get<double>("material.max_dilation", p.material.max_dilation);
+  p.material.softening.cohesion_residual = s.get<double>("material.cohesion_residual", d.cohesion_residual);
+  p.material.softening.friction_residual_deg = s.get<double>("material.friction_residual_deg", d.friction_residual_deg);
+  p.material.softening.eta_c = s.get<double>("material.softening_eta_c", d.eta_c);
+  p.material.softening.eta_phi = s.get<double>("material.softening_eta_phi", d.eta_phi);
+  p.visc_alpha = s.get<double>("numerics.visc_alpha", 0.1);
+  p.wall_repulsion = s.get<double>("numerics.wall_repulsion", p.wall_repulsion);
+  p.wall_repulsion_range = s.get<double>("numerics.wall_repulsion_range", p.wall_repulsion_range);
+  p.cfl = s.get<double>("numerics.cfl", 0.2);
+  p.h_over_dx = s.get<double>("numerics.h_over_dx", 1.5);
+  return p;
+}
+
+inline dem::ContactSettings contact_settings(const io::Scene& s) {
+  dem::ContactSettings c;
+  c.restitution = s.get<double>("contact.restitution", 0.5);
+  c.friction = s.get<double>("contact.friction", 0.35);
+  c.validate();
+  return c;
+}
+
+inline CouplingChoice coupling_settings(const io::Scene& s, bool soil_gradient_default) {
+  CouplingChoice c;
+  c.soil_gradient = s.get<bool>("coupling.soil_gradient", soil_gradient_default);
+  c.interface_stiffness = s.get<double>("coupling.interface_stiffness", c.soil_gradient ? 0.0 : -1.0);
+  if (!std::isfinite(c.interface_stiffness)) throw std::invalid_argument("coupling.interface_stiffness must be finite");
+  if (!c.soil_gradient && c.interface_stiffness == 0)
+    throw std::invalid_argument(
+        "coupling.interface_stiffness = 0 with coupling.soil_gradient = false leaves nothing to hold the soil "
+        "off the bodies; set a stiffness (N/m) or soil_gradient = true");
+  return c;
+}
+
+/// time.*, output.* and the soil, contact and coupling keys; the soil's dx is `dx`.
+inline RunSettings run_settings(const io::Scene& s, const SoilDefaults& d, double dx, double t_end, double t_settle,
+                                int frames, double force_interval, bool soil_gradient_default) {
+  RunSettings r;
+  r.t_end = s.get<double>("time.end", t_end);
+  r.t_settle = s.get<double>("time.settle", t_settle);
+  r.settle_xi = s.get<double>("time.settle_damping", 0.05);
+  r.frames = s.get<int>("output.frames", frames);
+  r.force_interval = s.get<double>("output.force_interval", force_interval);
+  r.soil = soil_params(s, d, dx);
+  r.contact = contact_settings(s);
+  r.coupling = coupling_settings(s, soil_gradient_default);
+  r.out_dir = s.out_dir();
+  return r;
+}
+
+/// Checks run_settings' values (after Scene::reject_unknown, so a misspelt key is named first).
+inline void validate(const RunSettings& r) {
+  if (!(r.t_end > 0)) throw std::invalid_argument("time.end must be > 0");
+  if (r.frames < 1) throw std::invalid_argument("output.frames must be >= 1");
+}
+
+/// The keys every study's summary.json ends with: sizes, steps, backend, wall time and
+/// the throughput (particle-steps per second of the time loop, settling left out).
+inline void write_run_keys(io::Summary& summary, const RunStats& r) {
+  summary["particles"] = r.particles;
+  summary["soil_particles"] = r.soil_particles;
+  summary["boundary_particles"] = r.boundary_particles;
+  summary["dem_particles"] = r.dem_particles;
+  summary["steps"] = r.steps;
+  summary["settle_steps"] = r.settle_steps;
+  summary["dem_substep_s"] = r.dem_substep_s;
+  summary["simulated_s"] = r.simulated_s;
+  summary["backend"] = r.backend;
+  summary["device"] = BackendScope::device_name();
+  summary["scalar"] = "double";
+  summary["wall_s"] = r.loop_wall_s;
+  summary["particle_steps_per_s"] = r.loop_wall_s > 0 ? static_cast<double>(r.particles) * r.steps / r.loop_wall_s : 0.0;
+}
+
+}  // namespace landslide

@@ -1,0 +1,91 @@
+#pragma once
+// The time control the landslide studies share: damped settling, then the time loop with
+// frames, checkpoints and progress. Templated on the solver (any backend); nvcc-safe.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "landslide_types.hpp"
+#include "sphdem/io/particle_frames.hpp"
+#include "sphdem/io/progress.hpp"
+
+namespace landslide {
+
+/// Damped settling of the soil for `t_settle` s of simulated time with damping ratio `xi`;
+/// `hold()` runs after each step (puts the bodies back, removes their kinetic energy).
+/// Then the damping goes, the soil velocities are zeroed and the grid is rebuilt.
+/// Returns the number of steps.
+template <class S, class Hold>
+long settle(S& sim, double t_settle, double xi, Hold&& hold) {
+  using Exec = typename S::exec_type;
+  auto& soil = sim.soil();
+  soil.params().damping = xi;
+  long steps = 0;
+  while (soil.time() < t_settle) {
+    sim.step(sim.stable_dt());
+    hold();
+    ++steps;
+  }
+  soil.params().damping = 0;
+  Exec::fill(soil.v(), Point(Point::Zero()));
+  soil.invalidate_grid();
+  return steps;
+}
+
+/// The time loop of a study: `t_end` s from now, steps of the stable dt (the last one cut to
+/// end on t_end). After each step `on_step(t, steps)` records what the driver wants (t from
+/// the start of the loop) and returns a speed that must stay finite (the run stops with an
+/// error when it is not). `frames` frames at equal intervals, each followed by
+/// `checkpoint(t, steps)` (the driver rewrites summary.json, so a killed run keeps what it
+/// wrote); progress and an estimate of the time left on stderr. Returns the number of steps
+/// and sets `wall_s` to the loop's wall time.
+template <class S, class OnStep, class Checkpoint>
+long run_loop(S& sim, io::ParticleFrames<S>& out, const std::string& label, double t_end, int frames,
+              OnStep&& on_step, Checkpoint&& checkpoint, double& wall_s) {
+  const auto start = std::chrono::steady_clock::now();
+  auto& soil = sim.soil();
+  const double t0 = soil.time();
+  io::Progress progress(t_end, label);
+  double next_frame = t_end / frames;
+  long steps = 0;
+  while (soil.time() - t0 < t_end * (1 - 1e-9)) {
+    const double dt = std::min<double>(sim.stable_dt(), t0 + t_end - soil.time());
+    sim.step(dt);
+    ++steps;
+    const double t = soil.time() - t0;
+    const double speed = on_step(t, steps);
+    if (t >= next_frame * (1 - 1e-9)) {
+      out.write(sim, t);
+      next_frame += t_end / frames;
+      checkpoint(t, steps);
+    }
+    progress.update(t, steps);
+    if (!std::isfinite(speed))
+      throw std::runtime_error("the run became unstable (non-finite speed) at t = " + std::to_string(t));
+  }
+  progress.update(t_end, steps, true);
+  wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return steps;
+}
+
+/// The sizes and backend of a run.
+template <class S>
+RunStats run_stats(S& sim, long steps, long settle_steps, double t_end, double loop_wall_s) {
+  auto& soil = sim.soil();
+  RunStats r;
+  r.particles = soil.size() + sim.dem().n_particles();
+  r.soil_particles = soil.soil_count();
+  r.boundary_particles = soil.size() - soil.soil_count();
+  r.dem_particles = sim.dem().n_particles();
+  r.steps = steps;
+  r.settle_steps = settle_steps;
+  r.dem_substep_s = sim.dem_dt();
+  r.simulated_s = t_end;
+  r.loop_wall_s = loop_wall_s;
+  r.backend = S::exec_type::name;
+  return r;
+}
+
+}  // namespace landslide

@@ -1,0 +1,69 @@
+#pragma once
+// The solver of the landslide studies (slope_house, terrain_landslide) and the settings
+// that pass from a driver's host part (scene, model) to its simulate<Exec> part. No
+// toml++ here: nvcc compiles this for the CUDA drivers.
+#include <stdexcept>
+#include <string>
+
+#include "sphdem/coupling/solver.hpp"
+#include "sphdem/dem/hertz_mindlin.hpp"
+#include "sphdem/kernel/kernels.hpp"
+#include "sphdem/soil/drucker_prager.hpp"
+#include "sphdem/soil/softening.hpp"
+
+namespace landslide {
+
+using namespace sphdem;
+using Real = double;
+using Kernel = kernel::WendlandC2<3, Real>;
+using Material = soil::DruckerPrager<soil::softening::Exponential>;
+using Contact = dem::HertzMindlin<dem::damping::Tsuji>;
+template <class Exec>
+using Sim = sphdem::Solver<Kernel, Material, Contact, Exec, Real, 3>;
+using SoilParams = soil::SoilParams<Real, 3, Material>;
+using Point = Vec<Real, 3>;
+
+/// Soil defaults of one study (the paper prints no Table 2; docs/results.md says why each).
+struct SoilDefaults {
+  double density, young, poisson, cohesion, friction_deg, dilatancy_deg;
+  double cohesion_residual, friction_residual_deg, eta_c, eta_phi;
+};
+
+/// The soil-body interface (docs/theory/dem.md, section 5). Either the bodies enter the soil's
+/// velocity gradient and continuity (`coupling.soil_gradient = true`) and no spring acts
+/// (`coupling.interface_stiffness` defaults to 0): soil pushed against a body is compressed and
+/// pushes back with its own stiffness, which the soil's time step already covers; or an
+/// interface spring holds the soil off the bodies (`soil_gradient = false`). Each study picks
+/// the default that gave it fewer ejected particles (docs/results.md).
+struct CouplingChoice {
+  bool soil_gradient = true;
+  double interface_stiffness = 0;  // N/m; < 0: the driver's spring default
+
+  template <class S>
+  void apply(S& sim, double spring_default) const {
+    sim.coupling().params().soil_gradient = soil_gradient;
+    sim.coupling().params().interface_stiffness = interface_stiffness >= 0 ? interface_stiffness : spring_default;
+  }
+};
+
+/// The run settings every study shares.
+struct RunSettings {
+  SoilParams soil;
+  dem::ContactSettings contact;
+  CouplingChoice coupling;
+  double t_end = 0, t_settle = 0, settle_xi = 0;
+  int frames = 1;
+  double force_interval = 0;
+  std::string out_dir;
+};
+
+/// Sizes, steps and backend of a run, for summary.json.
+struct RunStats {
+  long particles = 0, soil_particles = 0, boundary_particles = 0, dem_particles = 0;
+  long steps = 0, settle_steps = 0;
+  double dem_substep_s = 0, simulated_s = 0;
+  double loop_wall_s = 0;  ///< wall time of the time loop (settling left out)
+  std::string backend;
+};
+
+}  // namespace landslide

@@ -1,0 +1,121 @@
+#pragma once
+// Study 1's simulation, the same code on every backend: simulate<Exec>() builds the solver
+// from the model, settles the soil with the bodies held, runs the time loop with the
+// observers and writes the frames and time series. Instantiated in simulate_tbb.cpp and
+// simulate_cuda.cu.
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "../common/landslide_run.hpp"
+#include "study.hpp"
+#include "sphdem/analysis/body_motion.hpp"
+#include "sphdem/analysis/impact_recorder.hpp"
+#include "sphdem/analysis/soil_observables.hpp"
+#include "sphdem/io/csv.hpp"
+#include "sphdem/soil/initial_stress.hpp"
+
+namespace slope_house {
+
+template <class S>
+void build(S& sim, const Model& m, const RunSettings& s) {
+  s.coupling.apply(sim, m.spring_default);
+  auto& soil = sim.soil();
+  soil.add_soil(m.soil);
+  soil.add_wall(m.bedrock, soil::kNoSlipWall, m.bedrock_normals);
+  if (!m.sides.empty()) soil.add_wall(m.sides, soil::kFreeSlipWall, m.side_normals);
+  soil.add_wall(m.end_wall, soil::kFreeSlipWall, Point(-1, 0, 0));
+  auto& dem = sim.dem();
+  for (const auto& b : m.bodies) dem.add_body(b);
+  for (const auto& w : m.walls) dem.add_wall(S::Dem::Wall::make(w.origin, w.normal, w.half_u, w.half_w, w.u));
+  sim.set_dem_dt(m.dem_dt);
+}
+
+/// Time series of the run and the peaks they see.
+template <class S>
+class Observers {
+ public:
+  Observers(S& sim, const Model& m, const RunSettings& s, double z_floor, const Eigen::Vector3d& house_x0)
+      : sim_(sim), m_(m), t0_(sim.soil().time()), z_floor_(z_floor), interval_(s.force_interval), house_x0_(house_x0),
+        recorder_(sim.dem(), s.force_interval),
+        force_csv_(path(s, "impact_force.csv"), {"t", "fx", "fy", "fz", "f"}),
+        series_(path(s, "time_series.csv"),
+                {"t", "front_x", "max_speed", "house_x", "house_tilt_deg", "escaped", "body_max_speed", "soil_speed_p99"}) {}
+
+  double on_step(double t, long step) {
+    recorder_.sample(static_cast<double>(sim_.dem().time()));
+    recorder_.for_each_new(written_, [&](const std::vector<double>& h) { force_csv_.row({h[0] - t0_, h[2], h[3], h[4], h[5]}); });
+    if (step % 10 == 0 || t >= next_series_) vmax_ = std::max(vmax_, analysis::max_speed(sim_, z_floor_));
+    if (t >= next_series_) {
+      const auto b = sim_.dem().bodies_host()[m_.house_id];
+      const double p99 = analysis::soil_speed_quantile(sim_, 0.99, z_floor_);
+      series_.row({t, analysis::soil_front_x(sim_, z_floor_), analysis::max_speed(sim_, z_floor_),
+                   static_cast<double>(b.x.x()), analysis::tilt_from_vertical_deg(b),
+                   static_cast<double>(analysis::escaped_count(sim_, z_floor_)), analysis::body_max_speed(sim_), p99});
+      vmax_p99_ = std::max(vmax_p99_, p99);
+      next_series_ += interval_ * 5;
+    }
+    return vmax_;
+  }
+
+  Result finish() {
+    Result r;
+    const auto bodies = sim_.dem().bodies_host();
+    const auto peak = recorder_.peak();
+    r.peak_force = peak.force;
+    r.peak_time = peak.time - t0_;
+    r.front = analysis::soil_front_x(sim_, z_floor_);
+    r.escaped = analysis::escaped_count(sim_, z_floor_);
+    r.max_speed = vmax_;
+    r.speed_p99_max = vmax_p99_;
+    r.house_displacement = (bodies[m_.house_id].x.template cast<double>() - house_x0_).norm();
+    r.house_tilt_deg = analysis::tilt_from_vertical_deg(bodies[m_.house_id]);
+    r.z_floor = z_floor_;
+    return r;
+  }
+
+ private:
+  static std::string path(const RunSettings& s, const char* file) {
+    return (std::filesystem::path(s.out_dir) / file).string();
+  }
+
+  S& sim_;
+  const Model& m_;
+  double t0_, z_floor_, interval_;
+  Eigen::Vector3d house_x0_;
+  analysis::ImpactRecorder<typename S::Dem> recorder_;
+  io::CsvWriter force_csv_, series_;
+  std::size_t written_ = 0;
+  double vmax_ = 0, vmax_p99_ = 0, next_series_ = 0;
+};
+
+template <class Exec>
+Result simulate(const Model& m, const RunSettings& s, const Checkpoint& checkpoint) {
+  using S = Sim<Exec>;
+  S sim(s.soil, s.contact);
+  build(sim, m, s);
+  // K0 stress, damped settling with the rocks and the house held in place.
+  const double k0 = soil::k0_jaky<double>(s.soil.material.friction_deg);
+  soil::set_geostatic_stress(sim.soil(), [&](const Point& p) { return m.slope.section.surface(p.x()); }, k0);
+  const auto bodies0 = sim.dem().bodies_host();
+  const long settle_steps = settle(sim, s.t_settle, s.settle_xi, [&] { sim.dem().set_bodies_host(bodies0); });
+  const double z_floor = analysis::bedrock_floor(sim);
+  auto& soil = sim.soil();
+  std::fprintf(stderr, "[slope_house] settled in %ld steps; %d soil + %d boundary particles, %d bodies (%zu rocks)\n",
+               settle_steps, static_cast<int>(soil.soil_count()), static_cast<int>(soil.size() - soil.soil_count()),
+               static_cast<int>(sim.dem().n_bodies()), m.bodies.size() - 1);
+  io::ParticleFrames<S> out(s.out_dir);
+  out.write(sim, 0.0);
+  Observers<S> obs(sim, m, s, z_floor, bodies0[m.house_id].x.template cast<double>());
+  double wall = 0;
+  const long steps = run_loop(
+      sim, out, "slope_house", s.t_end, s.frames, [&](double t, long step) { return obs.on_step(t, step); }, checkpoint,
+      wall);
+  Result r = obs.finish();
+  r.stats = run_stats(sim, steps, settle_steps, s.t_end, wall);
+  return r;
+}
+
+}  // namespace slope_house

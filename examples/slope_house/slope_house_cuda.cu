@@ -1,4 +1,0 @@
-// Study 1 (slope_house) on the GPU: the same driver source, built by nvcc with
-// the coupled solver on exec::Cuda (examples/common/landslide.hpp).
-#define SPHDEM_LANDSLIDE_CUDA 1
-#include "slope_house.cpp"
