@@ -1,5 +1,6 @@
 if(TARGET sphdem::io)
   add_executable(hertz_impact hertz_impact.cpp)
+  target_compile_definitions(hertz_impact PRIVATE SPHDEM_EXAMPLE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
   target_link_libraries(hertz_impact PRIVATE sphdem::io sphdem_project_options)
 endif()
 

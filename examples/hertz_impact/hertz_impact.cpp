@@ -34,31 +34,6 @@ reference_speed = 1.0  # m/s: kuwabara_kono hits `restitution` at this speed
 steps_per_contact = 50  # dt = elastic Hertz contact time / this
 )";
 
-const char* kPlot = R"PY(import csv, json, sys
-import matplotlib
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt
-out = sys.argv[1]
-s = json.load(open(out + "/summary.json"))
-t, d, f = [], [], []
-for r in csv.DictReader(open(out + "/contact.csv")):
-    if float(r["overlap_m"]) > 0 or float(r["force_n"]) != 0:
-        t.append(float(r["t_s"]) * 1e6); d.append(float(r["overlap_m"]) * 1e6); f.append(float(r["force_n"]) / 1e3)
-fig, ax = plt.subplots(figsize=(7, 4))
-ax.plot(t, f, "b.-", ms=3, label="contact force (kN)")
-ax.axhline(s["max_force_hertz_n"] / 1e3, color="b", ls=":", lw=0.8, label="elastic Hertz F_max")
-ax2 = ax.twinx()
-ax2.plot(t, d, "r.-", ms=3, label="overlap (um)")
-ax2.axhline(s["max_overlap_hertz_m"] * 1e6, color="r", ls=":", lw=0.8)
-ax.set_xlabel("t (us)"); ax.set_ylabel("force (kN)"); ax2.set_ylabel("overlap (um)")
-ax.set_title("%s damping, e target %.2f -> %.4f; t_c %.4g s (Hertz %.4g s)" % (
-    s["inputs"]["contact.damping"], s["inputs"]["contact.restitution"], s["restitution"], s["contact_time_s"],
-    s["contact_time_hertz_s"]), fontsize=9)
-h1, l1 = ax.get_legend_handles_labels(); h2, l2 = ax2.get_legend_handles_labels()
-ax.legend(h1 + h2, l1 + l2, fontsize=8, loc="upper right")
-fig.tight_layout(); fig.savefig(out + "/contact.png", dpi=120)
-)PY";
-
 struct Observed {
   double contact_time = 0, max_overlap = 0, max_force = 0, restitution = 0, dt = 0;
   long steps = 0;
@@ -101,6 +76,36 @@ Observed simulate(const sphdem::dem::BodySpec& spec, const sphdem::dem::ContactS
   return o;
 }
 
+/// The elastic Hertz impact on a rigid wall: R* = R, m* = m, E* = E / (1 - nu^2) (benchmarks.md A).
+struct Hertz {
+  double contact_time, max_overlap, max_force;
+};
+Hertz elastic_hertz(double young, double poisson, double radius, double mass, double v0) {
+  const double e_star = young / (1 - poisson * poisson);
+  const double tc = 2.87 * std::pow(mass * mass / (radius * e_star * e_star * v0), 0.2);
+  const double dmax = std::pow(15.0 * mass * v0 * v0 / (16.0 * e_star * std::sqrt(radius)), 0.4);
+  const double fmax = 4.0 / 3.0 * e_star * std::sqrt(radius) * std::pow(dmax, 1.5);
+  return {tc, dmax, fmax};
+}
+
+void report(sphdem::io::Summary& sum, const Observed& o, const Hertz& h, double mass, double coefficient) {
+  sum["contact_time_s"] = o.contact_time;
+  sum["max_overlap_m"] = o.max_overlap;
+  sum["max_force_n"] = o.max_force;
+  sum["restitution"] = o.restitution;
+  sum["contact_time_hertz_s"] = h.contact_time;
+  sum["max_overlap_hertz_m"] = h.max_overlap;
+  sum["max_force_hertz_n"] = h.max_force;
+  sum["mass_kg"] = mass;
+  sum["damping_coefficient"] = coefficient;
+  sum["dt_s"] = o.dt;
+  sum["particles"] = 1;
+  sum["steps"] = o.steps;
+  sum["simulated_s"] = o.t;
+  sum["backend"] = sphdem::exec::Serial::name;
+  sum["scalar"] = "double";
+}
+
 int run(int argc, char** argv) {
   using namespace sphdem;
   auto scene = io::Scene::from_args(argc, argv, "hertz_impact", kDefaultScene);
@@ -126,11 +131,8 @@ int run(int argc, char** argv) {
   spec.velocity = Eigen::Vector3d(0, 0, -v0);
   spec.validate();
 
-  // Elastic Hertz on a rigid wall: R* = R, m* = m, E* = E / (1 - nu^2) (benchmarks.md A).
-  const double e_star = young / (1 - poisson * poisson);
-  const double tc = 2.87 * std::pow(spec.mass * spec.mass / (radius * e_star * e_star * v0), 0.2);
-  const double dmax = std::pow(15.0 * spec.mass * v0 * v0 / (16.0 * e_star * std::sqrt(radius)), 0.4);
-  const double fmax = 4.0 / 3.0 * e_star * std::sqrt(radius) * std::pow(dmax, 1.5);
+  const Hertz h = elastic_hertz(young, poisson, radius, spec.mass, v0);
+  const double tc = h.contact_time, dmax = h.max_overlap, fmax = h.max_force;
   const double dt = tc / spc;
 
   io::Summary sum(scene);
@@ -146,25 +148,11 @@ int run(int argc, char** argv) {
     coefficient = Law::make_params<double>(cs).coefficient;
     o = simulate<Law>(spec, cs, v0, dt, csv);
   }
-  sum["contact_time_s"] = o.contact_time;
-  sum["max_overlap_m"] = o.max_overlap;
-  sum["max_force_n"] = o.max_force;
-  sum["restitution"] = o.restitution;
-  sum["contact_time_hertz_s"] = tc;
-  sum["max_overlap_hertz_m"] = dmax;
-  sum["max_force_hertz_n"] = fmax;
-  sum["mass_kg"] = spec.mass;
-  sum["damping_coefficient"] = coefficient;
-  sum["dt_s"] = o.dt;
-  sum["particles"] = 1;
-  sum["steps"] = o.steps;
-  sum["simulated_s"] = o.t;
-  sum["backend"] = exec::Serial::name;
-  sum["scalar"] = "double";
+  report(sum, o, h, spec.mass, coefficient);
   sum.write();
   std::printf("hertz_impact (%s): t_c %.5g s (elastic Hertz %.5g), delta_max %.5g m (%.5g), F_max %.5g N (%.5g), e %.5f\n",
               damping.c_str(), o.contact_time, tc, o.max_overlap, dmax, o.max_force, fmax, o.restitution);
-  io::run_python_code(kPlot, scene.path("plot_contact.py"), {scene.out_dir()});
+  io::run_plot_script(std::string(SPHDEM_EXAMPLE_DIR) + "/plot_contact.py", scene.out_dir(), {scene.out_dir()});
   return 0;
 }
 

@@ -1,5 +1,6 @@
 if(TARGET sphdem::io)
   add_executable(slope_stability slope_stability.cpp)
+  target_compile_definitions(slope_stability PRIVATE SPHDEM_EXAMPLE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
   target_link_libraries(slope_stability PRIVATE sphdem::io sphdem_project_options)
 endif()
 

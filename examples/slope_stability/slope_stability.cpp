@@ -9,6 +9,8 @@
 
 #include <cstdio>
 #include <fstream>
+#include <stdexcept>
+#include <string>
 
 namespace {
 
@@ -26,54 +28,16 @@ friction_deg = 21.3
 unit_weight = 20.0e3
 )";
 
-const char* kPlot = R"PY(import json, sys
-import matplotlib
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt
-import numpy as np
-d = json.load(open(sys.argv[1]))
-fig, ax = plt.subplots(figsize=(9, 4.5))
-sx, sy = zip(*d["surface"])
-top = d["surface"]
-colors = plt.cm.YlOrBr(np.linspace(0.25, 0.6, max(1, len(d["layers"]))))
-xs = np.linspace(sx[0], sx[-1], 400)
-above = np.interp(xs, sx, sy)
-for k, L in enumerate(d["layers"]):
-    bx, by = zip(*L["bottom"])
-    below = np.minimum(np.interp(xs, bx, by), above)
-    ax.fill_between(xs, below, above, color=colors[k], alpha=0.8,
-                    label="%s: c=%.3g, phi=%.3g, gamma=%.3g" % (L["name"], L["cohesion"], L["friction_deg"], L["unit_weight"]))
-    above = below
-ax.plot(sx, sy, "k-", lw=1.5)
-if d.get("piezometric"):
-    px, py = zip(*d["piezometric"])
-    ax.plot(px, py, "b--", lw=1.2, label="piezometric line")
-c = d.get("circle")
-if c:
-    xa, xb = c["x_entry"], c["x_exit"]
-    x = np.linspace(xa, xb, 300)
-    y = c["yc"] - np.sqrt(np.maximum(c["r"] ** 2 - (x - c["xc"]) ** 2, 0))
-    ax.plot(x, y, "r-", lw=2, label="critical circle, FS = %.3f" % c["fs"])
-    ax.plot([xa, c["xc"], xb], [np.interp(xa, sx, sy), c["yc"], np.interp(xb, sx, sy)], "r:", lw=0.8)
-    ax.plot(c["xc"], c["yc"], "r+", ms=10)
-ax.set_aspect("equal")
-ax.set_xlabel("x (m)")
-ax.set_ylabel("y (m)")
-ax.set_title(d.get("title", "Bishop simplified method"))
-ax.legend(loc="upper right", fontsize=7)
-fig.tight_layout()
-fig.savefig(sys.argv[2], dpi=130)
-)PY";
-
 nlohmann::json points_json(const sphdem::model::Polyline& p) {
   nlohmann::json j = nlohmann::json::array();
   for (const auto& q : p.points()) j.push_back({q.x(), q.y()});
   return j;
 }
 
-int run(int argc, char** argv) {
+using sphdem::io::Scene;
+
+sphdem::model::SlopeSection read_section(const Scene& scene) {
   using namespace sphdem::model;
-  auto scene = sphdem::io::Scene::from_args(argc, argv, "slope_stability", kDefaultScene);
   SlopeSection s;
   s.surface = Polyline::from_pairs(scene.get_points("slope.surface", {}), "slope.surface");
   for (const auto& t : scene.tables("slope.layer")) {
@@ -90,48 +54,55 @@ int run(int argc, char** argv) {
     s.piezometric = Polyline::from_pairs(scene.get_points("water.piezometric", {}), "water.piezometric");
   s.unit_weight_water = scene.get<double>("water.unit_weight", 9.81e3);
   s.validate("scene");
-  BishopOptions bo;
-  bo.slices = scene.get<int>("bishop.slices", 200);
-  bo.keep_slices = true;
-  const std::string title = scene.get<std::string>("title", "Bishop simplified method");
+  return s;
+}
 
-  BishopResult best;
+/// The slip circle analysed: the fixed one or the search's best.
+struct Solution {
+  sphdem::model::BishopResult best;
   int tried = 1;
   std::string mode;
+};
+
+sphdem::model::CircleSearch read_search(const Scene& scene, const sphdem::model::BishopOptions& bo) {
+  sphdem::model::CircleSearch g;
+  const auto xc = scene.get_array("search.xc", {0.0, 0.0});
+  const auto yc = scene.get_array("search.yc", {0.0, 0.0});
+  const auto rr = scene.get_array("search.r", {0.0, 0.0});
+  if (xc.size() != 2 || yc.size() != 2 || rr.size() != 2)
+    throw std::invalid_argument("search.xc, search.yc, search.r must be [min, max]");
+  g.xc_min = xc[0], g.xc_max = xc[1], g.yc_min = yc[0], g.yc_max = yc[1], g.r_min = rr[0], g.r_max = rr[1];
+  g.nx = scene.get<int>("search.nx", 21);
+  g.ny = scene.get<int>("search.ny", 21);
+  g.nr = scene.get<int>("search.nr", 21);
+  g.refine = scene.get<bool>("search.refine", true);
+  g.min_depth = scene.get<double>("search.min_depth", 0.0);
+  g.bishop = bo;
+  return g;
+}
+
+Solution solve(const Scene& scene, const sphdem::model::SlopeSection& s, const sphdem::model::BishopOptions& bo) {
+  using namespace sphdem::model;
+  Solution r;
   if (scene.has("search.circle")) {
-    mode = "fixed circle";
+    r.mode = "fixed circle";
     const Circle c{scene.get<double>("search.circle.xc", 0.0), scene.get<double>("search.circle.yc", 0.0),
                    scene.get<double>("search.circle.r", 0.0)};
-    best = bishop_fs(s, c, bo);
-    if (!best.valid) throw std::runtime_error("search.circle is not a valid slip circle: " + best.reason);
+    r.best = bishop_fs(s, c, bo);
+    if (!r.best.valid) throw std::runtime_error("search.circle is not a valid slip circle: " + r.best.reason);
   } else {
-    mode = "critical-circle search";
-    CircleSearch g;
-    const auto xc = scene.get_array("search.xc", {0.0, 0.0});
-    const auto yc = scene.get_array("search.yc", {0.0, 0.0});
-    const auto rr = scene.get_array("search.r", {0.0, 0.0});
-    if (xc.size() != 2 || yc.size() != 2 || rr.size() != 2)
-      throw std::invalid_argument("search.xc, search.yc, search.r must be [min, max]");
-    g.xc_min = xc[0], g.xc_max = xc[1], g.yc_min = yc[0], g.yc_max = yc[1], g.r_min = rr[0], g.r_max = rr[1];
-    g.nx = scene.get<int>("search.nx", 21);
-    g.ny = scene.get<int>("search.ny", 21);
-    g.nr = scene.get<int>("search.nr", 21);
-    g.refine = scene.get<bool>("search.refine", true);
-    g.min_depth = scene.get<double>("search.min_depth", 0.0);
-    g.bishop = bo;
-    const SearchResult r = search_critical_circle(s, g);
-    if (!r.best.valid) throw std::runtime_error("the search found no valid slip circle (check search ranges)");
-    best = r.best;
-    tried = r.circles_tried;
+    r.mode = "critical-circle search";
+    const SearchResult q = search_critical_circle(s, read_search(scene, bo));
+    if (!q.best.valid) throw std::runtime_error("the search found no valid slip circle (check search ranges)");
+    r.best = q.best;
+    r.tried = q.circles_tried;
   }
-  scene.reject_unknown();
+  return r;
+}
 
-  std::printf("slope_stability (%s): FS = %.4f (ordinary method %.4f), circle (%.3f, %.3f) R = %.3f, "
-              "entry x = %.3f, exit x = %.3f, %d slices, %d circles\n",
-              mode.c_str(), best.fs, best.fs_ordinary, best.circle.xc, best.circle.yc, best.circle.r, best.x_entry,
-              best.x_exit, best.slices, tried);
-  sphdem::io::Summary sum(scene);
-  sum["mode"] = mode;
+void report(sphdem::io::Summary& sum, const Solution& r) {
+  const auto& best = r.best;
+  sum["mode"] = r.mode;
   sum["fs"] = best.fs;
   sum["fs_ordinary"] = best.fs_ordinary;
   sum["circle_xc"] = best.circle.xc;
@@ -141,20 +112,26 @@ int run(int argc, char** argv) {
   sum["x_exit"] = best.x_exit;
   sum["slices"] = best.slices;
   sum["sliding_area"] = best.area;
-  sum["circles_tried"] = tried;
+  sum["circles_tried"] = r.tried;
   sum["direction"] = best.direction;
   sum["particles"] = 0;
   sum["steps"] = 0;
   sum["simulated_s"] = 0.0;
   sum["backend"] = "serial";
   sum["scalar"] = "double";
-  {
-    std::ofstream csv(scene.path("slices.csv"));
-    csv << "x,width,y_base,y_top,weight,alpha_deg,u,layer\n";
-    for (const auto& q : best.slice_data)
-      csv << q.x << "," << q.width << "," << q.y_base << "," << q.y_top << "," << q.weight << ","
-          << q.alpha * 180.0 / kPi << "," << q.u << "," << q.layer << "\n";
-  }
+}
+
+void write_slices(const std::string& path, const sphdem::model::BishopResult& best) {
+  std::ofstream csv(path);
+  csv << "x,width,y_base,y_top,weight,alpha_deg,u,layer\n";
+  for (const auto& q : best.slice_data)
+    csv << q.x << "," << q.width << "," << q.y_base << "," << q.y_top << "," << q.weight << ","
+        << q.alpha * 180.0 / sphdem::model::kPi << "," << q.u << "," << q.layer << "\n";
+}
+
+/// section.json: the geometry and the circle, for the picture.
+void write_section(const std::string& path, const std::string& title, const sphdem::model::SlopeSection& s,
+                   const sphdem::model::BishopResult& best) {
   nlohmann::json geo;
   geo["title"] = title;
   geo["surface"] = points_json(s.surface);
@@ -165,9 +142,29 @@ int run(int argc, char** argv) {
   if (s.piezometric) geo["piezometric"] = points_json(*s.piezometric);
   geo["circle"] = {{"xc", best.circle.xc}, {"yc", best.circle.yc}, {"r", best.circle.r},
                    {"x_entry", best.x_entry}, {"x_exit", best.x_exit}, {"fs", best.fs}};
-  std::ofstream(scene.path("section.json")) << geo.dump(1) << "\n";
+  std::ofstream(path) << geo.dump(1) << "\n";
+}
+
+int run(int argc, char** argv) {
+  auto scene = Scene::from_args(argc, argv, "slope_stability", kDefaultScene);
+  const auto s = read_section(scene);
+  sphdem::model::BishopOptions bo;
+  bo.slices = scene.get<int>("bishop.slices", 200);
+  bo.keep_slices = true;
+  const std::string title = scene.get<std::string>("title", "Bishop simplified method");
+  const Solution r = solve(scene, s, bo);
+  scene.reject_unknown();
+  const auto& best = r.best;
+  std::printf("slope_stability (%s): FS = %.4f (ordinary method %.4f), circle (%.3f, %.3f) R = %.3f, "
+              "entry x = %.3f, exit x = %.3f, %d slices, %d circles\n",
+              r.mode.c_str(), best.fs, best.fs_ordinary, best.circle.xc, best.circle.yc, best.circle.r, best.x_entry,
+              best.x_exit, best.slices, r.tried);
+  sphdem::io::Summary sum(scene);
+  report(sum, r);
+  write_slices(scene.path("slices.csv"), best);
+  write_section(scene.path("section.json"), title, s, best);
   sum.write();
-  sphdem::io::run_python_code(kPlot, scene.path("plot_section.py"),
+  sphdem::io::run_plot_script(std::string(SPHDEM_EXAMPLE_DIR) + "/plot_section.py", scene.out_dir(),
                               {scene.path("section.json"), scene.path("slope_stability.png")});
   return 0;
 }
