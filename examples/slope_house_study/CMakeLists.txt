@@ -1,5 +1,6 @@
 if(TARGET sphdem::io)
   add_executable(slope_house_study slope_house_study.cpp)
+  target_compile_definitions(slope_house_study PRIVATE SPHDEM_EXAMPLE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
   target_link_libraries(slope_house_study PRIVATE sphdem::io sphdem_project_options)
   if(TARGET slope_house)
     add_dependencies(slope_house_study slope_house)

@@ -109,146 +109,150 @@ fs::path default_driver(const char* argv0) {
   return {};
 }
 
-const char* kPlot = R"PY(
-import csv, sys, os
-import matplotlib
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt
-out = sys.argv[1]
-runs = list(csv.DictReader(open(os.path.join(out, "peaks.csv"))))
-contents = sorted({float(r["content"]) for r in runs})
-if not contents:
-    sys.exit(0)
-fig, axes = plt.subplots(1, len(contents), figsize=(4 * len(contents), 3.4), sharey=True, squeeze=False)
-for ax, c in zip(axes[0], contents):
-    for r in runs:
-        if float(r["content"]) != c:
-            continue
-        path = os.path.join(r["dir"], "impact_force.csv")
-        if not os.path.exists(path):
-            continue
-        rows = list(csv.DictReader(open(path)))
-        t = [float(x["t"]) for x in rows]
-        f = [float(x["f"]) / 1e3 for x in rows]
-        ax.plot(t, f, lw=0.8, label="seed %s" % r["seed"])
-    ax.set_title("rock content %g %%" % (100 * c))
-    ax.set_xlabel("t (s)")
-    ax.grid(alpha=0.3)
-axes[0][0].set_ylabel("impact force |F| (kN)")
-fig.tight_layout()
-fig.savefig(os.path.join(out, "impact_force_histories.png"), dpi=130)
-fig, ax = plt.subplots(figsize=(5, 3.6))
-data = [[float(r["peak_impact_force_n"]) / 1e3 for r in runs if float(r["content"]) == c] for c in contents]
-ax.boxplot(data, labels=["%g %%" % (100 * c) for c in contents])
-ax.axhline(3290, ls="--", color="gray", lw=1, label="paper, homogeneous (3290 kN)")
-ax.set_xlabel("rock content")
-ax.set_ylabel("peak impact force (kN)")
-ax.legend(fontsize=8)
-ax.grid(alpha=0.3)
-fig.tight_layout()
-fig.savefig(os.path.join(out, "peak_force_boxplot.png"), dpi=130)
-)PY";
+/// The study's scene values.
+struct Settings {
+  std::vector<double> contents;
+  int seeds = 10, first_seed = 1;
+  std::string driver;
+  std::vector<std::string> extra;  ///< "key=value" overrides passed to every run (resolution, time, ...)
+  bool run_missing = true;         ///< false: only collect the runs already finished (e.g. from the GPU machine)
+};
+
+Settings read_settings(const sphdem::io::Scene& scene, const char* argv0) {
+  Settings st;
+  st.contents = scene.get_array("study.contents", {0.0, 0.05, 0.10, 0.15});
+  st.seeds = scene.get<int>("study.seeds", 10);
+  st.first_seed = scene.get<int>("study.first_seed", 1);
+  st.driver = scene.get<std::string>("study.driver", default_driver(argv0).string());
+  st.extra = scene.get_strings("study.set", {});
+  st.run_missing = scene.get<bool>("study.run_missing", true);
+  scene.reject_unknown();
+  if (st.driver.empty() || !fs::exists(st.driver))
+    throw std::runtime_error("slope_house driver not found (set study.driver to its path): '" + st.driver + "'");
+  if (st.seeds < 1) throw std::runtime_error("study.seeds must be at least 1, got " + std::to_string(st.seeds));
+  for (double c : st.contents)
+    if (!(c >= 0 && c <= 0.3)) throw std::runtime_error("study.contents: each content must be in [0, 0.3]");
+  return st;
+}
+
+enum class RunState { done, failed, missing };
+
+/// Runs content c, seed s into out/runs/<name>/ unless it finished before. A killed run
+/// leaves a partial summary.json (rewritten at each frame) without the final observables:
+/// it is run again.
+RunState run_one(const Settings& st, const fs::path& out, const std::string& name, double c, int s) {
+  const fs::path dir = out / "runs" / name;
+  if (finished(dir / "summary.json")) return RunState::done;
+  if (!st.run_missing) return RunState::missing;
+  std::ostringstream cmd;
+  cmd << quote(st.driver) << " --out " << quote(dir.string()) << " --set rocks.content=" << c << " --set rocks.seed=" << s;
+  for (const auto& e : st.extra) cmd << " --set " << quote(e);
+  cmd << " > " << quote((out / "runs" / (name + ".log")).string()) << " 2>&1";
+  fs::create_directories(out / "runs");
+  const int rc = std::system(cmd.str().c_str());
+  if (rc == 0) return RunState::done;
+  std::fprintf(stderr, "run %s failed (exit %d); see %s.log\n", name.c_str(), rc, (out / "runs" / name).c_str());
+  return RunState::failed;
+}
+
+/// The observables of the runs of one content.
+struct ContentRuns {
+  std::vector<double> values, starts, ends, smoothed, runouts;
+};
+
+nlohmann::json content_stats(const ContentRuns& r) {
+  const auto& values = r.values;
+  double mean = 0, sd = 0;
+  for (double v : values) mean += v / values.size();
+  for (double v : values) sd += (v - mean) * (v - mean) / std::max<std::size_t>(1, values.size() - 1);
+  return {{"runs", values.size()},
+          {"mean_peak_n", mean},
+          {"std_peak_n", std::sqrt(sd)},
+          {"median_peak_n", quantile(values, 0.5)},
+          {"q1_peak_n", quantile(values, 0.25)},
+          {"q3_peak_n", quantile(values, 0.75)},
+          {"min_peak_n", quantile(values, 0.0)},
+          {"max_peak_n", quantile(values, 1.0)},
+          {"median_load_start_s", quantile(r.starts, 0.5)},
+          {"median_load_end_s", quantile(r.ends, 0.5)},
+          {"median_peak_smoothed_n", quantile(r.smoothed, 0.5)},
+          {"min_peak_smoothed_n", quantile(r.smoothed, 0.0)},
+          {"max_peak_smoothed_n", quantile(r.smoothed, 1.0)},
+          {"median_runout_m", quantile(r.runouts, 0.5)}};
+}
+
+/// peaks_raw.csv and peaks.csv, one row per collected run.
+class PeakTables {
+ public:
+  PeakTables(const sphdem::io::Scene& scene, const fs::path& out)
+      : raw_(scene.path("peaks_raw.csv"),
+             {"content", "seed", "peak_impact_force_n", "peak_impact_time_s", "rock_content_achieved"}),
+        table_(out / "peaks.csv") {
+    table_ << "content,seed,peak_impact_force_n,peak_impact_time_s,rock_content_achieved,load_start_s,load_end_s,"
+              "peak_smoothed_n,runout_m,dir\n";
+  }
+  /// Reads a finished run and adds it to the tables and to `r`.
+  void collect(const fs::path& dir, double c, int s, ContentRuns& r) {
+    std::ifstream in(dir / "summary.json");
+    const auto j = nlohmann::json::parse(in);
+    const double peak = j.value("peak_impact_force_n", 0.0);
+    r.values.push_back(peak);
+    raw_.row({c, double(s), peak, j.value("peak_impact_time_s", 0.0), j.value("rock_content_achieved", 0.0)});
+    const auto h = load_history(dir / "impact_force.csv");
+    r.starts.push_back(h.start);
+    r.ends.push_back(h.end);
+    r.smoothed.push_back(h.peak_smoothed);
+    r.runouts.push_back(j.value("runout_m", 0.0));
+    table_ << c << "," << s << "," << peak << "," << j.value("peak_impact_time_s", 0.0) << ","
+           << j.value("rock_content_achieved", 0.0) << "," << h.start << "," << h.end << "," << h.peak_smoothed << ","
+           << r.runouts.back() << "," << dir.string() << "\n";
+    table_.flush();
+  }
+  void close() { table_.close(); }
+
+ private:
+  sphdem::io::CsvWriter raw_;
+  std::ofstream table_;
+};
 
 int run(int argc, char** argv) {
   auto scene = sphdem::io::Scene::from_args(argc, argv, "slope_house_study", kDefaultScene);
-  const auto contents = scene.get_array("study.contents", {0.0, 0.05, 0.10, 0.15});
-  const int seeds = scene.get<int>("study.seeds", 10);
-  const int first_seed = scene.get<int>("study.first_seed", 1);
-  std::string driver = scene.get<std::string>("study.driver", default_driver(argv[0]).string());
-  // "key=value" overrides passed to every run (resolution, time, ...).
-  const std::vector<std::string> extra = scene.get_strings("study.set", {});
-  // false: only collect the runs already finished (e.g. brought back from the GPU machine).
-  const bool run_missing = scene.get<bool>("study.run_missing", true);
-  scene.reject_unknown();
-  if (driver.empty() || !fs::exists(driver))
-    throw std::runtime_error("slope_house driver not found (set study.driver to its path): '" + driver + "'");
-  if (seeds < 1) throw std::runtime_error("study.seeds must be at least 1, got " + std::to_string(seeds));
-  for (double c : contents)
-    if (!(c >= 0 && c <= 0.3)) throw std::runtime_error("study.contents: each content must be in [0, 0.3]");
-
+  const Settings st = read_settings(scene, argv[0]);
   const fs::path out = scene.out_dir();
   sphdem::io::Summary summary(scene);
-  sphdem::io::CsvWriter peaks(scene.path("peaks_raw.csv"), {"content", "seed", "peak_impact_force_n",
-                                                            "peak_impact_time_s", "rock_content_achieved"});
-  std::ofstream table(out / "peaks.csv");
-  table << "content,seed,peak_impact_force_n,peak_impact_time_s,rock_content_achieved,load_start_s,load_end_s,peak_smoothed_n,runout_m,dir\n";
+  PeakTables tables(scene, out);
   int total = 0;
-  for (double c : contents) total += c == 0 ? 1 : seeds;
+  for (double c : st.contents) total += c == 0 ? 1 : st.seeds;
   sphdem::io::Progress progress(total, "slope_house_study", 0.0);
   int done = 0, failed = 0, missing = 0;
   nlohmann::json per_content = nlohmann::json::object();
-  for (double c : contents) {
-    std::vector<double> values, starts, ends, smoothed, runouts;
+  for (double c : st.contents) {
+    ContentRuns runs;
     // No rocks: the seed only places rocks, so one run stands for all seeds.
-    const int last_seed = c == 0 ? first_seed : first_seed + seeds - 1;
-    for (int s = first_seed; s <= last_seed; ++s) {
+    const int last_seed = c == 0 ? st.first_seed : st.first_seed + st.seeds - 1;
+    for (int s = st.first_seed; s <= last_seed; ++s) {
       char name[64];
       std::snprintf(name, sizeof name, "c%02d_s%02d", static_cast<int>(std::lround(100 * c)), s);
-      const fs::path dir = out / "runs" / name;
-      // A killed run leaves a partial summary.json (rewritten at each frame) without the
-      // final observables: it is run again.
-      if (!finished(dir / "summary.json")) {
-        if (!run_missing) {
-          ++missing;
-          continue;
-        }
-        std::ostringstream cmd;
-        cmd << quote(driver) << " --out " << quote(dir.string()) << " --set rocks.content=" << c
-            << " --set rocks.seed=" << s;
-        for (const auto& e : extra) cmd << " --set " << quote(e);
-        cmd << " > " << quote((out / "runs" / (std::string(name) + ".log")).string()) << " 2>&1";
-        fs::create_directories(out / "runs");
-        const int rc = std::system(cmd.str().c_str());
-        if (rc != 0) {
-          std::fprintf(stderr, "run %s failed (exit %d); see %s.log\n", name, rc, (out / "runs" / name).c_str());
-          ++failed;
-          continue;
-        }
+      const RunState state = run_one(st, out, name, c, s);
+      if (state != RunState::done) {
+        ++(state == RunState::failed ? failed : missing);
+        continue;
       }
-      std::ifstream in(dir / "summary.json");
-      const auto j = nlohmann::json::parse(in);
-      const double peak = j.value("peak_impact_force_n", 0.0);
-      values.push_back(peak);
-      peaks.row({c, double(s), peak, j.value("peak_impact_time_s", 0.0), j.value("rock_content_achieved", 0.0)});
-      const auto h = load_history(dir / "impact_force.csv");
-      starts.push_back(h.start);
-      ends.push_back(h.end);
-      smoothed.push_back(h.peak_smoothed);
-      runouts.push_back(j.value("runout_m", 0.0));
-      table << c << "," << s << "," << peak << "," << j.value("peak_impact_time_s", 0.0) << ","
-            << j.value("rock_content_achieved", 0.0) << "," << h.start << "," << h.end << "," << h.peak_smoothed
-            << "," << runouts.back() << "," << dir.string() << "\n";
-      table.flush();
+      tables.collect(out / "runs" / name, c, s, runs);
       ++done;
       progress.update(done, done, true);
     }
-    double mean = 0, sd = 0;
-    for (double v : values) mean += v / values.size();
-    for (double v : values) sd += (v - mean) * (v - mean) / std::max<std::size_t>(1, values.size() - 1);
     char key[32];
     std::snprintf(key, sizeof key, "%g", c);
-    per_content[key] = {{"runs", values.size()},
-                        {"mean_peak_n", mean},
-                        {"std_peak_n", std::sqrt(sd)},
-                        {"median_peak_n", quantile(values, 0.5)},
-                        {"q1_peak_n", quantile(values, 0.25)},
-                        {"q3_peak_n", quantile(values, 0.75)},
-                        {"min_peak_n", quantile(values, 0.0)},
-                        {"max_peak_n", quantile(values, 1.0)},
-                        {"median_load_start_s", quantile(starts, 0.5)},
-                        {"median_load_end_s", quantile(ends, 0.5)},
-                        {"median_peak_smoothed_n", quantile(smoothed, 0.5)},
-                        {"min_peak_smoothed_n", quantile(smoothed, 0.0)},
-                        {"max_peak_smoothed_n", quantile(smoothed, 1.0)},
-                        {"median_runout_m", quantile(runouts, 0.5)}};
+    per_content[key] = content_stats(runs);
   }
-  table.close();
+  tables.close();
   summary["per_content"] = per_content;
   summary["runs"] = done;
   summary["failed_runs"] = failed;
   summary["missing_runs"] = missing;
   summary.write();
-  sphdem::io::run_python_code(kPlot, scene.path("plot_study.py"), {out.string()});
+  sphdem::io::run_plot_script(std::string(SPHDEM_EXAMPLE_DIR) + "/plot_study.py", scene.out_dir(), {out.string()});
   return failed ? 1 : 0;
 }
 
