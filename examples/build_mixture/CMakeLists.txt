@@ -1,5 +1,6 @@
 if(TARGET sphdem::io)
   add_executable(build_mixture build_mixture.cpp)
+  target_compile_definitions(build_mixture PRIVATE SPHDEM_EXAMPLE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
   target_link_libraries(build_mixture PRIVATE sphdem::io sphdem_project_options)
   # Finds the carried rock library from the build tree; installed or moved binaries take
   # rocks.library or run from the source root (data/rocks).
