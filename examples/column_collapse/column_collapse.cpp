@@ -58,50 +58,6 @@ scalar = "double"   # double | float
 threads = 0         # 0: all
 )";
 
-const char* kPlot = R"PY(import json, sys, csv
-import matplotlib
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt
-import numpy as np
-out = sys.argv[1]
-s = json.load(open(out + "/summary.json"))
-x, h = [], []
-with open(out + "/profile.csv") as f:
-    r = csv.DictReader(f)
-    for row in r:
-        x.append(float(row["x"])); h.append(float(row["h"]))
-L0, H0, phi = s["inputs"]["column.width"], s["inputs"]["column.height"], s["inputs"]["material.friction_deg"]
-fig, ax = plt.subplots(figsize=(9, 3.6))
-ax.fill_between(x, 0, h, step="mid", color="tan", alpha=0.8, label="SPH final surface (t = %.2f s)" % s["simulated_s"])
-ax.plot([0, L0, L0], [H0, H0, 0], "k--", lw=1, label="initial column")
-lo, la = s["reference_runout_lube_m"], s["reference_runout_lajeunesse_m"]
-ax.axvspan(lo, la, color="steelblue", alpha=0.25, label="runout: Lube 2005 - Lajeunesse 2005 (%.3f-%.3f m)" % (lo, la))
-t = np.tan(np.radians(45 + phi / 2))
-xf = np.array([max(L0 - H0 / t, 0), L0])
-ax.plot(xf, (L0 - xf) * t, "r-", lw=1.2, label="Rankine failure line 45+phi/2 from the foot")
-ax.axvline(s["runout_m"], color="k", lw=0.8, ls=":")
-ax.text(s["runout_m"], H0 * 0.35, " runout %.3f m" % s["runout_m"], fontsize=8)
-ax.set_xlim(0, max(la * 1.2, s["runout_m"] * 1.1))
-ax.set_ylim(0, H0 * 1.3)
-ax.set_aspect("equal")
-ax.set_xlabel("x (m)"); ax.set_ylabel("y (m)")
-ax.legend(fontsize=7, loc="upper right", framealpha=0.9)
-ang = s["failure_angle_deg"]
-ax.set_title("Column collapse a = %.2f, phi = %.1f deg: final height %.3f m, failure angle %s"
-             % (H0 / L0, phi, s["final_height_m"], "%.1f deg" % ang if ang is not None else "n/a"), fontsize=9)
-fig.tight_layout()
-fig.savefig(out + "/profile.png", dpi=130)
-rows = list(csv.DictReader(open(out + "/time_series.csv")))
-ta = [(float(r["t"]), float(r["failure_angle_deg"])) for r in rows if r.get("failure_angle_deg") not in (None, "", "nan")]
-if ta:
-    fig, ax = plt.subplots(figsize=(6, 3.4))
-    ax.plot([a for a, _ in ta], [b for _, b in ta], label="boundary of the unmoved region (moved > dx/2)")
-    ax.axhline(45 + phi / 2, color="r", ls="--", lw=1, label="Rankine 45 + phi/2")
-    ax.set_ylim(0, 90); ax.set_xlabel("t (s)"); ax.set_ylabel("failure line angle (deg)")
-    ax.legend(fontsize=8); ax.grid(alpha=0.3)
-    fig.tight_layout(); fig.savefig(out + "/failure_angle.png", dpi=130)
-)PY";
-
 struct Inputs {
   int dim = 2;
   double width = 0.2, height = 0.1, depth = 0.05;
@@ -126,11 +82,9 @@ std::array<double, 3> p3(const sphdem::Vec<Real, Dim>& p) {
   return out;
 }
 
-template <class Kernel, class Model, class Real, int Dim, class... Options>
-int simulate(const Inputs& in, sphdem::io::Scene& scene, std::chrono::steady_clock::time_point t_start) {
-  using namespace sphdem;
-  using Exec = exec::Tbb;
-  using S = soil::SoilSolver<Kernel, Model, Exec, Real, Dim, Options...>;
+template <class S, class Model>
+typename S::Params solver_params(const Inputs& in) {
+  using Real = typename S::real_type;
   typename S::Params p;
   p.material.young = Real(in.young);
   p.material.poisson = Real(in.poisson);
@@ -140,7 +94,7 @@ int simulate(const Inputs& in, sphdem::io::Scene& scene, std::chrono::steady_clo
   p.material.max_dilation = Real(in.max_dilation);
   if constexpr (Model::needs_plastic_strain)
     p.material.softening = {Real(in.c_res), Real(in.phi_res), Real(in.eta_c), Real(in.eta_phi)};
-  if constexpr (std::is_same_v<typename Model::softening_type, soil::softening::Regularised>)
+  if constexpr (std::is_same_v<typename Model::softening_type, sphdem::soil::softening::Regularised>)
     p.material.softening.length = Real(in.softening_length);
   p.density = Real(in.density);
   p.dx = Real(in.dx);
@@ -149,8 +103,14 @@ int simulate(const Inputs& in, sphdem::io::Scene& scene, std::chrono::steady_clo
   p.visc_alpha = Real(in.visc_alpha);
   p.wall_repulsion = Real(in.wall_repulsion);
   p.wall_repulsion_range = Real(in.wall_repulsion_range);
-  S s(p);
-  soil::ColumnGeometry<Real> g;
+  return p;
+}
+
+/// The column and its walls with the geostatic stress; returns the initial soil positions.
+template <class Kernel, class S>
+auto build(S& s, const Inputs& in) {
+  using Real = typename S::real_type;
+  sphdem::soil::ColumnGeometry<Real> g;
   g.width = Real(in.width);
   g.height = Real(in.height);
   g.depth = Real(in.depth);
@@ -158,30 +118,40 @@ int simulate(const Inputs& in, sphdem::io::Scene& scene, std::chrono::steady_clo
   // The floor reaches past the longest runout the planar laws allow, with margin.
   g.floor_length = Real(std::max(2.0 * in.width, in.width * (1 + 2.3 * std::pow(in.height / in.width, 2.0 / 3.0)) * 1.5));
   g.wall_layers = static_cast<int>(std::ceil(Kernel::support * in.h_over_dx));
-  const auto x0 = soil::build_column(s, g);
-  soil::set_geostatic_stress(s, [&](const typename S::Point&) { return Real(in.height); }, soil::k0_elastic(Real(in.poisson)));
-  const std::size_t ns = x0.size();
+  const auto x0 = sphdem::soil::build_column(s, g);
+  sphdem::soil::set_geostatic_stress(s, [&](const typename S::Point&) { return Real(in.height); },
+                                     sphdem::soil::k0_elastic(Real(in.poisson)));
+  return x0;
+}
 
-  const std::string out = scene.out_dir();
-  io::VtuSeries soil_series(out, "soil");
-  {
-    io::VtuSeries walls(out, "walls");
+/// soil.pvd (velocity, displacement, stresses, density, kappa) and walls.pvd.
+template <class S, class Model, int Dim>
+class Frames {
+  using Exec = typename S::exec_type;
+  using Real = typename S::real_type;
+  using Points = std::vector<sphdem::Vec<Real, Dim>>;
+
+ public:
+  Frames(const std::string& out, S& s, const Points& x0) : soil_(out, "soil"), s_(s), x0_(x0), ns_(x0.size()) {
+    sphdem::io::VtuSeries walls(out, "walls");
     const auto x = Exec::to_host(s.x());
     const auto k = Exec::to_host(s.kind());
     std::vector<std::array<double, 3>> pts;
-    io::PointFields f;
-    for (std::size_t i = ns; i < x.size(); ++i) {
+    sphdem::io::PointFields f;
+    for (std::size_t i = ns_; i < x.size(); ++i) {
       pts.push_back(p3<Real, Dim>(x[i]));
       f.integers["kind"].push_back(k[i]);
     }
     walls.write(0.0, pts, f);
   }
-  auto write_frame = [&]() {
-    const auto x = Exec::to_host(s.x());
-    const auto v = Exec::to_host(s.v());
-    const auto st = Exec::to_host(s.stress());
-    const auto rho = Exec::to_host(s.rho());
-    std::vector<std::array<double, 3>> pts(ns);
+
+  void write() {
+    using namespace sphdem;
+    const auto x = Exec::to_host(s_.x());
+    const auto v = Exec::to_host(s_.v());
+    const auto st = Exec::to_host(s_.stress());
+    const auto rho = Exec::to_host(s_.rho());
+    std::vector<std::array<double, 3>> pts(ns_);
     io::PointFields f;
     auto& vel = f.vectors["velocity"];
     auto& disp = f.vectors["displacement"];
@@ -189,12 +159,12 @@ int simulate(const Inputs& in, sphdem::io::Scene& scene, std::chrono::steady_clo
     auto& mean = f.scalars["mean_stress"];
     auto& q = f.scalars["sqrt_J2"];
     auto& dens = f.scalars["density"];
-    for (std::size_t i = 0; i < ns; ++i) {
+    for (std::size_t i = 0; i < ns_; ++i) {
       pts[i] = p3<Real, Dim>(x[i]);
       std::array<double, 3> vv{}, dd{};
       for (int d = 0; d < Dim; ++d) {
         vv[d] = v[i][d];
-        dd[d] = x[i][d] - x0[i][d];
+        dd[d] = x[i][d] - x0_[i][d];
       }
       vel.push_back(vv);
       disp.push_back(dd);
@@ -204,57 +174,86 @@ int simulate(const Inputs& in, sphdem::io::Scene& scene, std::chrono::steady_clo
       dens.push_back(rho[i]);
     }
     if constexpr (Model::needs_plastic_strain) {
-      const auto kap = s.kappa_host();
-      f.scalars["kappa"].assign(kap.begin(), kap.begin() + ns);
+      const auto kap = s_.kappa_host();
+      f.scalars["kappa"].assign(kap.begin(), kap.begin() + ns_);
     }
-    soil_series.write(double(s.time()), pts, f);
-  };
-  io::CsvWriter csv(scene.path("time_series.csv"),
-                    {"t", "runout_m", "height_m", "kinetic_J", "vmax_m_s", "dt_s", "failure_angle_deg"});
-  io::Progress progress(in.t_end, "column_collapse");
-  write_frame();
+    soil_.write(double(s_.time()), pts, f);
+  }
+
+ private:
+  sphdem::io::VtuSeries soil_;
+  S& s_;
+  const Points& x0_;
+  std::size_t ns_;
+};
+
+/// One time_series.csv row: runout, height, kinetic energy, peak speed, dt and the boundary
+/// of the unmoved region as it develops (the failure line starts near the Rankine angle and
+/// retreats while the flow erodes the static wedge, docs/validation.md).
+template <class S, int Dim, class Points>
+std::vector<double> series_row(S& s, const Inputs& in, const Points& x0) {
+  using Exec = typename S::exec_type;
+  using Real = typename S::real_type;
+  const std::size_t ns = x0.size();
+  auto x = Exec::to_host(s.x());
+  x.resize(ns);
+  const auto o = sphdem::soil::ColumnObservables<Real, Dim>::measure(x, Real(in.dx));
+  const double angle_now = double(sphdem::soil::failure_angle_deg<Real, Dim>(x0, x, Real(in.dx), Real(0.5 * in.dx)));
+  const auto v = Exec::to_host(s.v());
+  const auto m = Exec::to_host(s.mass());
+  double ke = 0, vmax = 0;
+  for (std::size_t i = 0; i < ns; ++i) {
+    const double v2 = double(v[i].squaredNorm());
+    ke += 0.5 * double(m[i]) * v2;
+    vmax = std::max(vmax, std::sqrt(v2));
+  }
+  return {double(s.time()), double(o.runout), double(o.final_height), ke, vmax, double(s.stable_dt()), angle_now};
+}
+
+/// The time loop: rows every t_end / 200, frames every t_end / frames; returns its wall time.
+template <class S, class F, class Points>
+double time_loop(S& s, const Inputs& in, F& frames, sphdem::io::CsvWriter& csv, const Points& x0) {
+  constexpr int Dim = S::dim;
+  sphdem::io::Progress progress(in.t_end, "column_collapse");
+  frames.write();
   const double frame_dt = in.t_end / std::max(1, in.frames);
   double next_frame = frame_dt, next_row = 0;
   const auto t_wall0 = std::chrono::steady_clock::now();
   while (double(s.time()) < in.t_end * (1 - 1e-9)) {
     s.step(s.stable_dt());
     if (double(s.time()) >= next_row) {
-      auto x = Exec::to_host(s.x());
-      x.resize(ns);
-      const auto o = soil::ColumnObservables<Real, Dim>::measure(x, Real(in.dx));
-      // The boundary of the unmoved region as it develops: the failure line starts near the
-      // Rankine angle and retreats while the flow erodes the static wedge (docs/validation.md).
-      const double angle_now = double(soil::failure_angle_deg<Real, Dim>(x0, x, Real(in.dx), Real(0.5 * in.dx)));
-      const auto v = Exec::to_host(s.v());
-      const auto m = Exec::to_host(s.mass());
-      double ke = 0, vmax = 0;
-      for (std::size_t i = 0; i < ns; ++i) {
-        const double v2 = double(v[i].squaredNorm());
-        ke += 0.5 * double(m[i]) * v2;
-        vmax = std::max(vmax, std::sqrt(v2));
-      }
-      csv.row({double(s.time()), double(o.runout), double(o.final_height), ke, vmax, double(s.stable_dt()), angle_now});
+      csv.row(series_row<S, Dim>(s, in, x0));
       next_row += in.t_end / 200;
     }
     if (double(s.time()) >= next_frame) {
-      write_frame();
+      frames.write();
       next_frame += frame_dt;
     }
     progress.update(double(s.time()), s.steps());
   }
   const double run_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_wall0).count();
   progress.update(double(s.time()), s.steps(), true);
+  return run_s;
+}
 
+/// The final deposit: profile.csv and the summary keys.
+template <class Kernel, class S, class Points>
+void report(sphdem::io::Summary& sum, const std::string& profile_csv, S& s, const Inputs& in, const Points& x0, double run_s,
+            std::chrono::steady_clock::time_point t_start) {
+  using namespace sphdem;
+  using Exec = typename S::exec_type;
+  using Real = typename S::real_type;
+  constexpr int Dim = S::dim;
+  const std::size_t ns = x0.size();
   auto xf = Exec::to_host(s.x());
   xf.resize(ns);
   const auto obs = soil::ColumnObservables<Real, Dim>::measure(xf, Real(in.dx));
   const double angle = double(soil::failure_angle_deg<Real, Dim>(x0, xf, Real(in.dx), Real(0.5 * in.dx)));
   {
-    io::CsvWriter prof(scene.path("profile.csv"), {"x", "h"});
+    io::CsvWriter prof(profile_csv, {"x", "h"});
     for (std::size_t b = 0; b < obs.profile_x.size(); ++b) prof.row({double(obs.profile_x[b]), double(obs.profile_h[b])});
   }
   const double a = in.height / in.width;
-  io::Summary sum(scene);
   sum["runout_m"] = double(obs.runout);
   sum["final_height_m"] = double(obs.final_height);
   // Front where the deposit is H0/5 thick, by volume in 1 cm bins: resolution independent.
@@ -278,10 +277,25 @@ int simulate(const Inputs& in, sphdem::io::Scene& scene, std::chrono::steady_clo
   sum["kernel"] = Kernel::name;
   sum["h_m"] = double(s.h());
   sum["wave_speed_m_s"] = double(s.wave_speed());
-  sum.write();
   std::printf("column_collapse: runout %.4f m, final height %.4f m, failure angle %.1f deg, %ld steps, %.1f s (%.3g soil particle-steps/s)\n",
               double(obs.runout), double(obs.final_height), angle, s.steps(), run_s, double(s.steps()) * double(ns) / run_s);
-  io::run_python_code(kPlot, scene.path("plot_profile.py"), {out});
+}
+
+template <class Kernel, class Model, class Real, int Dim, class... Options>
+int simulate(const Inputs& in, sphdem::io::Scene& scene, std::chrono::steady_clock::time_point t_start) {
+  using namespace sphdem;
+  using S = soil::SoilSolver<Kernel, Model, exec::Tbb, Real, Dim, Options...>;
+  S s(solver_params<S, Model>(in));
+  const auto x0 = build<Kernel>(s, in);
+  const std::string out = scene.out_dir();
+  Frames<S, Model, Dim> frames(out, s, x0);
+  io::CsvWriter csv(scene.path("time_series.csv"),
+                    {"t", "runout_m", "height_m", "kinetic_J", "vmax_m_s", "dt_s", "failure_angle_deg"});
+  const double run_s = time_loop(s, in, frames, csv, x0);
+  io::Summary sum(scene);
+  report<Kernel>(sum, scene.path("profile.csv"), s, in, x0, run_s, t_start);
+  sum.write();
+  io::run_plot_script(std::string(SPHDEM_EXAMPLE_DIR) + "/plot_profile.py", scene.out_dir(), {out});
   return 0;
 }
 
