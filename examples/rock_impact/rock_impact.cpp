@@ -113,6 +113,308 @@ struct Inputs {
 
 std::array<double, 3> arr(const V3& v) { return {v.x(), v.y(), v.z()}; }
 
+/// The ramp frame: `down` the slope, `nrm` out of it, `across` the channel; the foot is the
+/// origin and `top` the ramp's upper end.
+struct Ramp {
+  double th;
+  V3 down, nrm, across, top;
+  explicit Ramp(const Inputs& in)
+      : th(in.angle * M_PI / 180.0), down(std::cos(th), 0, -std::sin(th)), nrm(std::sin(th), 0, std::cos(th)),
+        across(0, 1, 0), top(-in.ramp_len * down) {}
+  V3 point(double a, double b, double c) const { return V3(top + a * down + b * across + c * nrm); }
+};
+
+/// Rocks: scanned stones (scaled to the equivalent radius, randomly rotated) or spheres (no
+/// meshes), placed at random without overlap inside the soil block; `bound` is each rock's
+/// bounding radius about its centroid.
+struct Rocks {
+  std::vector<sphdem::geometry::TriangleMesh> mesh;
+  std::vector<double> bound;
+  std::vector<V3> center;
+  /// Is p inside a rock or within dx / 2 of one?
+  bool near(const V3& p, double dx) const {
+    for (std::size_t r = 0; r < center.size(); ++r) {
+      if ((p - center[r]).norm() > bound[r] + 0.5 * dx) continue;
+      if (mesh.empty()) return true;
+      if (sphdem::geometry::contains(mesh[r], p) || sphdem::geometry::distance_to_surface(mesh[r], p) < 0.5 * dx) return true;
+    }
+    return false;
+  }
+};
+
+Rocks rock_shapes(const Inputs& in, std::mt19937_64& rng64) {
+  using namespace sphdem;
+  Rocks k;
+  if (in.rock_shape == "scan" && in.rocks > 0) {
+    const auto lib = in.rock_lib.empty() ? model::load_rock_library() : model::load_rock_library(in.rock_lib);
+    for (int r = 0; r < in.rocks; ++r) {
+      geometry::TriangleMesh m = lib.shapes[(static_cast<std::size_t>(in.seed) + r) % lib.shapes.size()].mesh;
+      geometry::scale_to_equivalent_diameter(m, 2 * in.rock_r);
+      geometry::recentre(m);
+      geometry::transform(m, geometry::random_rotation(rng64).toRotationMatrix(), V3::Zero());
+      double b = 0;
+      for (const auto& v : m.vertices) b = std::max(b, v.norm());
+      k.mesh.push_back(std::move(m));
+      k.bound.push_back(b);
+    }
+  } else {
+    k.bound.assign(in.rocks, in.rock_r);
+  }
+  return k;
+}
+
+Rocks place_rocks(const Inputs& in, const Ramp& ramp) {
+  std::mt19937 rng(static_cast<unsigned>(in.seed));
+  std::mt19937_64 rng64(static_cast<unsigned>(in.seed));
+  Rocks k = rock_shapes(in, rng64);
+  const double dx = in.dx;
+  auto& c = k.center;
+  for (int tries = 0; static_cast<int>(c.size()) < in.rocks && tries < 10000; ++tries) {
+    const double margin = k.bound[c.size()] + 0.5 * dx;
+    std::uniform_real_distribution<double> ua(in.soil_start + margin, in.soil_start + in.soil_len - margin);
+    std::uniform_real_distribution<double> ub(margin, in.width - margin);
+    std::uniform_real_distribution<double> uc(margin, std::max(margin, in.soil_h - margin));
+    const V3 p = ramp.point(ua(rng), ub(rng), uc(rng));
+    bool ok = true;
+    for (std::size_t o = 0; o < c.size(); ++o) ok = ok && (c[o] - p).norm() > k.bound[o] + k.bound[c.size()] + dx;
+    if (ok) c.push_back(p);
+  }
+  if (static_cast<int>(c.size()) < in.rocks)
+    throw std::invalid_argument("rocks.count = " + std::to_string(in.rocks) + " rocks of radius " +
+                                std::to_string(in.rock_r) + " m do not fit in the soil block");
+  for (std::size_t r = 0; r < k.mesh.size(); ++r) sphdem::geometry::translate(k.mesh[r], c[r]);
+  return k;
+}
+
+/// Soil particles on the ramp-frame lattice, minus those inside rocks.
+std::vector<V3> soil_points(const Inputs& in, const Ramp& ramp, const Rocks& rocks) {
+  const double dx = in.dx;
+  std::vector<V3> pts;
+  const int na = static_cast<int>(std::lround(in.soil_len / dx)), nb = static_cast<int>(std::lround(in.width / dx));
+  const int nc = static_cast<int>(std::lround(in.soil_h / dx));
+  for (int k = 0; k < nc; ++k)
+    for (int j = 0; j < nb; ++j)
+      for (int i = 0; i < na; ++i) {
+        const V3 p = ramp.point(in.soil_start + (i + 0.5) * dx, (j + 0.5) * dx, (k + 0.5) * dx);
+        if (!rocks.near(p, dx)) pts.push_back(p);
+      }
+  return pts;
+}
+
+/// Soil boundary particles: 3 layers under the ramp and the floor (overlapping at the foot so
+/// the kink has no hole), and free-slip side walls: the flow runs in a channel of `width`.
+struct Walls {
+  std::vector<V3> ramp, floor, side_lo, side_hi;
+};
+
+Walls soil_walls(const Inputs& in, const Ramp& ramp) {
+  const double dx = in.dx;
+  Walls w;
+  const int layers = 3;
+  const int nb = static_cast<int>(std::lround(in.width / dx));
+  const int nr = static_cast<int>(std::lround(in.ramp_len / dx)), nf = static_cast<int>(std::lround(in.floor_len / dx));
+  const int nside = static_cast<int>(std::lround(in.side_height / dx));
+  for (int l = 0; l < layers; ++l) {
+    for (int j = -layers; j < nb + layers; ++j) {
+      for (int i = -layers; i < nr + layers; ++i) w.ramp.push_back(ramp.point((i + 0.5) * dx, (j + 0.5) * dx, -(l + 0.5) * dx));
+      for (int i = -layers; i < nf; ++i) w.floor.push_back(V3((i + 0.5) * dx, (j + 0.5) * dx, -(l + 0.5) * dx));
+    }
+    for (int k = 0; k < nside; ++k) {
+      for (int i = -layers; i < nr; ++i) {
+        w.side_lo.push_back(ramp.point((i + 0.5) * dx, -(l + 0.5) * dx, (k + 0.5) * dx));
+        w.side_hi.push_back(ramp.point((i + 0.5) * dx, in.width + (l + 0.5) * dx, (k + 0.5) * dx));
+      }
+      for (int i = 0; i < nf; ++i) {
+        w.side_lo.push_back(V3((i + 0.5) * dx, -(l + 0.5) * dx, (k + 0.5) * dx));
+        w.side_hi.push_back(V3((i + 0.5) * dx, in.width + (l + 0.5) * dx, (k + 0.5) * dx));
+      }
+    }
+  }
+  return w;
+}
+
+/// Geostatic start on the slope: depth measured along the ramp normal, normal stress along
+/// it: sigma = k0 sv I + (1 - k0) sv n n^T.
+template <class S>
+void ramp_stress(S& s, const Inputs& in, const Ramp& ramp) {
+  using namespace sphdem;
+  auto st = Exec::to_host(s.soil().stress());
+  const auto x = Exec::to_host(s.soil().x());
+  const auto kind = Exec::to_host(s.soil().kind());
+  const double k0 = 1 - std::sin(in.phi * M_PI / 180);
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    if (kind[i] != soil::kSoil) continue;
+    const double depth = in.soil_h - (x[i] - ramp.top).dot(ramp.nrm);
+    const double sv = -in.rho * 9.81 * std::cos(ramp.th) * std::max(depth, 0.0);
+    st[i] = soil::Stress<Real>::Identity() * (k0 * sv);
+    st[i] += (1 - k0) * sv * ramp.nrm * ramp.nrm.transpose();
+  }
+  Exec::from_host(s.soil().stress(), st);
+}
+
+/// DEM: ramp and floor as rigid planar walls, rocks, the house; the DEM step is the Hertz
+/// time of one particle's share of the lightest body at 2 m/s over the steps per contact.
+/// Returns the house's body index.
+template <class S>
+int add_bodies(S& s, const Inputs& in, const Ramp& ramp, const Rocks& rocks) {
+  using namespace sphdem;
+  const double dx = in.dx;
+  auto& dem = s.dem();
+  dem.add_wall(dem::PlanarWall<Real>::make(ramp.point(0.5 * in.ramp_len, 0, 0), ramp.nrm, 0.5 * in.ramp_len, 50.0, ramp.down));
+  dem.add_wall(dem::PlanarWall<Real>::make(V3(0.5 * in.floor_len, 0, 0), V3(0, 0, 1), 0.5 * in.floor_len, 50.0, V3(1, 0, 0)));
+  dem.add_wall(dem::PlanarWall<Real>::make(V3(0, 0, 0), V3(0, 1, 0)));
+  dem.add_wall(dem::PlanarWall<Real>::make(V3(0, in.width, 0), V3(0, -1, 0)));
+  double min_share = 1e300;
+  for (std::size_t r = 0; r < rocks.center.size(); ++r) {
+    auto b = rocks.mesh.empty()
+                 ? dem::sphere_body(rocks.center[r], in.rock_r, dx, in.rock_rho, "rock" + std::to_string(r))
+                 : dem::mesh_body(rocks.mesh[r], in.rock_rho, dx, dem::MeshFill::solid, "rock" + std::to_string(r));
+    b.young = in.rock_e;
+    b.poisson = in.rock_nu;
+    min_share = std::min(min_share, b.mass / b.particles.size());
+    dem.add_body(b);
+  }
+  const V3 hs(in.house_size[0], in.house_size[1], in.house_size[2]);
+  auto house = dem::box_body(V3(in.house_dist + 0.5 * hs.x(), 0.5 * in.width, 0.5 * hs.z() + 1e-4), 0.5 * hs, dx,
+                             in.house_rho, Eigen::Matrix3d::Identity(), "house");
+  house.young = in.house_e;
+  house.poisson = in.house_nu;
+  house.building = true;
+  min_share = std::min(min_share, house.mass / house.particles.size());
+  const int house_id = dem.add_body(house);
+  const double e_star = 1.0 / ((1 - in.rock_nu * in.rock_nu) / in.rock_e + (1 - in.house_nu * in.house_nu) / in.house_e);
+  const double tc = dem::HertzMindlin<>::contact_time(e_star, 0.25 * dx, 0.5 * min_share, 2.0);
+  s.set_dem_dt(tc / in.dem_spc);
+  return house_id;
+}
+
+/// soil.pvd, dem_particles.pvd and bodies.pvd frames; boundary.pvd once.
+template <class S>
+class Frames {
+ public:
+  Frames(const std::string& out, S& s, const Walls& w) : soil_(out, "soil"), dem_(out, "dem_particles"), bodies_(out, "bodies"), s_(s) {
+    sphdem::io::VtuSeries bnd(out, "boundary");
+    std::vector<std::array<double, 3>> pts;
+    for (const auto* part : {&w.ramp, &w.floor, &w.side_lo, &w.side_hi})
+      for (const auto& p : *part) pts.push_back(arr(p));
+    bnd.write(0.0, pts);
+  }
+  void write() {
+    write_soil();
+    write_dem();
+    write_bodies();
+  }
+
+ private:
+  void write_soil() {
+    const auto x = Exec::to_host(s_.soil().x());
+    const auto v = Exec::to_host(s_.soil().v());
+    const auto kind = Exec::to_host(s_.soil().kind());
+    const auto st = Exec::to_host(s_.soil().stress());
+    const auto kap = s_.soil().kappa_host();
+    sphdem::io::PointFields f;
+    std::vector<std::array<double, 3>> pts;
+    for (std::size_t i = 0; i < x.size(); ++i) {
+      if (kind[i] != sphdem::soil::kSoil) continue;
+      pts.push_back(arr(x[i]));
+      f.vectors["velocity"].push_back(arr(v[i]));
+      f.scalars["pressure"].push_back(-st[i].trace() / 3);
+      f.scalars["plastic_strain"].push_back(kap[i]);
+    }
+    soil_.write(s_.time(), pts, f);
+  }
+  void write_dem() {
+    auto& dem = s_.dem();
+    const auto xd = Exec::to_host(dem.x());
+    const auto vd = Exec::to_host(dem.v());
+    const auto bo = Exec::to_host(dem.body_of());
+    sphdem::io::PointFields fd;
+    std::vector<std::array<double, 3>> pd;
+    for (std::size_t k = 0; k < xd.size(); ++k) {
+      pd.push_back(arr(xd[k]));
+      fd.vectors["velocity"].push_back(arr(vd[k]));
+      fd.integers["body"].push_back(bo[k]);
+    }
+    dem_.write(s_.time(), pd, fd);
+  }
+  void write_bodies() {
+    const auto bodies = s_.dem().bodies_host();
+    sphdem::io::PointFields fb;
+    std::vector<std::array<double, 3>> pb;
+    for (std::size_t b = 0; b < bodies.size(); ++b) {
+      pb.push_back(arr(bodies[b].x));
+      fb.vectors["velocity"].push_back(arr(bodies[b].v));
+      fb.vectors["angular_velocity"].push_back(arr(bodies[b].omega));
+      fb.vectors["contact_force"].push_back(arr(bodies[b].f_contact));
+      fb.vectors["soil_force"].push_back(arr(bodies[b].f_ext));
+      fb.integers["building"].push_back(bodies[b].building);
+    }
+    bodies_.write(s_.time(), pb, fb);
+  }
+  sphdem::io::VtuSeries soil_, dem_, bodies_;
+  S& s_;
+};
+
+/// The time loop: frames every t_end / frames, the impact force sampled every DEM sub-step
+/// into impact_force.csv. Returns (DEM steps, peak soil speed).
+template <class S, class Recorder>
+std::pair<long, double> time_loop(S& s, const Inputs& in, Frames<S>& frames, Recorder& recorder,
+                                  sphdem::io::CsvWriter& force_csv) {
+  sphdem::io::Progress progress(in.t_end, "rock_impact");
+  const double frame_dt = in.t_end / std::max(1, in.frames);
+  double next_frame = 0, vmax_soil = 0;
+  long dem_steps = 0;
+  std::size_t force_rows = 0;
+  while (s.time() < in.t_end) {
+    if (s.time() >= next_frame - 1e-12) {
+      frames.write();
+      next_frame += frame_dt;
+    }
+    const double dt = std::min<double>(s.stable_dt(), in.t_end - s.time() + 1e-9);
+    s.step(dt, [&](auto& d) {
+      ++dem_steps;
+      recorder.sample(d.time());
+      recorder.for_each_new(force_rows, [&](const std::vector<double>& h) { force_csv.row(h); });
+    });
+    const auto v = Exec::to_host(s.soil().v());
+    for (const auto& vi : v) vmax_soil = std::max(vmax_soil, vi.norm());
+    if (!std::isfinite(vmax_soil)) throw std::runtime_error("soil velocity is not finite at t = " + std::to_string(s.time()));
+    progress.update(s.time(), s.steps());
+  }
+  frames.write();
+  return {dem_steps, vmax_soil};
+}
+
+template <class S, class Recorder>
+void report(sphdem::io::Summary& sum, S& s, const Recorder& recorder, int house_id, const V3& house0, std::size_t rocks,
+            long dem_steps, double vmax_soil) {
+  auto& dem = s.dem();
+  const auto peak = recorder.peak();
+  const auto hb = dem.bodies_host()[house_id];
+  sum["peak_impact_force_n"] = peak.force;
+  sum["peak_impact_time_s"] = peak.time;
+  sum["peak_impact_force_vector_n"] = {peak.vector.x(), peak.vector.y(), peak.vector.z()};
+  sum["house_displacement_m"] = (hb.x.template cast<double>() - house0).norm();
+  sum["house_tilt_rad"] = 2 * std::acos(std::min(1.0, std::abs(static_cast<double>(hb.q.w))));
+  sum["house_mass_kg"] = static_cast<double>(hb.mass);
+  sum["rocks"] = static_cast<int>(rocks);
+  sum["soil_particles"] = s.soil().soil_count();
+  sum["dem_particles"] = dem.n_particles();
+  sum["particles"] = s.soil().size() + dem.n_particles();
+  sum["steps"] = s.steps();
+  sum["dem_steps"] = dem_steps;
+  sum["dem_dt_s"] = static_cast<double>(s.dem_dt());
+  sum["max_soil_speed_m_s"] = vmax_soil;
+  sum["slot_overflows"] = dem.slot_overflows();
+  sum["simulated_s"] = static_cast<double>(s.time());
+  sum["backend"] = Exec::name;
+  sum["scalar"] = "double";
+  sum["wall_s"] = sum.elapsed_s();
+  std::printf("rock_impact: peak impact force %.4g N at t = %.3f s; house moved %.3f m; %ld soil steps, %ld DEM steps, %.1f s\n",
+              peak.force, peak.time, sum["house_displacement_m"].template get<double>(), s.steps(), dem_steps,
+              sum.elapsed_s());
+}
+
 template <class Contact>
 int simulate(const Inputs& in, sphdem::io::Scene& scene) {
   using namespace sphdem;
@@ -128,252 +430,33 @@ int simulate(const Inputs& in, sphdem::io::Scene& scene) {
   cs.restitution = in.restitution;
   cs.friction = in.friction;
   Coupled s(sp, cs);
-
-  const double th = in.angle * M_PI / 180.0, dx = in.dx;
-  const V3 down(std::cos(th), 0, -std::sin(th)), nrm(std::sin(th), 0, std::cos(th)), across(0, 1, 0);
-  const V3 top = -in.ramp_len * down;  // ramp top; the foot is the origin
-  auto ramp_point = [&](double a, double b, double c) { return V3(top + a * down + b * across + c * nrm); };
-
-  // Rocks: scanned stones (scaled to the equivalent radius, randomly rotated) or spheres, placed
-  // at random without overlap inside the soil block (ramp frame); `bound` is each rock's
-  // bounding radius about its centroid.
-  std::mt19937 rng(static_cast<unsigned>(in.seed));
-  std::mt19937_64 rng64(static_cast<unsigned>(in.seed));
-  std::vector<geometry::TriangleMesh> rock_mesh;
-  std::vector<double> bound;
-  if (in.rock_shape == "scan" && in.rocks > 0) {
-    const auto lib = in.rock_lib.empty() ? model::load_rock_library() : model::load_rock_library(in.rock_lib);
-    for (int r = 0; r < in.rocks; ++r) {
-      geometry::TriangleMesh m = lib.shapes[(static_cast<std::size_t>(in.seed) + r) % lib.shapes.size()].mesh;
-      geometry::scale_to_equivalent_diameter(m, 2 * in.rock_r);
-      geometry::recentre(m);
-      geometry::transform(m, geometry::random_rotation(rng64).toRotationMatrix(), V3::Zero());
-      double b = 0;
-      for (const auto& v : m.vertices) b = std::max(b, v.norm());
-      rock_mesh.push_back(std::move(m));
-      bound.push_back(b);
-    }
-  } else {
-    bound.assign(in.rocks, in.rock_r);
-  }
-  std::vector<V3> rock_c;
-  for (int tries = 0; static_cast<int>(rock_c.size()) < in.rocks && tries < 10000; ++tries) {
-    const double margin = bound[rock_c.size()] + 0.5 * dx;
-    std::uniform_real_distribution<double> ua(in.soil_start + margin, in.soil_start + in.soil_len - margin);
-    std::uniform_real_distribution<double> ub(margin, in.width - margin);
-    std::uniform_real_distribution<double> uc(margin, std::max(margin, in.soil_h - margin));
-    const V3 c = ramp_point(ua(rng), ub(rng), uc(rng));
-    bool ok = true;
-    for (std::size_t o = 0; o < rock_c.size(); ++o) ok = ok && (rock_c[o] - c).norm() > bound[o] + bound[rock_c.size()] + dx;
-    if (ok) rock_c.push_back(c);
-  }
-  if (static_cast<int>(rock_c.size()) < in.rocks)
-    throw std::invalid_argument("rocks.count = " + std::to_string(in.rocks) + " rocks of radius " +
-                                std::to_string(in.rock_r) + " m do not fit in the soil block");
-  for (std::size_t r = 0; r < rock_mesh.size(); ++r) geometry::translate(rock_mesh[r], rock_c[r]);
-  auto in_rock = [&](const V3& p) {
-    for (std::size_t r = 0; r < rock_c.size(); ++r) {
-      if ((p - rock_c[r]).norm() > bound[r] + 0.5 * dx) continue;
-      if (rock_mesh.empty()) return true;
-      if (geometry::contains(rock_mesh[r], p) || geometry::distance_to_surface(rock_mesh[r], p) < 0.5 * dx) return true;
-    }
-    return false;
-  };
-
-  // Soil particles on the ramp-frame lattice, minus those inside rocks.
-  std::vector<V3> soil_pts;
-  const int na = static_cast<int>(std::lround(in.soil_len / dx)), nb = static_cast<int>(std::lround(in.width / dx));
-  const int nc = static_cast<int>(std::lround(in.soil_h / dx));
-  for (int k = 0; k < nc; ++k)
-    for (int j = 0; j < nb; ++j)
-      for (int i = 0; i < na; ++i) {
-        const V3 p = ramp_point(in.soil_start + (i + 0.5) * dx, (j + 0.5) * dx, (k + 0.5) * dx);
-        if (!in_rock(p)) soil_pts.push_back(p);
-      }
-  s.soil().add_soil(soil_pts);
-  // Soil boundary particles: 3 layers under the ramp and the floor (overlapping at the foot so
-  // the kink has no hole), and free-slip side walls: the flow runs in a channel of `width`.
-  std::vector<V3> ramp_wall, floor_wall, side_lo, side_hi;
-  const int layers = 3;
-  const int nr = static_cast<int>(std::lround(in.ramp_len / dx)), nf = static_cast<int>(std::lround(in.floor_len / dx));
-  const int nside = static_cast<int>(std::lround(in.side_height / dx));
-  for (int l = 0; l < layers; ++l) {
-    for (int j = -layers; j < nb + layers; ++j) {
-      for (int i = -layers; i < nr + layers; ++i) ramp_wall.push_back(ramp_point((i + 0.5) * dx, (j + 0.5) * dx, -(l + 0.5) * dx));
-      for (int i = -layers; i < nf; ++i) floor_wall.push_back(V3((i + 0.5) * dx, (j + 0.5) * dx, -(l + 0.5) * dx));
-    }
-    for (int k = 0; k < nside; ++k) {
-      for (int i = -layers; i < nr; ++i) {
-        side_lo.push_back(ramp_point((i + 0.5) * dx, -(l + 0.5) * dx, (k + 0.5) * dx));
-        side_hi.push_back(ramp_point((i + 0.5) * dx, in.width + (l + 0.5) * dx, (k + 0.5) * dx));
-      }
-      for (int i = 0; i < nf; ++i) {
-        side_lo.push_back(V3((i + 0.5) * dx, -(l + 0.5) * dx, (k + 0.5) * dx));
-        side_hi.push_back(V3((i + 0.5) * dx, in.width + (l + 0.5) * dx, (k + 0.5) * dx));
-      }
-    }
-  }
-  s.soil().add_wall(ramp_wall, soil::kNoSlipWall, nrm);
-  s.soil().add_wall(floor_wall, soil::kNoSlipWall, V3(0, 0, 1));
-  s.soil().add_wall(side_lo, soil::kFreeSlipWall, V3(0, 1, 0));
-  s.soil().add_wall(side_hi, soil::kFreeSlipWall, V3(0, -1, 0));
-  // Geostatic start on the slope: depth measured along the ramp normal.
-  {
-    auto st = Exec::to_host(s.soil().stress());
-    const auto x = Exec::to_host(s.soil().x());
-    const auto kind = Exec::to_host(s.soil().kind());
-    const double k0 = 1 - std::sin(in.phi * M_PI / 180);
-    for (std::size_t i = 0; i < x.size(); ++i) {
-      if (kind[i] != soil::kSoil) continue;
-      const double depth = in.soil_h - (x[i] - top).dot(nrm);
-      const double sv = -in.rho * 9.81 * std::cos(th) * std::max(depth, 0.0);
-      st[i] = soil::Stress<Real>::Identity() * (k0 * sv);
-      // Normal stress along the ramp normal: sigma = k0 sv I + (1 - k0) sv n n^T.
-      st[i] += (1 - k0) * sv * nrm * nrm.transpose();
-    }
-    Exec::from_host(s.soil().stress(), st);
-  }
-
-  // DEM: ramp and floor as rigid planar walls, rocks, the house.
-  auto& dem = s.dem();
-  dem.add_wall(dem::PlanarWall<Real>::make(ramp_point(0.5 * in.ramp_len, 0, 0), nrm, 0.5 * in.ramp_len, 50.0, down));
-  dem.add_wall(dem::PlanarWall<Real>::make(V3(0.5 * in.floor_len, 0, 0), V3(0, 0, 1), 0.5 * in.floor_len, 50.0, V3(1, 0, 0)));
-  dem.add_wall(dem::PlanarWall<Real>::make(V3(0, 0, 0), V3(0, 1, 0)));
-  dem.add_wall(dem::PlanarWall<Real>::make(V3(0, in.width, 0), V3(0, -1, 0)));
-  double min_share = 1e300;
-  for (std::size_t r = 0; r < rock_c.size(); ++r) {
-    auto b = rock_mesh.empty() ? dem::sphere_body(rock_c[r], in.rock_r, dx, in.rock_rho, "rock" + std::to_string(r))
-                               : dem::mesh_body(rock_mesh[r], in.rock_rho, dx, dem::MeshFill::solid, "rock" + std::to_string(r));
-    b.young = in.rock_e;
-    b.poisson = in.rock_nu;
-    min_share = std::min(min_share, b.mass / b.particles.size());
-    dem.add_body(b);
-  }
-  const V3 hs(in.house_size[0], in.house_size[1], in.house_size[2]);
-  auto house = dem::box_body(V3(in.house_dist + 0.5 * hs.x(), 0.5 * in.width, 0.5 * hs.z() + 1e-4), 0.5 * hs, dx,
-                             in.house_rho, Eigen::Matrix3d::Identity(), "house");
-  house.young = in.house_e;
-  house.poisson = in.house_nu;
-  house.building = true;
-  min_share = std::min(min_share, house.mass / house.particles.size());
-  const int house_id = dem.add_body(house);
-  // DEM step: the Hertz time of one particle's share of the lightest body at 2 m/s, / steps per contact.
-  const double e_star = 1.0 / ((1 - in.rock_nu * in.rock_nu) / in.rock_e + (1 - in.house_nu * in.house_nu) / in.house_e);
-  const double tc = dem::HertzMindlin<>::contact_time(e_star, 0.25 * dx, 0.5 * min_share, 2.0);
-  s.set_dem_dt(tc / in.dem_spc);
+  const Ramp ramp(in);
+  const Rocks rocks = place_rocks(in, ramp);
+  s.soil().add_soil(soil_points(in, ramp, rocks));
+  const Walls w = soil_walls(in, ramp);
+  s.soil().add_wall(w.ramp, soil::kNoSlipWall, ramp.nrm);
+  s.soil().add_wall(w.floor, soil::kNoSlipWall, V3(0, 0, 1));
+  s.soil().add_wall(w.side_lo, soil::kFreeSlipWall, V3(0, 1, 0));
+  s.soil().add_wall(w.side_hi, soil::kFreeSlipWall, V3(0, -1, 0));
+  ramp_stress(s, in, ramp);
+  const int house_id = add_bodies(s, in, ramp, rocks);
   s.coupling().params().interface_stiffness = in.interface_stiffness;
   s.coupling().params().soil_gradient = in.soil_gradient;
 
   const std::string out = scene.out_dir();
-  io::VtuSeries soil_series(out, "soil"), dem_series(out, "dem_particles"), body_series(out, "bodies");
-  {
-    io::VtuSeries bnd(out, "boundary");
-    std::vector<std::array<double, 3>> pts;
-    for (const auto& p : ramp_wall) pts.push_back(arr(p));
-    for (const auto& p : floor_wall) pts.push_back(arr(p));
-    for (const auto& p : side_lo) pts.push_back(arr(p));
-    for (const auto& p : side_hi) pts.push_back(arr(p));
-    bnd.write(0.0, pts);
-  }
-  auto write_frame = [&]() {
-    const auto x = Exec::to_host(s.soil().x());
-    const auto v = Exec::to_host(s.soil().v());
-    const auto kind = Exec::to_host(s.soil().kind());
-    const auto st = Exec::to_host(s.soil().stress());
-    const auto kap = s.soil().kappa_host();
-    io::PointFields f;
-    std::vector<std::array<double, 3>> pts;
-    for (std::size_t i = 0; i < x.size(); ++i) {
-      if (kind[i] != soil::kSoil) continue;
-      pts.push_back(arr(x[i]));
-      f.vectors["velocity"].push_back(arr(v[i]));
-      f.scalars["pressure"].push_back(-st[i].trace() / 3);
-      f.scalars["plastic_strain"].push_back(kap[i]);
-    }
-    soil_series.write(s.time(), pts, f);
-    const auto xd = Exec::to_host(dem.x());
-    const auto vd = Exec::to_host(dem.v());
-    const auto bo = Exec::to_host(dem.body_of());
-    io::PointFields fd;
-    std::vector<std::array<double, 3>> pd;
-    for (std::size_t k = 0; k < xd.size(); ++k) {
-      pd.push_back(arr(xd[k]));
-      fd.vectors["velocity"].push_back(arr(vd[k]));
-      fd.integers["body"].push_back(bo[k]);
-    }
-    dem_series.write(s.time(), pd, fd);
-    const auto bodies = dem.bodies_host();
-    io::PointFields fb;
-    std::vector<std::array<double, 3>> pb;
-    for (std::size_t b = 0; b < bodies.size(); ++b) {
-      pb.push_back(arr(bodies[b].x));
-      fb.vectors["velocity"].push_back(arr(bodies[b].v));
-      fb.vectors["angular_velocity"].push_back(arr(bodies[b].omega));
-      fb.vectors["contact_force"].push_back(arr(bodies[b].f_contact));
-      fb.vectors["soil_force"].push_back(arr(bodies[b].f_ext));
-      fb.integers["building"].push_back(bodies[b].building);
-    }
-    body_series.write(s.time(), pb, fb);
-  };
-
-  analysis::ImpactRecorder<typename Coupled::Dem> recorder(dem, in.force_interval);
+  Frames<Coupled> frames(out, s, w);
+  analysis::ImpactRecorder<typename Coupled::Dem> recorder(s.dem(), in.force_interval);
   io::CsvWriter force_csv(scene.path("impact_force.csv"), {"t", "body", "fx", "fy", "fz", "f"});
-  std::size_t force_rows = 0;
   io::Summary sum(scene);
-  io::Progress progress(in.t_end, "rock_impact");
-  const double frame_dt = in.t_end / std::max(1, in.frames);
-  double next_frame = 0;
-  long dem_steps = 0;
-  double vmax_soil = 0;
-  const V3 house0 = dem.bodies_host()[house_id].x.template cast<double>();
-  while (s.time() < in.t_end) {
-    if (s.time() >= next_frame - 1e-12) {
-      write_frame();
-      next_frame += frame_dt;
-    }
-    const double dt = std::min<double>(s.stable_dt(), in.t_end - s.time() + 1e-9);
-    s.step(dt, [&](auto& d) {
-      ++dem_steps;
-      recorder.sample(d.time());
-      recorder.for_each_new(force_rows, [&](const std::vector<double>& h) { force_csv.row(h); });
-    });
-    const auto v = Exec::to_host(s.soil().v());
-    for (const auto& vi : v) vmax_soil = std::max(vmax_soil, vi.norm());
-    if (!std::isfinite(vmax_soil)) throw std::runtime_error("soil velocity is not finite at t = " + std::to_string(s.time()));
-    progress.update(s.time(), s.steps());
-  }
-  write_frame();
-  const auto peak = recorder.peak();
-  const auto hb = dem.bodies_host()[house_id];
-  sum["peak_impact_force_n"] = peak.force;
-  sum["peak_impact_time_s"] = peak.time;
-  sum["peak_impact_force_vector_n"] = {peak.vector.x(), peak.vector.y(), peak.vector.z()};
-  sum["house_displacement_m"] = (hb.x.template cast<double>() - house0).norm();
-  sum["house_tilt_rad"] = 2 * std::acos(std::min(1.0, std::abs(static_cast<double>(hb.q.w))));
-  sum["house_mass_kg"] = static_cast<double>(hb.mass);
-  sum["rocks"] = static_cast<int>(rock_c.size());
-  sum["soil_particles"] = s.soil().soil_count();
-  sum["dem_particles"] = dem.n_particles();
-  sum["particles"] = s.soil().size() + dem.n_particles();
-  sum["steps"] = s.steps();
-  sum["dem_steps"] = dem_steps;
-  sum["dem_dt_s"] = static_cast<double>(s.dem_dt());
-  sum["max_soil_speed_m_s"] = vmax_soil;
-  sum["slot_overflows"] = dem.slot_overflows();
-  sum["simulated_s"] = static_cast<double>(s.time());
-  sum["backend"] = Exec::name;
-  sum["scalar"] = "double";
-  sum["wall_s"] = sum.elapsed_s();
+  const V3 house0 = s.dem().bodies_host()[house_id].x.template cast<double>();
+  const auto [dem_steps, vmax_soil] = time_loop(s, in, frames, recorder, force_csv);
+  report(sum, s, recorder, house_id, house0, rocks.center.size(), dem_steps, vmax_soil);
   sum.write();
-  std::printf("rock_impact: peak impact force %.4g N at t = %.3f s; house moved %.3f m; %ld soil steps, %ld DEM steps, %.1f s\n",
-              peak.force, peak.time, sum["house_displacement_m"].template get<double>(), s.steps(), dem_steps,
-              sum.elapsed_s());
   io::run_plot_script(std::string(SPHDEM_EXAMPLE_DIR) + "/plot_impact_force.py", scene.out_dir(), {out});
   return 0;
 }
 
-int run(int argc, char** argv) {
-  auto scene = sphdem::io::Scene::from_args(argc, argv, "rock_impact", kDefaultScene);
+Inputs read_inputs(const sphdem::io::Scene& scene) {
   Inputs in;
   in.angle = scene.get<double>("ramp.angle_deg", in.angle);
   in.ramp_len = scene.get<double>("ramp.length", in.ramp_len);
@@ -413,6 +496,10 @@ int run(int argc, char** argv) {
   in.soil_gradient = scene.get<bool>("coupling.soil_gradient", in.soil_gradient);
   in.threads = scene.get<int>("numerics.threads", in.threads);
   scene.reject_unknown();
+  return in;
+}
+
+void validate(const Inputs& in) {
   auto positive = [](const char* key, double v) {
     if (!(v > 0) || !std::isfinite(v)) throw std::invalid_argument(std::string(key) + " must be > 0, got " + std::to_string(v));
   };
@@ -435,6 +522,12 @@ int run(int argc, char** argv) {
   for (double v : in.house_size) positive("house.size", v);
   if (in.soil_start + in.soil_len > in.ramp_len)
     throw std::invalid_argument("soil.start + soil.length must not exceed ramp.length");
+}
+
+int run(int argc, char** argv) {
+  auto scene = sphdem::io::Scene::from_args(argc, argv, "rock_impact", kDefaultScene);
+  const Inputs in = read_inputs(scene);
+  validate(in);
 #if defined(SPHDEM_HAVE_TBB)
   tbb::global_control gc(tbb::global_control::max_allowed_parallelism,
                          in.threads > 0 ? static_cast<std::size_t>(in.threads) : tbb::info::default_concurrency());
