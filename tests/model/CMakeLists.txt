@@ -6,6 +6,11 @@ sphdem_add_test(NAME sphdem_model_tests
   LABELS unit)
 target_compile_definitions(sphdem_model_tests PRIVATE SPHDEM_DATA_DIR="${SPHDEM_MODEL_DATA_DIR}")
 
+# The landslide scene builders (terrain slide, footings) on planar rasters.
+sphdem_add_test(NAME sphdem_model_terrain_slide_tests
+  SOURCES main.cpp terrain_slide_tests.cpp
+  LABELS unit)
+
 sphdem_add_test(NAME sphdem_model_verification
   SOURCES main.cpp verification_tests.cpp
   LABELS verification)

@@ -1,0 +1,116 @@
+// The observers of include/sphdem/analysis against cases with a known answer.
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "sphdem/analysis/body_motion.hpp"
+#include "sphdem/analysis/impact_recorder.hpp"
+#include "sphdem/analysis/peaks.hpp"
+#include "sphdem/analysis/soil_observables.hpp"
+#include "sphdem/analysis/speed_peaks.hpp"
+#include "sphdem/dem/hertz_mindlin.hpp"
+#include "sphdem/dem/primitives.hpp"
+#include "sphdem/dem/rigid_body_system.hpp"
+#include "sphdem/exec/serial.hpp"
+
+using namespace sphdem;
+
+TEST_CASE("impact recorder: a free-falling building body records M g (impulse / interval, docs/theory/dem.md)") {
+  dem::RigidBodySystem<dem::HertzMindlin<>, exec::Serial, double> sys;
+  sys.set_gravity(Eigen::Vector3d(0, 0, -9.81));
+  auto b = dem::single_sphere(Eigen::Vector3d(0, 0, 10), 0.1, 2650.0);
+  b.building = true;
+  sys.add_body(b);
+  auto free = dem::single_sphere(Eigen::Vector3d(5, 0, 10), 0.1, 2650.0);  // not recorded
+  sys.add_body(free);
+  analysis::ImpactRecorder<decltype(sys)> rec(sys, 0.01);
+  REQUIRE(rec.buildings() == std::vector<int>{0});
+  for (int i = 0; i < 50; ++i) {
+    sys.step(1e-3);
+    rec.sample(sys.time());
+  }
+  REQUIRE(rec.history().size() == 5);
+  for (const auto& h : rec.history()) {
+    CHECK(h[1] == 0);
+    CHECK(h[4] == doctest::Approx(-9.81 * b.mass).epsilon(1e-9));  // exact up to round-off
+    CHECK(h[5] == doctest::Approx(9.81 * b.mass).epsilon(1e-9));
+  }
+  CHECK(rec.peak().force == doctest::Approx(9.81 * b.mass).epsilon(1e-9));
+  std::size_t cursor = 3, seen = 0;
+  rec.for_each_new(cursor, [&](const std::vector<double>&) { ++seen; });
+  CHECK(seen == 2);
+  CHECK(cursor == 5);
+  CHECK(rec.series(0, 0.01).front().first == doctest::Approx(0.0).scale(1));
+}
+
+TEST_CASE("largest maxima: two peaks at least the separation apart, largest first") {
+  // Peaks at t = 1 (5), 1.5 (4: too close to t = 1), 4 (3); plateau ends count once.
+  const std::vector<std::pair<double, double>> h = {{0, 0}, {1, 5}, {1.25, 1}, {1.5, 4}, {2, 0}, {4, 3}, {5, 0}};
+  const auto p = analysis::largest_maxima(h, 2, 2.0);
+  REQUIRE(p.t.size() == 2);
+  CHECK(p.t[0] == 1.0);
+  CHECK(p.value[0] == 5.0);
+  CHECK(p.t[1] == 4.0);
+  CHECK(p.value[1] == 3.0);
+  CHECK(analysis::largest_maxima({{0, 1}, {1, 2}}, 2, 1.0).t.empty());  // no interior sample
+}
+
+TEST_CASE("kth largest and the front ignore a few stray values") {
+  CHECK(analysis::kth_largest({1, 9, 3, 7, 5, 2}, 5) == 2);
+  CHECK(analysis::kth_largest({4, 8}, 5) == 4);  // fewer than k: the smallest
+  CHECK(analysis::kth_largest({}, 5) == 0);
+  using P = Eigen::Vector3d;
+  std::vector<P> x;
+  std::vector<int> kind;
+  for (int i = 0; i < 10; ++i) x.emplace_back(i, 0, 0), kind.push_back(soil::kSoil);
+  x.emplace_back(100, 0, 0), kind.push_back(soil::kNoSlipWall);  // boundary: never counts
+  x.emplace_back(50, 0, -5), kind.push_back(soil::kSoil);        // fell through: not kept
+  const auto keep = [](const P& p) { return p.z() >= 0; };
+  const auto along_x = [](const P& p) { return p.x(); };
+  CHECK(analysis::front(x, kind, keep, along_x, 5) == 5.0);  // 9, 8, 7, 6, 5
+  CHECK(analysis::front(x, kind, keep, along_x, 1) == 9.0);
+}
+
+TEST_CASE("speed peaks keep each particle's maximum and count the lost ones") {
+  using P = Eigen::Vector3d;
+  analysis::SpeedPeaks sp;
+  const std::vector<int> kind = {soil::kSoil, soil::kSoil, soil::kNoSlipWall};
+  const std::vector<P> x = {P(0, 0, 1), P(0, 0, -1), P(0, 0, 1)};
+  const auto keep = [](const P& p) { return p.z() > 0; };
+  sp.sample(x, std::vector<P>{P(3, 4, 0), P(10, 0, 0), P(7, 0, 0)}, kind, keep);
+  sp.sample(x, std::vector<P>{P(1, 0, 0), P(20, 0, 0), P(9, 0, 0)}, kind, keep);
+  CHECK(sp.per_particle[0] == 5.0);
+  CHECK(sp.per_particle[1] == 0.0);  // lost both times
+  CHECK(sp.per_particle[2] == 0.0);  // boundary
+  CHECK(sp.max == 5.0);
+  CHECK(sp.lost == 1);
+  sp.include(6.0);
+  CHECK(sp.max == 6.0);
+}
+
+TEST_CASE("body force peaks: peaks every step, rows every interval") {
+  analysis::BodyForcePeaks fp({2, 7}, 0.1);
+  int rows = 0;
+  for (int i = 0; i <= 10; ++i) {
+    const double t = 0.025 * i;  // rows due at 0, 0.1, 0.2
+    fp.sample(t, [&](int id) { return Eigen::Vector3d(id == 2 ? t : 1.0 - t, 0, 0); }, [&](std::size_t, const Eigen::Vector3d&) { ++rows; });
+  }
+  CHECK(rows == 2 * 3);
+  CHECK(fp.peak()[0] == doctest::Approx(0.25));
+  CHECK(fp.peak_time()[0] == doctest::Approx(0.25));
+  CHECK(fp.peak()[1] == doctest::Approx(1.0));
+  CHECK(fp.peak_time()[1] == 0.0);
+}
+
+TEST_CASE("body motion: tilt about a horizontal axis and displacement") {
+  dem::BodyState<double> a, b;
+  a.x = Eigen::Vector3d(1, 2, 3);
+  b.x = Eigen::Vector3d(4, 6, 3);
+  const double ang = 30 * M_PI / 180;
+  b.q = dem::Quat<double>{std::cos(ang / 2), std::sin(ang / 2), 0, 0};  // 30 deg about x
+  CHECK(analysis::displacement(b, a) == doctest::Approx(5.0));
+  CHECK(analysis::tilt_deg(b, a) == doctest::Approx(30.0));
+  CHECK(analysis::tilt_from_vertical_deg(b) == doctest::Approx(30.0));
+  CHECK(analysis::tilt_from_vertical_deg(a) == doctest::Approx(0.0).scale(1));
+}
