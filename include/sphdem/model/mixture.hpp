@@ -401,25 +401,12 @@ inline geometry::TriangleMesh box_mesh(const Eigen::Vector3d& lo, const Eigen::V
   return m;
 }
 
-/// Builds the full model: rocks, soil, boundary, walls and house. Same inputs and seed give
-/// the same model.
-inline MixtureModel build_mixture(const Slope3D& slope, const RockLibrary& lib, const RockOptions& ro,
-                                  const ParticleOptions& po) {
-  if (!(po.dx > 0)) throw std::invalid_argument("particles.dx must be > 0");
-  if (po.boundary_layers < 1) throw std::invalid_argument("particles.boundary_layers must be >= 1");
-  MixtureModel M;
-  M.dx = po.dx;
-  M.width = slope.width;
-  M.seed = ro.seed;
-  M.content_target = ro.content;
-  M.body = slope.body();
+namespace detail {
+
+/// Rocks discretised and the soil: body lattice sites outside every rock. Rock fill sites are
+/// lattice sites inside the meshes, so a site is rock exactly when it appears in some rock's fill.
+inline void fill_body(MixtureModel& M, const ParticleOptions& po) {
   const SlidingBody& B = M.body;
-  M.body_volume = B.volume();
-  const double gap = ro.gap >= 0 ? ro.gap : 0.5 * po.dx;
-  std::size_t n_body_sites = 0;
-  geometry::for_each_lattice_point(B.box(), po.dx, [&](const Eigen::Vector3d& p) { n_body_sites += B.contains(p); });
-  const double lattice_ratio = static_cast<double>(n_body_sites) * po.dx * po.dx * po.dx / M.body_volume;
-  M.rocks = place_rocks(B, lib, ro, gap, po.dx, lattice_ratio);
   double v_rocks = 0;
   std::size_t n_rock_particles = 0;
   for (auto& r : M.rocks) {
@@ -427,8 +414,6 @@ inline MixtureModel build_mixture(const Slope3D& slope, const RockLibrary& lib, 
     v_rocks += r.part.props.volume;
     n_rock_particles += r.part.fill.size();
   }
-  // Soil: body lattice sites outside every rock. Rock fill sites are lattice sites inside the
-  // meshes, so a site is rock exactly when it appears in some rock's fill.
   std::size_t n_body = 0;
   const auto cell_key = [&](const Eigen::Vector3d& p) {
     return std::array<long long, 3>{std::llround(p.x() / po.dx - 0.5), std::llround(p.y() / po.dx - 0.5),
@@ -446,8 +431,12 @@ inline MixtureModel build_mixture(const Slope3D& slope, const RockLibrary& lib, 
   M.body_volume_particles = static_cast<double>(n_body) * po.dx * po.dx * po.dx;
   M.content_mesh = v_rocks / M.body_volume;
   M.content_particles = n_body ? static_cast<double>(n_rock_particles) / static_cast<double>(n_body) : 0.0;
-  // Boundary: layers under the base surface, which is the slip circle under the body and the
-  // ground elsewhere, over the domain length and width.
+}
+
+/// Boundary: layers under the base surface, which is the slip circle under the body and the
+/// ground elsewhere, over the domain length and width; side walls where asked.
+inline void add_boundary(MixtureModel& M, const Slope3D& slope, const ParticleOptions& po) {
+  const SlidingBody& B = M.body;
   const SlopeSection& S = slope.section;
   const double X0 = (po.x_min == 0 && po.x_max == 0) ? S.surface.x_min() : po.x_min;
   const double X1 = (po.x_min == 0 && po.x_max == 0) ? S.surface.x_max() : po.x_max;
@@ -471,15 +460,39 @@ inline MixtureModel build_mixture(const Slope3D& slope, const RockLibrary& lib, 
     const double zb = base(p.x(), p.y());
     if (p.z() < zb && p.z() >= zb - depth) M.boundary.push_back(p);
   });
-  if (po.side_walls) {
-    geometry::Aabb wb;
-    wb.extend(Eigen::Vector3d(X0, -depth, zlo - depth));
-    wb.extend(Eigen::Vector3d(X1, slope.width + depth, zhi + po.wall_height));
-    geometry::for_each_lattice_point(wb, po.dx, [&](const Eigen::Vector3d& p) {
-      if (p.y() > 0 && p.y() < slope.width) return;
-      if (p.z() >= base(p.x(), p.y()) - depth) M.walls.push_back(p);
-    });
-  }
+  if (!po.side_walls) return;
+  geometry::Aabb wb;
+  wb.extend(Eigen::Vector3d(X0, -depth, zlo - depth));
+  wb.extend(Eigen::Vector3d(X1, slope.width + depth, zhi + po.wall_height));
+  geometry::for_each_lattice_point(wb, po.dx, [&](const Eigen::Vector3d& p) {
+    if (p.y() > 0 && p.y() < slope.width) return;
+    if (p.z() >= base(p.x(), p.y()) - depth) M.walls.push_back(p);
+  });
+}
+
+}  // namespace detail
+
+/// Builds the full model: rocks, soil, boundary, walls and house. Same inputs and seed give
+/// the same model.
+inline MixtureModel build_mixture(const Slope3D& slope, const RockLibrary& lib, const RockOptions& ro,
+                                  const ParticleOptions& po) {
+  if (!(po.dx > 0)) throw std::invalid_argument("particles.dx must be > 0");
+  if (po.boundary_layers < 1) throw std::invalid_argument("particles.boundary_layers must be >= 1");
+  MixtureModel M;
+  M.dx = po.dx;
+  M.width = slope.width;
+  M.seed = ro.seed;
+  M.content_target = ro.content;
+  M.body = slope.body();
+  const SlidingBody& B = M.body;
+  M.body_volume = B.volume();
+  const double gap = ro.gap >= 0 ? ro.gap : 0.5 * po.dx;
+  std::size_t n_body_sites = 0;
+  geometry::for_each_lattice_point(B.box(), po.dx, [&](const Eigen::Vector3d& p) { n_body_sites += B.contains(p); });
+  const double lattice_ratio = static_cast<double>(n_body_sites) * po.dx * po.dx * po.dx / M.body_volume;
+  M.rocks = place_rocks(B, lib, ro, gap, po.dx, lattice_ratio);
+  detail::fill_body(M, po);
+  detail::add_boundary(M, slope, po);
   if (slope.house) {
     RigidPart h;
     const geometry::Aabb hb = slope.house_box();
