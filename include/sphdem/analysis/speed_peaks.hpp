@@ -4,6 +4,7 @@
 /// left the domain counted instead.
 #include <algorithm>
 #include <cstddef>
+#include <utility>
 #include <vector>
 
 #include "sphdem/soil/boundary.hpp"
