@@ -84,6 +84,22 @@ struct Raster {
   }
 };
 
+namespace detail {
+inline constexpr double kMaxRasterSide = 1e6;        ///< columns or rows
+inline constexpr long long kMaxRasterCells = 1LL << 26;  ///< 512 MB of doubles
+/// A raster must hold at least one valid height, every one finite and of plausible size.
+inline void check_raster(const Raster& r) {
+  if (r.nodata_count() == static_cast<long long>(r.z.size()))
+    throw std::runtime_error("terrain '" + r.source + "': every cell is NODATA");
+  for (double v : r.z)
+    if (!std::isnan(v) && !(std::abs(v) < 1e7))
+      throw std::runtime_error("terrain '" + r.source + "': height " + std::to_string(v) +
+                               " m is not plausible (NODATA value missing from the header?)");
+  if (!std::isfinite(r.x0) || !std::isfinite(r.y0) || !(r.cell > 0) || !std::isfinite(r.cell))
+    throw std::runtime_error("terrain '" + r.source + "': origin and cell size must be finite, cell size > 0");
+}
+}  // namespace detail
+
 /// Moves the raster to a local frame: subtracts `o` (default: the south-west cell centre and
 /// the lowest valid height), and adds it to `origin`, so world = local + origin.
 inline void to_local(Raster& r, std::optional<Eigen::Vector3d> o = std::nullopt) {
@@ -113,9 +129,16 @@ inline Raster read_esri_ascii(const std::string& path) {
     for (auto& ch : k) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
     if (!k.empty() && (std::isdigit(static_cast<unsigned char>(k[0])) || k[0] == '-' || k[0] == '.')) break;
     double v = 0;
-    if (!(f >> v)) throw std::runtime_error("terrain '" + path + "': bad header value for " + key);
-    if (k == "ncols") r.ncols = static_cast<int>(v);
-    else if (k == "nrows") r.nrows = static_cast<int>(v);
+    if (!(f >> v) || !std::isfinite(v))
+      throw std::runtime_error("terrain '" + path + "': bad header value for " + key);
+    auto count = [&](const char* what) {
+      if (!(v >= 1 && v <= detail::kMaxRasterSide) || v != std::floor(v))
+        throw std::runtime_error("terrain '" + path + "': " + what + " must be a whole number in [1, " +
+                                 std::to_string(static_cast<int>(detail::kMaxRasterSide)) + "]");
+      return static_cast<int>(v);
+    };
+    if (k == "ncols") r.ncols = count("ncols");
+    else if (k == "nrows") r.nrows = count("nrows");
     else if (k == "xllcorner") xll = v, corner_x = true, have_x = true;
     else if (k == "xllcenter") xll = v, have_x = true;
     else if (k == "yllcorner") yll = v, corner_y = true, have_y = true;
@@ -125,7 +148,16 @@ inline Raster read_esri_ascii(const std::string& path) {
     else throw std::runtime_error("terrain '" + path + "': unknown header key '" + key + "'");
   }
   if (r.ncols < 1 || r.nrows < 1 || !(r.cell > 0) || !have_x || !have_y)
-    throw std::runtime_error("terrain '" + path + "': header needs ncols, nrows, cellsize, xll*, yll*");
+    throw std::runtime_error("terrain '" + path + "': header needs ncols, nrows, cellsize > 0, xll*, yll*");
+  const long long cells = static_cast<long long>(r.ncols) * r.nrows;
+  // Each value takes at least two bytes (a digit and a separator): a header asking for more
+  // cells than the file can hold is refused before the grid is allocated.
+  f.seekg(0, std::ios::end);
+  const long long bytes = static_cast<long long>(f.tellg());
+  f.clear();
+  if (cells > detail::kMaxRasterCells || cells > bytes / 2 + 1)
+    throw std::runtime_error("terrain '" + path + "': header asks for " + std::to_string(r.ncols) + " x " +
+                             std::to_string(r.nrows) + " cells, more than the file holds");
   r.x0 = corner_x ? xll + 0.5 * r.cell : xll;
   r.y0 = corner_y ? yll + 0.5 * r.cell : yll;
   f.seekg(data_start);
@@ -134,10 +166,11 @@ inline Raster read_esri_ascii(const std::string& path) {
     for (int i = 0; i < r.ncols; ++i) {
       double v;
       if (!(f >> v))
-        throw std::runtime_error("terrain '" + path + "': expected " + std::to_string(r.ncols * r.nrows) +
-                                 " values, file ends at row " + std::to_string(row));
+        throw std::runtime_error("terrain '" + path + "': expected " + std::to_string(cells) +
+                                 " values, file ends or holds a non-number at row " + std::to_string(row));
       r.at(i, r.nrows - 1 - row) = (v == nodata) ? std::numeric_limits<double>::quiet_NaN() : v;
     }
+  detail::check_raster(r);
   return r;
 }
 
@@ -170,6 +203,9 @@ inline Raster read_raster_gdal(const std::string& path) {
   } closer{ds};
   double gt[6];
   if (GDALGetGeoTransform(ds, gt) != CE_None) throw std::runtime_error("terrain '" + path + "': no geotransform");
+  for (double g : gt)
+    if (!std::isfinite(g)) throw std::runtime_error("terrain '" + path + "': non-finite geotransform");
+  if (!(gt[1] > 0)) throw std::runtime_error("terrain '" + path + "': cell width must be > 0");
   if (gt[2] != 0 || gt[4] != 0) throw std::runtime_error("terrain '" + path + "': rotated grids are not supported");
   if (std::abs(std::abs(gt[5]) - gt[1]) > 1e-9 * gt[1])
     throw std::runtime_error("terrain '" + path + "': cells must be square");
@@ -178,6 +214,10 @@ inline Raster read_raster_gdal(const std::string& path) {
   r.ncols = GDALGetRasterXSize(ds);
   r.nrows = GDALGetRasterYSize(ds);
   r.cell = gt[1];
+  if (GDALGetRasterCount(ds) < 1) throw std::runtime_error("terrain '" + path + "': no raster band");
+  if (r.ncols < 1 || r.nrows < 1 || static_cast<long long>(r.ncols) * r.nrows > detail::kMaxRasterCells)
+    throw std::runtime_error("terrain '" + path + "': " + std::to_string(r.ncols) + " x " + std::to_string(r.nrows) +
+                             " cells is empty or too large");
   GDALRasterBandH band = GDALGetRasterBand(ds, 1);
   int has_nodata = 0;
   const double nodata = GDALGetRasterNoDataValue(band, &has_nodata);
@@ -195,6 +235,7 @@ inline Raster read_raster_gdal(const std::string& path) {
       r.at(i, north_up ? r.nrows - 1 - row : row) =
           (has_nodata && v == nodata) || std::isnan(v) ? std::numeric_limits<double>::quiet_NaN() : v;
     }
+  detail::check_raster(r);
   return r;
 }
 #endif

@@ -1,7 +1,9 @@
 #pragma once
 /// \file
 /// \brief CSV time series, flushed every row so a killed run keeps its data.
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <initializer_list>
 #include <stdexcept>
 #include <string>
@@ -14,10 +16,11 @@ class CsvWriter {
  public:
   CsvWriter(const std::string& path, const std::vector<std::string>& columns) : columns_(columns.size()) {
     file_ = std::fopen(path.c_str(), "w");
-    if (!file_) throw std::runtime_error("cannot open " + path + " for writing");
+    if (!file_) throw std::runtime_error("cannot open " + path + " for writing: " + std::strerror(errno));
+    path_ = path;
     for (std::size_t i = 0; i < columns.size(); ++i) std::fprintf(file_, "%s%s", i ? "," : "", columns[i].c_str());
     std::fprintf(file_, "\n");
-    std::fflush(file_);
+    flush();
   }
   CsvWriter(const CsvWriter&) = delete;
   CsvWriter& operator=(const CsvWriter&) = delete;
@@ -31,10 +34,16 @@ class CsvWriter {
                              std::to_string(columns_) + " columns");
     for (std::size_t i = 0; i < values.size(); ++i) std::fprintf(file_, "%s%.9g", i ? "," : "", values[i]);
     std::fprintf(file_, "\n");
-    std::fflush(file_);
+    flush();
   }
 
  private:
+  // A row that did not reach the file (disk full) stops the run: the rows before it stay.
+  void flush() {
+    if (std::fflush(file_) != 0 || std::ferror(file_))
+      throw std::runtime_error("cannot write " + path_ + ": " + std::strerror(errno) + " (disk full?)");
+  }
+  std::string path_;
   std::FILE* file_ = nullptr;
   std::size_t columns_;
 };

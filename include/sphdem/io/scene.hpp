@@ -8,7 +8,11 @@
 #include <toml++/toml.h>
 
 #include <array>
+#include <cmath>
+#include <cstdint>
+#include <limits>
 #include <filesystem>
+#include <fstream>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <set>
@@ -43,17 +47,15 @@ class Scene {
       if (arg == "--scene") {
         const std::string path = next("--scene");
         if (!std::filesystem::exists(path)) throw SceneError("scene file not found: " + path);
-        toml::table file;
-        try {
-          file = toml::parse_file(path);
-        } catch (const toml::parse_error& e) {
-          std::ostringstream msg;
-          msg << "cannot parse scene file " << path << ": " << e.description() << " at " << e.source().begin;
-          throw SceneError(msg.str());
-        }
+        if (std::filesystem::is_directory(path)) throw SceneError("scene file " + path + " is a directory");
+        std::ifstream in(path, std::ios::binary);
+        if (!in) throw SceneError("scene file " + path + ": cannot open (permissions?)");
+        std::ostringstream text;
+        text << in.rdbuf();
+        if (in.bad()) throw SceneError("scene file " + path + ": read error");
         // The file overrides the built-in scene key by key: a key it leaves
         // out keeps the built-in value.
-        merge(state->root, file);
+        merge(state->root, parse_text(text.str(), "scene file " + path));
         state->scene_file = path;
       } else if (arg == "--set") {
         sets.push_back(next("--set"));
@@ -70,6 +72,21 @@ class Scene {
     }
     for (const auto& s : sets) apply_set(state->root, s);
     state->out_dir = out;
+    state->overrides = sets;
+    return Scene(state, &state->root, "");
+  }
+
+  /// The scene `from_args` would build from `--scene` holding `scene_text` and the given
+  /// `--set` overrides, without files (fuzzing, tests).
+  static Scene from_texts(const std::string& driver, const std::string& default_toml,
+                          const std::string& scene_text, const std::vector<std::string>& sets,
+                          const std::string& out_dir = "out/scene") {
+    auto state = std::make_shared<State>();
+    state->driver = driver;
+    state->root = parse_text(default_toml, "<built-in default scene of " + driver + ">");
+    merge(state->root, parse_text(scene_text, "<scene text>"));
+    for (const auto& s : sets) apply_set(state->root, s);
+    state->out_dir = out_dir;
     state->overrides = sets;
     return Scene(state, &state->root, "");
   }
@@ -224,9 +241,19 @@ class Scene {
     }
   }
 
-  static double number(const toml::node& n, const std::string& key) {
-    if (auto v = n.value<double>()) return *v;
-    throw SceneError("scene key '" + key + "' must be a number");
+  double number(const toml::node& n, const std::string& key) const {
+    if (auto v = n.value<double>()) {
+      if (!std::isfinite(*v))
+        throw SceneError("scene key '" + full(key) + "' must hold finite numbers, got " + node_text(n));
+      return *v;
+    }
+    throw SceneError("scene key '" + full(key) + "' must be a number");
+  }
+
+  static std::string node_text(const toml::node& n) {
+    std::ostringstream s;
+    n.visit([&s](const auto& v) { s << v; });
+    return s.str();
   }
 
   template <class T>
@@ -235,10 +262,22 @@ class Scene {
       if (auto v = node.value_exact<bool>()) return *v;
       throw SceneError("scene key '" + full(key) + "' must be true or false");
     } else if constexpr (std::is_integral_v<T>) {
-      if (auto v = node.value_exact<int64_t>()) return static_cast<T>(*v);
+      if (auto v = node.value_exact<int64_t>()) {
+        // A value the driver's integer cannot hold would wrap silently.
+        if (*v < static_cast<int64_t>(std::numeric_limits<T>::min()) ||
+            (*v > 0 && static_cast<uint64_t>(*v) > static_cast<uint64_t>(std::numeric_limits<T>::max())))
+          throw SceneError("scene key '" + full(key) + "' = " + std::to_string(*v) + " is out of range");
+        return static_cast<T>(*v);
+      }
       throw SceneError("scene key '" + full(key) + "' must be an integer");
     } else if constexpr (std::is_floating_point_v<T>) {
-      if (node.is_number()) return static_cast<T>(*node.value<double>());
+      // nan and inf are TOML numbers but no physical input: refused for every key.
+      if (node.is_number()) {
+        const double v = *node.value<double>();
+        if (!std::isfinite(v) || std::abs(v) > static_cast<double>(std::numeric_limits<T>::max()))
+          throw SceneError("scene key '" + full(key) + "' must be a finite number, got " + node_text(*node.node()));
+        return static_cast<T>(v);
+      }
       throw SceneError("scene key '" + full(key) + "' must be a number");
     } else {
       if (auto v = node.value_exact<std::string>()) return *v;

@@ -1,7 +1,9 @@
 #pragma once
 /// \file
 /// \brief summary.json of a driver run: the inputs used plus observables.
+#include <cerrno>
 #include <chrono>
+#include <cstring>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -38,8 +40,16 @@ class Summary {
     const std::string tmp = path + ".tmp";
     {
       std::ofstream f(tmp);
-      if (!f) throw std::runtime_error("cannot write " + tmp);
-      f << out.dump(2) << "\n";
+      if (!f) throw std::runtime_error("cannot write " + tmp + ": " + std::strerror(errno));
+      // error_handler::replace: a string that is not UTF-8 (a --set value) must not throw here.
+      f << out.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
+      f.close();
+      // A failed write (disk full) must not replace the summary of an earlier write.
+      if (!f) {
+        const int err = errno;
+        std::filesystem::remove(tmp);
+        throw std::runtime_error("cannot write " + path + ": " + std::strerror(err) + " (disk full?)");
+      }
     }
     std::filesystem::rename(tmp, path);
   }

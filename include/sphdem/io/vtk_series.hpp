@@ -7,6 +7,7 @@
 /// base64 binary inline. The PVD is rewritten after every frame, so a killed
 /// run leaves a valid series of the frames it finished.
 #include <array>
+#include <cerrno>
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
@@ -107,6 +108,11 @@ class VtuSeries {
       << "</DataArray>\n<DataArray type=\"UInt8\" Name=\"types\" format=\"binary\">" << detail::vtk_binary(types)
       << "</DataArray>\n</Cells>\n</Piece>\n</UnstructuredGrid>\n</VTKFile>\n";
     f.close();
+    if (!f) {  // disk full: drop the partial frame, keep the series as it was
+      const int err = errno;
+      std::filesystem::remove(path);
+      throw std::runtime_error("cannot write " + path + ": " + std::strerror(err) + " (disk full?)");
+    }
     frames_.emplace_back(time, rel);
     write_pvd();
     return path;
@@ -131,6 +137,12 @@ class VtuSeries {
       for (const auto& [t, file] : frames_)
         f << "<DataSet timestep=\"" << t << "\" group=\"\" part=\"0\" file=\"" << file << "\"/>\n";
       f << "</Collection>\n</VTKFile>\n";
+      f.close();
+      if (!f) {  // the earlier .pvd stays
+        const int err = errno;
+        std::filesystem::remove(tmp);
+        throw std::runtime_error("cannot write " + path + ": " + std::strerror(err) + " (disk full?)");
+      }
     }
     std::filesystem::rename(tmp, path);
   }
