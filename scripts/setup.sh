@@ -7,6 +7,7 @@ packages=(
   libeigen3-dev libtbb-dev doctest-dev libnanoflann-dev libbenchmark-dev
   libtomlplusplus-dev nlohmann-json3-dev
   libvtk9-dev libgdal-dev
+  clang libclang-rt-14-dev
   python3 python3-numpy python3-matplotlib
 )
 missing=()

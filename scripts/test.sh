@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Set up, build and run every test: the strict build (warnings as errors, with
 # the CUDA component compiled by nvcc where it is found), the install +
-# downstream-project check, and the unit tests once more under ASan + UBSan.
+# downstream-project check, the unit tests once more under ASan + UBSan, and 30 s of each reader
+# fuzz harness (SPHDEM_FUZZ_SECONDS; 0 skips). The strict run includes the bad_input label.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 "$root/scripts/setup.sh"
@@ -24,4 +25,12 @@ cmake -S "$root" -B "$build/asan" -DCMAKE_BUILD_TYPE=Debug -DSPHDEM_SANITIZE=ON 
   -DSPHDEM_BUILD_EXAMPLES=OFF -DSPHDEM_BUILD_BENCHMARKS=OFF
 cmake --build "$build/asan" -j "$jobs"
 (cd "$build/asan" && ctest --output-on-failure -L unit -j "$jobs")
+# Reader fuzzing: a short run of each libFuzzer harness (clang, ASan + UBSan), two at a time.
+fuzz_seconds=${SPHDEM_FUZZ_SECONDS:-30}
+if ((fuzz_seconds > 0)); then
+  CC=clang CXX=clang++ cmake -S "$root" -B "$build/fuzz" -DCMAKE_BUILD_TYPE=Debug -DSPHDEM_BUILD_FUZZERS=ON \
+    -DSPHDEM_BUILD_TESTS=OFF -DSPHDEM_BUILD_EXAMPLES=OFF -DSPHDEM_BUILD_BENCHMARKS=OFF -DSPHDEM_ENABLE_CUDA=OFF
+  cmake --build "$build/fuzz" -j "$jobs"
+  SPHDEM_FUZZ_PARALLEL=$jobs "$root/scripts/fuzz.sh" "$build/fuzz" "$fuzz_seconds" "$build/fuzz-work"
+fi
 echo "sphdem: all tests passed"

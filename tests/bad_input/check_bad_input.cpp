@@ -2,7 +2,8 @@
 //  - it exits with a non-zero status of its own (no signal, no hang past --timeout);
 //  - stderr holds exactly one line (lines starting "note:" aside), it matches --expect
 //    (ECMAScript regex, searched) and carries no sanitizer or terminate report;
-//  - every file put into the output folder beforehand (an "earlier run") is unchanged;
+//  - every file put into the output folder beforehand (an "earlier run") is unchanged (with
+//    --fsize-kb the run starts for real, so only files no driver writes are put there);
 //  - with --valid-json, every .json left in the output folder parses and every frame a .pvd
 //    lists exists (outputs written before a failure stay valid).
 //
@@ -47,11 +48,13 @@ std::map<std::string, std::string> snapshot(const fs::path& dir) {
 }
 
 // What an earlier, finished run left behind: the files a driver would most likely clobber.
-void prefill(const fs::path& dir) {
+// With only_other, just files no driver writes (a run that starts may replace its own).
+void prefill(const fs::path& dir, bool only_other) {
   fs::create_directories(dir / "earlier");
+  std::ofstream(dir / "earlier" / "soil_0000.vtu") << "<?xml version=\"1.0\"?>\n<VTKFile/>\n";
+  if (only_other) return;
   std::ofstream(dir / "summary.json") << "{\"earlier_run\": true, \"runout_m\": 1.25}\n";
   std::ofstream(dir / "time_series.csv") << "t,runout_m\n0,0\n0.1,1.25\n";
-  std::ofstream(dir / "earlier" / "soil_0000.vtu") << "<?xml version=\"1.0\"?>\n<VTKFile/>\n";
 }
 }  // namespace
 
@@ -88,7 +91,7 @@ int main(int argc, char** argv) {
   fs::create_directories(log_dir);
   if (do_prefill) {
     fs::remove_all(out, ec);
-    prefill(out);
+    prefill(out, fsize_kb >= 0);
   }
   const auto before = snapshot(out);
   const std::string out_log = (log_dir / "stdout").string(), err_log = (log_dir / "stderr").string();

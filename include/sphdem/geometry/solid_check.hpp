@@ -5,7 +5,12 @@
 #include "sphdem/geometry/mass_properties.hpp"
 #include "sphdem/geometry/mesh.hpp"
 
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
 #include <sstream>
+#include <unordered_map>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -20,6 +25,9 @@ struct MeshReadOptions {
   bool recentre = false;     ///< move the centroid to the origin
   double weld_tol = -1.0;    ///< absolute weld distance; <= 0: 1e-9 of the box diagonal
   bool outer_shell_only = false;  ///< drop cavities and loose fragments, keep the largest shell
+  /// Accept a surface that crosses itself, with a note (volume and inertia are then only
+  /// approximate). Off: such a mesh is an error.
+  bool allow_self_intersection = false;
 };
 
 /// \brief What reading and repairing did to a mesh.
@@ -33,6 +41,74 @@ struct MeshReport {
   double volume = 0;
   std::vector<std::string> notes;  ///< human-readable notes (e.g. "winding flipped")
 };
+
+namespace detail {
+/// Whether segment pq crosses the interior of triangle abc (Moller-Trumbore; touching at an
+/// edge or vertex within a relative margin does not count).
+inline bool segment_crosses_triangle(const Eigen::Vector3d& p, const Eigen::Vector3d& q, const Eigen::Vector3d& a,
+                                     const Eigen::Vector3d& b, const Eigen::Vector3d& c) {
+  constexpr double eps = 1e-9;
+  const Eigen::Vector3d d = q - p, e1 = b - a, e2 = c - a;
+  const Eigen::Vector3d h = d.cross(e2);
+  const double det = e1.dot(h);
+  if (std::abs(det) <= 1e-14 * d.norm() * e1.norm() * e2.norm()) return false;  // parallel or coplanar
+  const Eigen::Vector3d s = p - a;
+  const double u = s.dot(h) / det;
+  if (u <= eps || u >= 1 - eps) return false;
+  const Eigen::Vector3d qv = s.cross(e1);
+  const double v = d.dot(qv) / det;
+  if (v <= eps || u + v >= 1 - eps) return false;
+  const double t = e2.dot(qv) / det;
+  return t > eps && t < 1 - eps;
+}
+}  // namespace detail
+
+/// First pair of triangles that share no vertex and cross each other, or {-1, -1}. A uniform
+/// grid keeps it near linear; coplanar overlaps are not detected.
+inline std::array<int, 2> find_self_intersection(const TriangleMesh& m) {
+  const int n = static_cast<int>(m.triangles.size());
+  if (n < 4) return {-1, -1};
+  const Aabb box = bounding_box(m);
+  const Eigen::Vector3d ext = box.extent().cwiseMax(1e-300);
+  // About one triangle per cell along the surface: side ~ extent / n^(1/2).
+  const int res = std::max(1, std::min(256, static_cast<int>(std::sqrt(static_cast<double>(n)))));
+  const Eigen::Vector3d cell = ext / res;
+  auto cell_of = [&](double x, int d) {
+    const double c = (x - box.lo[d]) / cell[d];
+    return c >= res ? res - 1 : (c > 0 ? static_cast<int>(c) : 0);  // also NaN-safe
+  };
+  std::unordered_map<std::int64_t, std::vector<int>> grid;
+  for (int t = 0; t < n; ++t) {
+    const auto& tri = m.triangles[static_cast<std::size_t>(t)];
+    int lo[3], hi[3];
+    for (int d = 0; d < 3; ++d) {
+      const double a = m.vertices[tri[0]][d], b = m.vertices[tri[1]][d], c = m.vertices[tri[2]][d];
+      lo[d] = cell_of(std::min({a, b, c}), d);
+      hi[d] = cell_of(std::max({a, b, c}), d);
+    }
+    for (int i = lo[0]; i <= hi[0]; ++i)
+      for (int j = lo[1]; j <= hi[1]; ++j)
+        for (int k = lo[2]; k <= hi[2]; ++k) grid[(static_cast<std::int64_t>(i) * 256 + j) * 256 + k].push_back(t);
+  }
+  for (const auto& [key, tris] : grid) {
+    for (std::size_t x = 0; x < tris.size(); ++x)
+      for (std::size_t y = x + 1; y < tris.size(); ++y) {
+        const auto& A = m.triangles[static_cast<std::size_t>(tris[x])];
+        const auto& B = m.triangles[static_cast<std::size_t>(tris[y])];
+        bool shared = false;
+        for (int a : A)
+          for (int b : B) shared = shared || a == b;
+        if (shared) continue;
+        const auto& V = m.vertices;
+        for (int e = 0; e < 3; ++e) {
+          if (detail::segment_crosses_triangle(V[A[e]], V[A[(e + 1) % 3]], V[B[0]], V[B[1]], V[B[2]]) ||
+              detail::segment_crosses_triangle(V[B[e]], V[B[(e + 1) % 3]], V[A[0]], V[A[1]], V[A[2]]))
+            return {tris[x], tris[y]};
+        }
+      }
+  }
+  return {-1, -1};
+}
 
 /// Checks and repairs a soup into a closed, manifold, outward-oriented solid; `name` (the file)
 /// appears in every error.
@@ -76,6 +152,12 @@ inline MeshReport prepare_solid(const TriangleMesh& soup, const std::string& nam
         << v_all;
       r.notes.push_back(s.str());
     }
+  }
+  if (const auto hit = find_self_intersection(r.mesh); hit[0] >= 0) {
+    const std::string what = "self-intersecting: triangles " + std::to_string(hit[0]) + " and " +
+                             std::to_string(hit[1]) + " cross each other";
+    if (!opt.allow_self_intersection) fail(what);
+    r.notes.push_back(what + " (accepted: allow_self_intersection)");
   }
   r.flipped = orient_outward(r.mesh);
   if (r.flipped > 0) {

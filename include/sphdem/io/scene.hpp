@@ -204,8 +204,19 @@ class Scene {
 
   /// Output directory, created on first use.
   std::string out_dir() const {
-    std::filesystem::create_directories(state_->out_dir);
-    return state_->out_dir;
+    const std::string& dir = state_->out_dir;
+    if (!state_->out_checked) {
+      std::error_code ec;
+      std::filesystem::create_directories(dir, ec);
+      if (ec) throw SceneError("output folder '" + dir + "': cannot create it: " + ec.message());
+      if (!std::filesystem::is_directory(dir)) throw SceneError("output folder '" + dir + "': not a directory");
+      // Probe once, so an unwritable folder fails before the run rather than at its first frame.
+      const auto probe = std::filesystem::path(dir) / ".sphdem_write_probe";
+      if (!std::ofstream(probe)) throw SceneError("output folder '" + dir + "': cannot write into it");
+      std::filesystem::remove(probe, ec);
+      state_->out_checked = true;
+    }
+    return dir;
   }
   std::string path(const std::string& file) const { return (std::filesystem::path(out_dir()) / file).string(); }
   const std::string& driver() const { return state_->driver; }
@@ -220,6 +231,7 @@ class Scene {
     nlohmann::json inputs = nlohmann::json::object();
     std::string out_dir, driver = "sphdem", scene_file;
     std::vector<std::string> overrides;
+    bool out_checked = false;
   };
   Scene(std::shared_ptr<State> s, toml::table* t, std::string prefix)
       : state_(std::move(s)), table_(t), prefix_(std::move(prefix)) {}
@@ -289,6 +301,8 @@ class Scene {
     const auto eq = assignment.find('=');
     if (eq == std::string::npos || eq == 0) throw SceneError("--set expects key=value, got '" + assignment + "'");
     const std::string key = assignment.substr(0, eq), text = assignment.substr(eq + 1);
+    // A bare word becomes a TOML string, which must be UTF-8 (the summary records it as JSON).
+    if (!valid_utf8(assignment)) throw SceneError("--set '" + key + "': not valid UTF-8 text");
     toml::table parsed;
     try {
       parsed = toml::parse("v = " + text);
@@ -313,6 +327,18 @@ class Scene {
       if (!t) throw SceneError("--set: '" + key.substr(0, dot) + "' is not a table");
       start = dot + 1;
     }
+  }
+
+  static bool valid_utf8(const std::string& s) {
+    for (std::size_t i = 0; i < s.size();) {
+      const auto c = static_cast<unsigned char>(s[i]);
+      const int n = c < 0x80 ? 0 : (c >> 5) == 6 ? 1 : (c >> 4) == 14 ? 2 : (c >> 3) == 30 ? 3 : -1;
+      if (n < 0 || i + n >= s.size()) return false;
+      for (int k = 1; k <= n; ++k)
+        if ((static_cast<unsigned char>(s[i + k]) >> 6) != 2) return false;
+      i += n + 1;
+    }
+    return true;
   }
 
   static void merge(toml::table& base, const toml::table& over) {

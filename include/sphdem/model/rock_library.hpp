@@ -6,6 +6,9 @@
 #include "sphdem/geometry/solid_check.hpp"
 #include "sphdem/geometry/stl.hpp"
 
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -44,6 +47,8 @@ inline RockLibrary load_rock_library(const std::filesystem::path& dir = default_
   if (!std::filesystem::is_directory(dir))
     throw std::runtime_error("rock library '" + dir.string() + "': not a directory");
   RockLibrary lib;
+  std::error_code ec;
+  const bool carried = std::filesystem::equivalent(dir, default_rock_dir(), ec);
   std::vector<std::string> names;
   std::vector<double> vol, vol0;
   std::ifstream csv(dir / "library.csv");
@@ -58,9 +63,17 @@ inline RockLibrary load_rock_library(const std::filesystem::path& dir = default_
       while (std::getline(ss, c, ',')) cols.push_back(c);
       if (cols.size() < 6)
         throw std::runtime_error("rock library '" + (dir / "library.csv").string() + "': bad line '" + line + "'");
+      auto number = [&](const std::string& text, const char* column) {
+        char* end = nullptr;
+        const double v = std::strtod(text.c_str(), &end);
+        if (text.empty() || *end != '\0' || !std::isfinite(v))
+          throw std::runtime_error("rock library '" + (dir / "library.csv").string() + "': " + column +
+                                   " is not a number in line '" + line + "'");
+        return v;
+      };
       names.push_back(cols[0]);
-      vol0.push_back(std::stod(cols[4]));
-      vol.push_back(std::stod(cols[5]));
+      vol0.push_back(number(cols[4], "volume_original_m3"));
+      vol.push_back(number(cols[5], "volume_m3"));
     }
   } else {
     for (const auto& e : std::filesystem::directory_iterator(dir))
@@ -74,6 +87,10 @@ inline RockLibrary load_rock_library(const std::filesystem::path& dir = default_
     const std::string path = (dir / names[i]).string();
     geometry::MeshReadOptions opt;
     opt.recentre = true;
+    // Three decimated scans of the carried library (eesd_scan_01, _12, ibois A0) fold locally
+    // through themselves; they stay usable until regenerated. Any other folder is checked
+    // strictly.
+    opt.allow_self_intersection = carried;
     RockShape s;
     s.name = names[i];
     s.mesh = geometry::prepare_solid(geometry::read_stl_soup(path), path, opt).mesh;
