@@ -1,4 +1,4 @@
-// libFuzzer harness: read_mesh_report of mesh_io.hpp (VTK's STL/OBJ/PLY readers, then the
+// libFuzzer harness: read_mesh_report of mesh_io.hpp (VTK's OBJ/PLY readers, our STL reader, then the
 // solid check). Built once per format; SPHDEM_FUZZ_EXT is the extension that picks the reader.
 // Bugs inside VTK itself are out of scope: VTK is not instrumented, only our wrapper is.
 #include "fuzz_common.hpp"

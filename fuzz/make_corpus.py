@@ -162,7 +162,7 @@ def geotiff(head, rows, fmt="f"):
 def main():
     rock = read_binary_stl(os.path.join(root, "data/rocks/ibois_remeshed_high_res_A0.stl"))
     small = cube()
-    for harness in ("stl", "stl_vtk"):
+    for harness in ("stl", "mesh_stl"):
         put(harness, "rock_A0_binary.stl", binary_stl(rock))
         put(harness, "cube_binary.stl", binary_stl(small))
         put(harness, "cube_ascii.stl", ascii_stl(small))

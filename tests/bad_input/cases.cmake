@@ -93,6 +93,8 @@ sphdem_bad_input(NAME rock_mesh_millimetres DRIVER rock_impact
   EXPECT [[mesh '.*cube_mm\.stl': largest extent .* wrong units]] ARGS ${_scan} --set rocks.library=@IN@/rocks_millimetres)
 sphdem_bad_input(NAME rock_csv_not_a_number DRIVER rock_impact
   EXPECT [[rock library '.*library\.csv': volume_original_m3 is not a number]] ARGS ${_scan} --set rocks.library=@IN@/rocks_bad_csv)
+sphdem_bad_input(NAME mixture_rocks_too_dense DRIVER build_mixture
+  EXPECT [[too dense for this body .* lower rocks\.content or the sizes]] ARGS --set rocks.content=0.3 --set rocks.size_min=20 --set rocks.size_max=25)
 sphdem_bad_input(NAME rock_csv_missing_mesh DRIVER rock_impact
   EXPECT [[cannot open '.*missing\.stl']] ARGS ${_scan} --set rocks.library=@IN@/rocks_missing_mesh)
 sphdem_bad_input(NAME mixture_rock_mesh_open DRIVER build_mixture
@@ -106,9 +108,9 @@ sphdem_bad_input(NAME mixture_content_negative DRIVER build_mixture
 sphdem_bad_input(NAME mixture_rocks_larger_than_body DRIVER build_mixture
   EXPECT [[rocks: target rock volume .* is below one rock of size_min]] ARGS --set rocks.size_min=80 --set rocks.size_max=100)
 sphdem_bad_input(NAME slope_house_content_above DRIVER slope_house
-  EXPECT [[rocks\.content.*0\.61]] ARGS --set rocks.content=0.61)
+  EXPECT [[rocks\.content must be in \x5b0, 0\.3\x5d \(a fraction\), got 0\.61]] ARGS --set rocks.content=0.61)
 sphdem_bad_input(NAME terrain_content_above DRIVER terrain_landslide
-  EXPECT [[rocks\.content.*0\.9]] ARGS --set rocks.content=0.9)
+  EXPECT [[rocks\.content must be in \x5b0, 0\.3\x5d \(a fraction\), got 0\.9]] ARGS --set rocks.content=0.9)
 
 # --- Terrain rasters (geometry/terrain.hpp), through terrain_landslide --------------------------
 sphdem_bad_input(NAME terrain_missing DRIVER terrain_landslide
@@ -132,9 +134,11 @@ sphdem_bad_input(NAME terrain_geotiff_without_gdal DRIVER terrain_landslide
 sphdem_bad_input(NAME slope_layer_not_a_table DRIVER slope_stability
   EXPECT [[scene key 'slope\.layer' must be an array of tables]] ARGS --set slope.layer=3)
 sphdem_bad_input(NAME study_driver_missing DRIVER slope_house_study
-  EXPECT [[study\.driver|no_such_driver]] ARGS --set study.driver=@IN@/no_such_driver)
+  EXPECT [[slope_house driver not found \(set study\.driver to its path\): '.*no_such_driver']] ARGS --set study.driver=@IN@/no_such_driver)
+sphdem_bad_input(NAME study_seeds_zero DRIVER slope_house_study
+  EXPECT [[study\.seeds must be at least 1, got 0]] ARGS --set study.seeds=0)
 sphdem_bad_input(NAME study_content_above DRIVER slope_house_study
-  EXPECT [[content.*0\.8]] ARGS "--set" "study.contents=[0.0, 0.8]")
+  EXPECT [[study\.contents: each content must be in \x5b0, 0\.3\x5d]] ARGS "--set" "study.contents=[0.0, 0.8]")
 
 # --- Output folder and disk ------------------------------------------------------------------
 sphdem_bad_input(NAME out_folder_is_a_file DRIVER column_collapse NO_PREFILL

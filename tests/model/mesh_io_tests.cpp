@@ -35,7 +35,8 @@ TEST_CASE("read_mesh: OBJ and PLY round trip, errors name the file") {
 }
 
 TEST_CASE("read_mesh through VTK agrees with the plain STL reader on a carried rock") {
-  const std::string path = std::string(SPHDEM_DATA_DIR) + "/rocks/eesd_scan_01.stl";
+  // eesd_scan_02: scan 01 folds through itself locally, which prepare_solid now refuses.
+  const std::string path = std::string(SPHDEM_DATA_DIR) + "/rocks/eesd_scan_02.stl";
   const MeshReport vtk = read_mesh_report(path);
   const MeshReport plain = prepare_solid(read_stl_soup(path), path);
   CHECK(vtk.mesh.triangles.size() == plain.mesh.triangles.size());

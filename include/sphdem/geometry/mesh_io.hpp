@@ -16,14 +16,18 @@
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkQuadricDecimation.h>
-#include <vtkSTLReader.h>
 #include <vtkSmartPointer.h>
 #include <vtkTriangleFilter.h>
 
 #include <algorithm>
 #include <cctype>
 #include <cstdio>
+#include <cstdint>
 #include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+#include <vector>
 #include <filesystem>
 #include <iostream>
 #include <stdexcept>
@@ -39,6 +43,19 @@ inline std::string lower_extension(const std::filesystem::path& p) {
 }
 
 inline TriangleMesh from_polydata(vtkPolyData* pd) {
+  // vtkTriangleFilter reads out of bounds (SEGV, fuzz finding) on a cell naming a point the
+  // file does not have, e.g. OBJ "f 1 2 99" with 8 vertices: check the ids first.
+  const vtkIdType np = pd->GetNumberOfPoints();
+  for (vtkCellArray* cells : {pd->GetVerts(), pd->GetLines(), pd->GetPolys(), pd->GetStrips()}) {
+    if (!cells) continue;
+    vtkNew<vtkIdList> ids;
+    cells->InitTraversal();
+    while (cells->GetNextCell(ids))
+      for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k)
+        if (ids->GetId(k) < 0 || ids->GetId(k) >= np)
+          throw std::runtime_error("a face refers to vertex " + std::to_string(ids->GetId(k)) + ", outside the " +
+                                   std::to_string(np) + " vertices (0-based)");
+  }
   vtkNew<vtkTriangleFilter> tri;
   tri->SetInputData(pd);
   tri->PassVertsOff();
@@ -77,6 +94,109 @@ inline vtkSmartPointer<vtkPolyData> to_polydata(const TriangleMesh& m) {
   return pd;
 }
 
+/// Walks a PLY file (header, then every element) and throws on what crashes vtkPLYReader
+/// (fuzz finding: a face index past the vertex count is read out of bounds): element counts the
+/// file cannot hold, face indices outside the vertices, data that ends early.
+inline void check_ply(const std::filesystem::path& path) {
+  std::ifstream f(path, std::ios::binary);
+  const std::string name = "mesh '" + path.string() + "': PLY ";
+  if (!f) throw std::runtime_error("mesh '" + path.string() + "': cannot open");
+  const auto bytes = static_cast<long long>(std::filesystem::file_size(path));
+  struct Prop {
+    int size = 0, count_size = 0;  // count_size > 0: a list
+    std::string type, count_type;
+    std::string name;
+  };
+  struct Element {
+    std::string name;
+    long long count = 0;
+    std::vector<Prop> props;
+  };
+  auto type_size = [&](const std::string& t) {
+    if (t == "char" || t == "uchar" || t == "int8" || t == "uint8") return 1;
+    if (t == "short" || t == "ushort" || t == "int16" || t == "uint16") return 2;
+    if (t == "int" || t == "uint" || t == "int32" || t == "uint32" || t == "float" || t == "float32") return 4;
+    if (t == "double" || t == "float64") return 8;
+    throw std::runtime_error(name + "header: unknown property type '" + t + "'");
+  };
+  std::string line, format;
+  std::vector<Element> elements;
+  if (!std::getline(f, line) || line.rfind("ply", 0) != 0) throw std::runtime_error(name + "file does not start with 'ply'");
+  for (;;) {
+    if (!std::getline(f, line)) throw std::runtime_error(name + "header has no end_header");
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    std::istringstream in(line);
+    std::string word;
+    in >> word;
+    if (word == "end_header") break;
+    if (word == "format") {
+      in >> format;
+    } else if (word == "element") {
+      Element e;
+      in >> e.name >> e.count;
+      if (!in || e.count < 0 || e.count > bytes)
+        throw std::runtime_error(name + "header: element '" + e.name + "' count is missing or more than the file holds");
+      elements.push_back(e);
+    } else if (word == "property") {
+      if (elements.empty()) throw std::runtime_error(name + "header: property before any element");
+      Prop pr;
+      in >> pr.type;
+      if (pr.type == "list") {
+        in >> pr.count_type >> pr.type;
+        pr.count_size = type_size(pr.count_type);
+      }
+      pr.size = type_size(pr.type);
+      in >> pr.name;
+      elements.back().props.push_back(pr);
+    }
+  }
+  const bool ascii = format == "ascii", big = format == "binary_big_endian";
+  if (!ascii && !big && format != "binary_little_endian") throw std::runtime_error(name + "unknown format '" + format + "'");
+  long long nv = 0;
+  for (const auto& e : elements)
+    if (e.name == "vertex") nv = e.count;
+  // One value of a property: a whole number for list counts and indices.
+  auto value = [&](const std::string& t, int size) -> double {
+    if (ascii) {
+      double v;
+      if (!(f >> v)) throw std::runtime_error(name + "data ends early or holds a non-number");
+      return v;
+    }
+    unsigned char b[8];
+    if (!f.read(reinterpret_cast<char*>(b), size)) throw std::runtime_error(name + "data ends early");
+    if (big) std::reverse(b, b + size);
+    auto as = [&b](auto x) {
+      std::memcpy(&x, b, sizeof x);
+      return static_cast<double>(x);
+    };
+    if (t == "char" || t == "int8") return as(std::int8_t{});
+    if (t == "uchar" || t == "uint8") return as(std::uint8_t{});
+    if (t == "short" || t == "int16") return as(std::int16_t{});
+    if (t == "ushort" || t == "uint16") return as(std::uint16_t{});
+    if (t == "int" || t == "int32") return as(std::int32_t{});
+    if (t == "uint" || t == "uint32") return as(std::uint32_t{});
+    if (t == "float" || t == "float32") return as(float{});
+    return as(double{});
+  };
+  for (const auto& e : elements)
+    for (long long i = 0; i < e.count; ++i)
+      for (const auto& pr : e.props) {
+        if (!pr.count_size) {
+          value(pr.type, pr.size);
+          continue;
+        }
+        const double n = value(pr.count_type, pr.count_size);
+        if (!(n >= 0 && n <= 1024)) throw std::runtime_error(name + "list of " + std::to_string(n) + " entries");
+        const bool index = e.name == "face" && (pr.name == "vertex_indices" || pr.name == "vertex_index");
+        for (int k = 0; k < static_cast<int>(n); ++k) {
+          const double v = value(pr.type, pr.size);
+          if (index && !(v >= 0 && v < static_cast<double>(nv)))
+            throw std::runtime_error(name + "face " + std::to_string(i) + " refers to vertex " + std::to_string(v) +
+                                     ", outside the " + std::to_string(nv) + " vertices");
+        }
+      }
+}
+
 /// Reads a mesh file as VTK gives it (no checks). `.xz` files are decompressed to a temporary.
 inline TriangleMesh read_raw(const std::filesystem::path& path) {
   if (!std::filesystem::exists(path)) throw std::runtime_error("mesh '" + path.string() + "': file not found");
@@ -95,12 +215,15 @@ inline TriangleMesh read_raw(const std::filesystem::path& path) {
   }
   vtkSmartPointer<vtkPolyData> pd;
   if (ext == ".stl") {
-    vtkNew<vtkSTLReader> r;
-    r->SetFileName(path.string().c_str());
-    r->MergingOn();
-    r->Update();
-    pd = r->GetOutput();
+    // Our own reader, not vtkSTLReader: VTK trusts the triangle count of a binary header and
+    // allocates for it (a 700-byte fuzz input asked for ~1e9 triangles and hung). prepare_solid welds.
+    try {
+      return read_stl_soup(path.string());
+    } catch (const std::runtime_error& e) {
+      throw std::runtime_error("mesh '" + path.string() + "': " + e.what());
+    }
   } else if (ext == ".ply") {
+    check_ply(path);
     vtkNew<vtkPLYReader> r;
     r->SetFileName(path.string().c_str());
     r->Update();
@@ -116,7 +239,11 @@ inline TriangleMesh read_raw(const std::filesystem::path& path) {
   }
   if (!pd || pd->GetNumberOfPolys() == 0)
     throw std::runtime_error("mesh '" + path.string() + "': no surface triangles read (not a surface mesh?)");
-  return from_polydata(pd);
+  try {
+    return from_polydata(pd);
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error("mesh '" + path.string() + "': " + e.what());
+  }
 }
 }  // namespace detail
 

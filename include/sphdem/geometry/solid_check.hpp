@@ -118,6 +118,13 @@ inline MeshReport prepare_solid(const TriangleMesh& soup, const std::string& nam
     throw std::runtime_error("mesh '" + name + "': " + what);
   };
   if (soup.triangles.empty()) fail("no triangles");
+  // A face that names a vertex the file does not have (OBJ "f 1 2 0" reaches us as index -1).
+  const auto nv = static_cast<long long>(soup.vertices.size());
+  for (std::size_t t = 0; t < soup.triangles.size(); ++t)
+    for (int k : soup.triangles[t])
+      if (k < 0 || k >= nv)
+        fail("face " + std::to_string(t) + " refers to vertex " + std::to_string(k) + ", outside the " +
+             std::to_string(nv) + " vertices (0-based)");
   if (!(opt.unit_scale > 0)) fail("unit_scale must be > 0");
   MeshReport r;
   r.input_triangles = static_cast<int>(soup.triangles.size());
