@@ -145,6 +145,6 @@ sphdem_bad_input(NAME out_folder_is_a_file DRIVER column_collapse NO_PREFILL
   EXPECT [[output folder '.*not_a_folder\.txt/run': cannot create it]] ARGS --out @IN@/not_a_folder.txt/run)
 # A full disk, simulated with RLIMIT_FSIZE (SIGXFSZ ignored, so writes fail with EFBIG as on
 # ENOSPC): the run stops naming the file; the earlier outputs and every .json/.pvd left stay valid.
-sphdem_bad_input(NAME disk_full DRIVER column_collapse FSIZE_KB 8 VALID_JSON
+sphdem_bad_input(NAME disk_full DRIVER column_collapse FSIZE_KB 16 VALID_JSON
   EXPECT [[cannot write .*: File too large \(disk full\?\)]]
-  ARGS --set resolution.dx=0.005 --set time.end=0.02 --set time.frames=4)
+  ARGS --set resolution.dx=0.012 --set time.end=0.2 --set time.frames=10)

@@ -4,8 +4,8 @@
 //    (ECMAScript regex, searched) and carries no sanitizer or terminate report;
 //  - every file put into the output folder beforehand (an "earlier run") is unchanged (with
 //    --fsize-kb the run starts for real, so only files no driver writes are put there);
-//  - with --valid-json, every .json left in the output folder parses and every frame a .pvd
-//    lists exists (outputs written before a failure stay valid).
+//  - with --valid-json, every .json left in the output folder parses, every .csv holds complete
+//    rows only and every frame a .pvd lists exists (outputs written before a failure stay valid).
 //
 //   sphdem_check_bad_input --out DIR --expect REGEX [--fsize-kb N] [--timeout S]
 //                          [--no-prefill] [--valid-json] -- DRIVER ARGS...
@@ -13,6 +13,7 @@
 // SIGXFSZ ignored, so a write past the limit fails with EFBIG as on a full disk.
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <csignal>
 #include <cstdio>
@@ -167,6 +168,19 @@ int main(int argc, char** argv) {
     for (const auto& [name, content] : after) {
       if (fs::path(name).extension() == ".json" && !nlohmann::json::accept(content))
         fail("output " + name + " is not valid JSON (" + std::to_string(content.size()) + " bytes)");
+      if (fs::path(name).extension() == ".csv" && !content.empty()) {
+        // Complete rows only: each as many fields as the header, the last one ended.
+        const auto fields = [](const std::string& l) { return std::count(l.begin(), l.end(), ','); };
+        std::istringstream in(content);
+        std::string header, row;
+        std::getline(in, header);
+        long n = 0;
+        while (std::getline(in, row)) {
+          ++n;
+          if (fields(row) != fields(header)) fail("output " + name + ": row " + std::to_string(n) + " is incomplete");
+        }
+        if (content.back() != '\n') fail("output " + name + " ends inside a row");
+      }
       if (fs::path(name).extension() == ".pvd") {
         const std::regex file_attr("file=\"([^\"]+)\"");
         for (std::sregex_iterator m(content.begin(), content.end(), file_attr), end; m != end; ++m)

@@ -24,7 +24,7 @@ for block in re.split(r"\n(?=sphdem_bad_input\(|# ---)", text):
     for k, v in macros.items():
         args = args.replace(k, v)
     args = args.replace("@IN@/", "").replace('"', "")
-    opts = " ".join(o for o in ("FSIZE_KB 8",) if o in rest)
+    opts = " ".join(o for o in ("FSIZE_KB 16",) if o in rest)
     err = os.path.join(build, "bad_input", name + ".log", "stderr")
     msg = ""
     if os.path.exists(err):
@@ -32,7 +32,7 @@ for block in re.split(r"\n(?=sphdem_bad_input\(|# ---)", text):
         msg = lines[-1] if lines else ""
     msg = re.sub(r"/\S*/(tests/bad_input/inputs|build/[^/ ]*)/", "", msg)
     msg = re.sub(r"/\S*/bad_input/", "", msg)
-    example = f"`{driver} {args}`" + (" (file size limit 8 KiB)" if opts else "")
+    example = f"`{driver} {args}`" + (" (file size limit 16 KiB)" if opts else "")
     rows.append((group, name, example, msg.replace("|", "\\|")))
 print("| input class | case | example | the message |")
 print("|---|---|---|---|")

@@ -1,6 +1,6 @@
 #pragma once
 /// \file
-/// \brief Reading STL, OBJ and PLY solids through VTK (link sphdem::vtk), plain-xz compressed
+/// \brief Reading STL, OBJ (both by our own readers) and PLY (VTK) solids (link sphdem::vtk), plain-xz compressed
 /// copies included (`.stl.xz`, via the `xz` program), writing STL/PLY, and VTK quadric
 /// decimation. Every read is checked and repaired by `prepare_solid`.
 #include "sphdem/geometry/decimate.hpp"
@@ -10,7 +10,6 @@
 #include <vtkCellArray.h>
 #include <vtkIdList.h>
 #include <vtkNew.h>
-#include <vtkOBJReader.h>
 #include <vtkPLYReader.h>
 #include <vtkPLYWriter.h>
 #include <vtkPoints.h>
@@ -197,6 +196,50 @@ inline void check_ply(const std::filesystem::path& path) {
       }
 }
 
+/// Reads the geometry of a Wavefront OBJ: `v x y z` and `f i j k ...` (1-based or negative
+/// indices, `i/t/n` forms, polygons fanned into triangles); other lines are skipped. Our own,
+/// not vtkOBJReader: that one crashes (SEGV, fuzz finding) on e.g. `f 1 2/ 8` without texture
+/// coordinates.
+inline TriangleMesh read_obj_soup(const std::filesystem::path& path) {
+  std::ifstream f(path, std::ios::binary);
+  if (!f) throw std::runtime_error("cannot open");
+  TriangleMesh m;
+  std::string line;
+  long long lineno = 0;
+  while (std::getline(f, line)) {
+    ++lineno;
+    std::istringstream in(line);
+    std::string word;
+    if (!(in >> word)) continue;
+    if (word == "v") {
+      double x, y, z;
+      if (!(in >> x >> y >> z)) throw std::runtime_error("line " + std::to_string(lineno) + ": bad vertex");
+      m.vertices.emplace_back(x, y, z);
+    } else if (word == "f") {
+      std::vector<int> face;
+      std::string item;
+      while (in >> item) {
+        char* end = nullptr;
+        const long long i = std::strtoll(item.c_str(), &end, 10);
+        const auto n = static_cast<long long>(m.vertices.size());
+        const long long k = i > 0 ? i - 1 : n + i;  // negative: relative to the last vertex so far
+        if (end == item.c_str() || (*end != '\0' && *end != '/') || i == 0 || k < 0 || k > INT32_MAX)
+          throw std::runtime_error("line " + std::to_string(lineno) + ": bad face vertex '" + item + "'");
+        face.push_back(static_cast<int>(k));
+      }
+      if (face.size() < 3) throw std::runtime_error("line " + std::to_string(lineno) + ": face with fewer than 3 vertices");
+      for (std::size_t j = 1; j + 1 < face.size(); ++j) m.triangles.push_back({face[0], face[j], face[j + 1]});
+    }
+  }
+  if (m.triangles.empty()) throw std::runtime_error("no faces");
+  for (const auto& t : m.triangles)  // positive indices may name vertices defined later
+    for (int k : t)
+      if (k >= static_cast<int>(m.vertices.size()))
+        throw std::runtime_error("a face refers to vertex " + std::to_string(k + 1) + " of " +
+                                 std::to_string(m.vertices.size()));
+  return m;
+}
+
 /// Reads a mesh file as VTK gives it (no checks). `.xz` files are decompressed to a temporary.
 inline TriangleMesh read_raw(const std::filesystem::path& path) {
   if (!std::filesystem::exists(path)) throw std::runtime_error("mesh '" + path.string() + "': file not found");
@@ -229,10 +272,11 @@ inline TriangleMesh read_raw(const std::filesystem::path& path) {
     r->Update();
     pd = r->GetOutput();
   } else if (ext == ".obj") {
-    vtkNew<vtkOBJReader> r;
-    r->SetFileName(path.string().c_str());
-    r->Update();
-    pd = r->GetOutput();
+    try {
+      return read_obj_soup(path);
+    } catch (const std::runtime_error& e) {
+      throw std::runtime_error("mesh '" + path.string() + "': " + e.what());
+    }
   } else {
     throw std::runtime_error("mesh '" + path.string() + "': unsupported extension '" + ext +
                              "' (use .stl, .obj, .ply, optionally .xz-compressed)");

@@ -7,6 +7,7 @@
 #include <initializer_list>
 #include <stdexcept>
 #include <string>
+#include <unistd.h>
 #include <vector>
 
 namespace sphdem::io {
@@ -38,11 +39,17 @@ class CsvWriter {
   }
 
  private:
-  // A row that did not reach the file (disk full) stops the run: the rows before it stay.
+  // A row that did not reach the file (disk full) stops the run; the part of it that did is
+  // cut off, so the file ends with the last complete row.
   void flush() {
-    if (std::fflush(file_) != 0 || std::ferror(file_))
-      throw std::runtime_error("cannot write " + path_ + ": " + std::strerror(errno) + " (disk full?)");
+    if (std::fflush(file_) != 0 || std::ferror(file_)) {
+      const int err = errno;
+      if (::ftruncate(::fileno(file_), good_) != 0) {}  // best effort
+      throw std::runtime_error("cannot write " + path_ + ": " + std::strerror(err) + " (disk full?)");
+    }
+    good_ = std::ftell(file_);
   }
+  long good_ = 0;
   std::string path_;
   std::FILE* file_ = nullptr;
   std::size_t columns_;
