@@ -1,6 +1,6 @@
 #pragma once
 /// \file
-/// \brief Reading STL, OBJ (both by our own readers) and PLY (VTK) solids (link sphdem::vtk), plain-xz compressed
+/// \brief Reading STL, OBJ and PLY solids (our own readers; link sphdem::vtk), plain-xz compressed
 /// copies included (`.stl.xz`, via the `xz` program), writing STL/PLY, and VTK quadric
 /// decimation. Every read is checked and repaired by `prepare_solid`.
 #include "sphdem/geometry/decimate.hpp"
@@ -10,7 +10,6 @@
 #include <vtkCellArray.h>
 #include <vtkIdList.h>
 #include <vtkNew.h>
-#include <vtkPLYReader.h>
 #include <vtkPLYWriter.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
@@ -93,10 +92,10 @@ inline vtkSmartPointer<vtkPolyData> to_polydata(const TriangleMesh& m) {
   return pd;
 }
 
-/// Walks a PLY file (header, then every element) and throws on what crashes vtkPLYReader
-/// (fuzz finding: a face index past the vertex count is read out of bounds): element counts the
-/// file cannot hold, face indices outside the vertices, data that ends early.
-inline void check_ply(const std::filesystem::path& path) {
+/// Reads the vertices (x, y, z) and faces (vertex_indices) of a PLY file, ASCII or binary, every
+/// other element and property skipped. Our own, not vtkPLYReader: that one crashes (SEGV, fuzz
+/// findings) on a face index past the vertex count and on a misspelt header line.
+inline TriangleMesh read_ply_soup(const std::filesystem::path& path) {
   std::ifstream f(path, std::ios::binary);
   const std::string name = "mesh '" + path.string() + "': PLY ";
   if (!f) throw std::runtime_error("mesh '" + path.string() + "': cannot open");
@@ -136,7 +135,10 @@ inline void check_ply(const std::filesystem::path& path) {
       if (!in || e.count < 0 || e.count > bytes)
         throw std::runtime_error(name + "header: element '" + e.name + "' count is missing or more than the file holds");
       elements.push_back(e);
-    } else if (word == "property") {
+    } else if (word == "comment" || word == "obj_info" || word.empty()) {
+    } else if (word != "property") {
+      throw std::runtime_error(name + "header: unknown line '" + line.substr(0, 40) + "'");
+    } else {
       if (elements.empty()) throw std::runtime_error(name + "header: property before any element");
       Prop pr;
       in >> pr.type;
@@ -177,23 +179,34 @@ inline void check_ply(const std::filesystem::path& path) {
     if (t == "float" || t == "float32") return as(float{});
     return as(double{});
   };
+  TriangleMesh m;
   for (const auto& e : elements)
-    for (long long i = 0; i < e.count; ++i)
+    for (long long i = 0; i < e.count; ++i) {
+      Eigen::Vector3d p = Eigen::Vector3d::Zero();
       for (const auto& pr : e.props) {
         if (!pr.count_size) {
-          value(pr.type, pr.size);
+          const double v = value(pr.type, pr.size);
+          if (e.name == "vertex" && (pr.name == "x" || pr.name == "y" || pr.name == "z")) p[pr.name[0] - 'x'] = v;
           continue;
         }
         const double n = value(pr.count_type, pr.count_size);
         if (!(n >= 0 && n <= 1024)) throw std::runtime_error(name + "list of " + std::to_string(n) + " entries");
         const bool index = e.name == "face" && (pr.name == "vertex_indices" || pr.name == "vertex_index");
+        std::vector<int> face;
         for (int k = 0; k < static_cast<int>(n); ++k) {
           const double v = value(pr.type, pr.size);
           if (index && !(v >= 0 && v < static_cast<double>(nv)))
             throw std::runtime_error(name + "face " + std::to_string(i) + " refers to vertex " + std::to_string(v) +
                                      ", outside the " + std::to_string(nv) + " vertices");
+          face.push_back(static_cast<int>(v));
         }
+        if (index)
+          for (std::size_t j = 1; j + 1 < face.size(); ++j) m.triangles.push_back({face[0], face[j], face[j + 1]});
       }
+      if (e.name == "vertex") m.vertices.push_back(p);
+    }
+  if (m.triangles.empty()) throw std::runtime_error(name + "no faces");
+  return m;
 }
 
 /// Reads the geometry of a Wavefront OBJ: `v x y z` and `f i j k ...` (1-based or negative
@@ -240,7 +253,7 @@ inline TriangleMesh read_obj_soup(const std::filesystem::path& path) {
   return m;
 }
 
-/// Reads a mesh file as VTK gives it (no checks). `.xz` files are decompressed to a temporary.
+/// Reads a mesh file into a triangle soup (no solid checks). `.xz` files are decompressed to a temporary.
 inline TriangleMesh read_raw(const std::filesystem::path& path) {
   if (!std::filesystem::exists(path)) throw std::runtime_error("mesh '" + path.string() + "': file not found");
   std::string ext = lower_extension(path);
@@ -256,7 +269,6 @@ inline TriangleMesh read_raw(const std::filesystem::path& path) {
     std::filesystem::remove(tmp);
     return m;
   }
-  vtkSmartPointer<vtkPolyData> pd;
   if (ext == ".stl") {
     // Our own reader, not vtkSTLReader: VTK trusts the triangle count of a binary header and
     // allocates for it (a 700-byte fuzz input asked for ~1e9 triangles and hung). prepare_solid welds.
@@ -266,28 +278,16 @@ inline TriangleMesh read_raw(const std::filesystem::path& path) {
       throw std::runtime_error("mesh '" + path.string() + "': " + e.what());
     }
   } else if (ext == ".ply") {
-    check_ply(path);
-    vtkNew<vtkPLYReader> r;
-    r->SetFileName(path.string().c_str());
-    r->Update();
-    pd = r->GetOutput();
+    return read_ply_soup(path);
   } else if (ext == ".obj") {
     try {
       return read_obj_soup(path);
     } catch (const std::runtime_error& e) {
       throw std::runtime_error("mesh '" + path.string() + "': " + e.what());
     }
-  } else {
-    throw std::runtime_error("mesh '" + path.string() + "': unsupported extension '" + ext +
-                             "' (use .stl, .obj, .ply, optionally .xz-compressed)");
   }
-  if (!pd || pd->GetNumberOfPolys() == 0)
-    throw std::runtime_error("mesh '" + path.string() + "': no surface triangles read (not a surface mesh?)");
-  try {
-    return from_polydata(pd);
-  } catch (const std::runtime_error& e) {
-    throw std::runtime_error("mesh '" + path.string() + "': " + e.what());
-  }
+  throw std::runtime_error("mesh '" + path.string() + "': unsupported extension '" + ext +
+                           "' (use .stl, .obj, .ply, optionally .xz-compressed)");
 }
 }  // namespace detail
 
