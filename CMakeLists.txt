@@ -41,11 +41,34 @@ if(nanoflann_FOUND)
 endif()
 
 # Thrust on the TBB device system: the device code path, compiled by g++ alone.
-set(SPHDEM_CCCL_INCLUDE "/usr/local/cuda/include/cccl" CACHE PATH "CCCL (Thrust/CUB/libcu++) headers")
-if(TBB_FOUND AND EXISTS "${SPHDEM_CCCL_INCLUDE}/thrust/version.h")
+# Headers: the CUDA toolkit's CCCL where it is installed, else Debian's libthrust-dev and
+# libcub-dev (Thrust 1.17 in /usr/include), so that CI without the toolkit runs these suites.
+set(SPHDEM_CCCL_INCLUDE "" CACHE PATH
+    "Thrust/CUB headers for the Thrust-on-TBB suites (empty: the CUDA toolkit's CCCL, else /usr/include)")
+set(_sphdem_thrust_include "${SPHDEM_CCCL_INCLUDE}")
+if(NOT _sphdem_thrust_include)
+  foreach(_dir /usr/local/cuda/include/cccl /usr/local/cuda/include /usr/include)
+    if(EXISTS "${_dir}/thrust/version.h")
+      set(_sphdem_thrust_include "${_dir}")
+      break()
+    endif()
+  endforeach()
+endif()
+if(TBB_FOUND AND _sphdem_thrust_include AND NOT EXISTS "${_sphdem_thrust_include}/thrust/version.h")
+  message(WARNING "SPHDEM_CCCL_INCLUDE=${_sphdem_thrust_include} has no thrust/version.h: "
+                  "the Thrust-on-TBB suites are skipped")
+endif()
+if(TBB_FOUND AND _sphdem_thrust_include AND EXISTS "${_sphdem_thrust_include}/thrust/version.h")
+  file(STRINGS "${_sphdem_thrust_include}/thrust/version.h" _v REGEX "^#define THRUST_VERSION [0-9]+")
+  string(REGEX REPLACE "^#define THRUST_VERSION ([0-9]+).*" "\\1" _v "${_v}")
+  message(STATUS "sphdem: Thrust-on-TBB with Thrust ${_v} from ${_sphdem_thrust_include}")
   add_library(sphdem_thrust_tbb INTERFACE)
   add_library(sphdem::thrust_tbb ALIAS sphdem_thrust_tbb)
-  target_include_directories(sphdem_thrust_tbb SYSTEM INTERFACE "${SPHDEM_CCCL_INCLUDE}")
+  # /usr/include is searched anyway; naming it with -isystem would break libstdc++'s
+  # #include_next, so only other folders are added.
+  if(NOT _sphdem_thrust_include STREQUAL "/usr/include")
+    target_include_directories(sphdem_thrust_tbb SYSTEM INTERFACE "${_sphdem_thrust_include}")
+  endif()
   target_compile_definitions(sphdem_thrust_tbb INTERFACE THRUST_DEVICE_SYSTEM=THRUST_DEVICE_SYSTEM_TBB)
   target_link_libraries(sphdem_thrust_tbb INTERFACE sphdem_tbb)
   set_target_properties(sphdem_thrust_tbb PROPERTIES EXPORT_NAME thrust_tbb)

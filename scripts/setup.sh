@@ -6,6 +6,7 @@ packages=(
   build-essential cmake git pkg-config xz-utils
   libeigen3-dev libtbb-dev doctest-dev libnanoflann-dev libbenchmark-dev
   libtomlplusplus-dev nlohmann-json3-dev
+  libthrust-dev libcub-dev
   libvtk9-dev libgdal-dev
   python3 python3-numpy python3-matplotlib
 )
