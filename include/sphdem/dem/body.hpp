@@ -30,6 +30,10 @@ struct BodySpec {
   double poisson = 0.25;
   bool fixed = false;                      ///< bedrock, walls: never moves
   bool building = false;                   ///< record its impact force history
+  /// Fixed body: sum the load on it every step (its particles' contacts with moving bodies,
+  /// f_contact, f_ext, impulse). Free bodies and buildings always do; a fixed body without it
+  /// (a terrain) costs nothing per step and reads zero load.
+  bool record_load = false;
 
   /// Throws std::invalid_argument naming the body and the bad field.
   void validate() const {
@@ -72,6 +76,7 @@ struct BodyState {
   Real young = 0, poisson = 0;
   Index first = 0, count = 0;
   int fixed = 0, building = 0;
+  int record_load = 0;       ///< 1 for free bodies, buildings and fixed bodies that asked for it
 };
 
 /// omega = R I_body^-1 R^T L.

@@ -8,6 +8,7 @@
 #include <limits>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "sphdem/core/macros.hpp"
@@ -24,6 +25,18 @@ namespace sphdem::dem {
 /// Tangential-history slots per DEM particle (contacts a particle can carry at once).
 inline constexpr int kContactSlots = 12;
 
+namespace detail {
+/// Exec::segment_chunk where the backend has it, else 0 (one thread per body).
+template <class Exec, class = void>
+struct SegmentChunk {
+  static constexpr int value = 0;
+};
+template <class Exec>
+struct SegmentChunk<Exec, std::void_t<decltype(Exec::segment_chunk)>> {
+  static constexpr int value = Exec::segment_chunk;
+};
+}  // namespace detail
+
 /// \brief A system of rigid bodies (3D) made of spherical DEM particles of one radius each.
 ///
 /// Particles of body b are contiguous. Each step: half kick with the forces of the last step,
@@ -31,6 +44,13 @@ inline constexpr int kContactSlots = 12;
 /// velocities, second half kick. External forces per particle (`external_force()`, e.g. the
 /// soil's) are held over the step. Contacts are only between particles of different bodies,
 /// and between particles and planar walls.
+///
+/// Cost per step scales with the moving bodies: the particles of fixed bodies sit in a cell
+/// grid built once (again only when set_bodies_host moves a fixed body); the free bodies'
+/// particles in a grid of cell 2 r_max + skin, rebuilt only when one of them has moved more
+/// than the skin since the last build; the sweep runs over the particles of bodies whose load
+/// is summed (`BodyState::record_load`), and the per-body sums are segmented
+/// (`Exec::segment_chunk`). A fixed body's pose may change only through set_bodies_host.
 /// \tparam Contact a contact law (HertzMindlin, LinearSpringDashpot) with `force(params, input, spring)`.
 template <class Contact, class Exec, class Real>
 class RigidBodySystem {
@@ -67,6 +87,7 @@ class RigidBodySystem {
     b.poisson = static_cast<Real>(spec.poisson);
     b.fixed = spec.fixed ? 1 : 0;
     b.building = spec.building ? 1 : 0;
+    b.record_load = (!spec.fixed || spec.building || spec.record_load) ? 1 : 0;
     b.first = static_cast<Index>(h_body_of_.size());
     b.count = static_cast<Index>(spec.particles.size());
     b.v_sweep = b.v;
@@ -96,6 +117,7 @@ class RigidBodySystem {
   void prepare() {
     if (dirty_) upload();
     if (!primed_) {
+      moving_built_ = false;
       update_particles(false);
       compute_contacts(Real(0));
       reduce_contacts();
@@ -179,27 +201,60 @@ class RigidBodySystem {
   }
 
   /// Particle positions from the body pose; velocities from the sweep or the final state.
+  /// Only the free bodies' particles move; all are updated when a fixed body was moved.
   void update_particles(bool sweep_velocity) {
     const Body* pb = Exec::ptr(bodies_);
     const Index* body_of = Exec::ptr(body_of_);
     const V3* off = Exec::ptr(offset_);
     V3* px = Exec::ptr(x_);
     V3* pv = Exec::ptr(v_);
-    Exec::for_each(x_.size(), SPHDEM_LAMBDA(int k) {
+    const bool all = static_stale_;
+    const Index* mid = Exec::ptr(moving_ids_);
+    Exec::for_each(all ? x_.size() : moving_ids_.size(), SPHDEM_LAMBDA(int m) {
+      const Index k = all ? Index(m) : mid[m];
       const Body& s = pb[body_of[k]];
       const V3 r = to_matrix(s.q) * off[k];
       px[k] = s.x + r;
       pv[k] = (sweep_velocity ? s.v_sweep : s.v) + (sweep_velocity ? s.omega_sweep : s.omega).cross(r);
     });
+    if (all) {
+      gather(static_ids_, static_x_);
+      static_grid_.build(static_x_, Real(2) * max_radius_);
+      static_stale_ = false;
+    }
   }
 
-  /// Contact forces and torques (about the body's com) on every particle of a free or
-  /// building body; tangential springs carried over from the previous sweep.
+  /// Rebuilds the free bodies' grid when one of their particles has moved more than the skin
+  /// since the last build (one reduction; the only host round trip of a step without rebuild).
+  void refresh_moving_grid() {
+    const Index nm = static_cast<Index>(moving_ids_.size());
+    if (moving_built_ && nm > 0) {
+      const V3* px = Exec::ptr(x_);
+      const V3* px0 = Exec::ptr(moving_x_);
+      const Index* mid = Exec::ptr(moving_ids_);
+      const Real d2 = Exec::reduce(nm, Real(0), SPHDEM_LAMBDA(int m) { return (px[mid[m]] - px0[m]).squaredNorm(); },
+                                   exec::Max{});
+      if (d2 <= skin() * skin()) return;
+    }
+    gather(moving_ids_, moving_x_);
+    moving_grid_.build(moving_x_, Real(2) * max_radius_ + skin());
+    moving_built_ = true;
+    ++grid_builds_;
+  }
+
+  /// Contact forces and torques (about the body's com) on every particle of a body whose
+  /// load is summed (free, building, record_load); tangential springs carried over from the
+  /// previous sweep. Candidates: the free bodies' grid, and for a free body's particle also
+  /// the fixed bodies' grid.
   void compute_contacts(Real dt) {
-    const Index n = static_cast<Index>(x_.size());
+    const Index n = static_cast<Index>(active_ids_.size());
     if (n == 0) return;
-    grid_.build(x_, Real(2) * max_radius_);
-    const auto grid = grid_.view();
+    refresh_moving_grid();
+    const auto gm = moving_grid_.view();
+    const auto gs = static_grid_.view();
+    const Index* mid = Exec::ptr(moving_ids_);
+    const Index* sid = Exec::ptr(static_ids_);
+    const Index* act = Exec::ptr(active_ids_);
     const Body* pb = Exec::ptr(bodies_);
     const Wall* pw = Exec::ptr(walls_);
     const int nw = static_cast<int>(walls_.size());
@@ -214,17 +269,13 @@ class RigidBodySystem {
     V3* new_s = Exec::ptr(slot_spring_[1 - cur_]);
     Index* overflow = Exec::ptr(overflow_);
     const Params prm = params_;
-    Exec::for_each(n, SPHDEM_LAMBDA(int i) {
+    Exec::for_each(n, SPHDEM_LAMBDA(int ia) {
+      const Index i = act[ia];
       const Index bi = body_of[i];
       const Body& a = pb[bi];
       V3 f = V3::Zero(), t = V3::Zero();
       int used = 0;
       for (int s = 0; s < kContactSlots; ++s) new_id[i * kContactSlots + s] = -1;
-      if (a.fixed && !a.building) {
-        pf[i] = f;
-        pt[i] = t;
-        return;
-      }
       const V3 xi = px[i];
       const Real ri = prad[i];
       // One contact with partner `pid` (>= 0 particle, <= -2 wall) through the law.
@@ -256,7 +307,7 @@ class RigidBodySystem {
         f += fc;
         t += (xc - a.x).cross(fc);
       };
-      grid.for_each_candidate(xi, [&](Index j) {
+      auto visit = [&](Index j) {
         const Index bj = body_of[j];
         if (bj == bi) return;
         const Body& b = pb[bj];
@@ -274,8 +325,10 @@ class RigidBodySystem {
         apply(j, nrm, overlap, xc, vrel, effective_young(a.young, a.poisson, b.young, b.poisson),
               effective_shear(a.young, a.poisson, b.young, b.poisson), ri * prad[j] / rs,
               inv_m > Real(0) ? Real(1) / inv_m : Real(0));
-      });
+      };
+      gm.for_each_candidate(xi, [&](Index m) { visit(mid[m]); });
       if (!a.fixed) {
+        gs.for_each_candidate(xi, [&](Index m) { visit(sid[m]); });
         for (int w = 0; w < nw; ++w) {
           const Wall& wl = pw[w];
           const V3 o(wl.origin[0], wl.origin[1], wl.origin[2]);
@@ -300,37 +353,71 @@ class RigidBodySystem {
     cur_ = 1 - cur_;
   }
 
-  /// Body contact force and torque = sums over the body's particles.
+  /// Per-chunk partial sums (f, t) of the particles [lo, hi) of each chunk of a summed body,
+  /// in particle order; `term(k, body)` gives particle k's force and torque.
+  template <class Term>
+  void sum_chunks(Term term) {
+    const Index* lo = Exec::ptr(chunk_lo_);
+    const Index* hi = Exec::ptr(chunk_hi_);
+    const Index* cb = Exec::ptr(chunk_body_);
+    const Body* pb = Exec::ptr(bodies_);
+    V3* cf = Exec::ptr(chunk_f_);
+    V3* ct = Exec::ptr(chunk_t_);
+    Exec::for_each(chunk_lo_.size(), SPHDEM_LAMBDA(int c) {
+      const Body& s = pb[cb[c]];
+      V3 f = V3::Zero(), t = V3::Zero();
+      for (Index k = lo[c]; k < hi[c]; ++k) term(k, s, f, t);
+      cf[c] = f;
+      ct[c] = t;
+    });
+  }
+
+  /// Body contact force and torque = sums over the body's particles (bodies whose load is
+  /// summed; others keep zero).
   void reduce_contacts() {
-    Body* pb = Exec::ptr(bodies_);
     const V3* pf = Exec::ptr(force_);
     const V3* pt = Exec::ptr(torque_);
+    sum_chunks(SPHDEM_LAMBDA(Index k, const Body&, V3& f, V3& t) {
+      f += pf[k];
+      t += pt[k];
+    });
+    Body* pb = Exec::ptr(bodies_);
+    const Index* bc = Exec::ptr(body_chunk_);
+    const V3* cf = Exec::ptr(chunk_f_);
+    const V3* ct = Exec::ptr(chunk_t_);
     Exec::for_each(bodies_.size(), SPHDEM_LAMBDA(int b) {
-      Body& s = pb[b];
+      if (bc[b] == bc[b + 1]) return;
       V3 f = V3::Zero(), t = V3::Zero();
-      for (Index k = s.first; k < s.first + s.count; ++k) {
-        f += pf[k];
-        t += pt[k];
+      for (Index c = bc[b]; c < bc[b + 1]; ++c) {
+        f += cf[c];
+        t += ct[c];
       }
-      s.f_contact = f;
-      s.t_contact = t;
+      pb[b].f_contact = f;
+      pb[b].t_contact = t;
     });
   }
 
   /// Body external force and torque from the per-particle external forces (held).
   void reduce_external() {
-    Body* pb = Exec::ptr(bodies_);
     const V3* pe = Exec::ptr(ext_);
     const V3* px = Exec::ptr(x_);
+    sum_chunks(SPHDEM_LAMBDA(Index k, const Body& s, V3& f, V3& t) {
+      f += pe[k];
+      t += (px[k] - s.x).cross(pe[k]);
+    });
+    Body* pb = Exec::ptr(bodies_);
+    const Index* bc = Exec::ptr(body_chunk_);
+    const V3* cf = Exec::ptr(chunk_f_);
+    const V3* ct = Exec::ptr(chunk_t_);
     Exec::for_each(bodies_.size(), SPHDEM_LAMBDA(int b) {
-      Body& s = pb[b];
+      if (bc[b] == bc[b + 1]) return;
       V3 f = V3::Zero(), t = V3::Zero();
-      for (Index k = s.first; k < s.first + s.count; ++k) {
-        f += pe[k];
-        t += (px[k] - s.x).cross(pe[k]);
+      for (Index c = bc[b]; c < bc[b + 1]; ++c) {
+        f += cf[c];
+        t += ct[c];
       }
-      s.f_ext = f;
-      s.t_ext = t;
+      pb[b].f_ext = f;
+      pb[b].t_ext = t;
     });
   }
 
@@ -374,9 +461,23 @@ class RigidBodySystem {
   void set_bodies_host(const std::vector<Body>& b) {
     if (dirty_) upload();
     if (b.size() != bodies_.size()) throw std::invalid_argument("set_bodies_host: wrong number of bodies");
+    const auto old = Exec::to_host(bodies_);
+    bool relist = false;
+    for (std::size_t k = 0; k < b.size(); ++k) {
+      const Body &o = old[k], &n = b[k];
+      relist = relist || o.fixed != n.fixed || o.record_load != n.record_load;
+      if (o.fixed && (o.x != n.x || o.q.w != n.q.w || o.q.x != n.q.x || o.q.y != n.q.y || o.q.z != n.q.z ||
+                      o.v != n.v || o.omega != n.omega || o.v_sweep != n.v_sweep || o.omega_sweep != n.omega_sweep))
+        static_stale_ = true;  // a fixed body moved: its particles and their grid follow
+    }
     Exec::from_host(bodies_, b);
     primed_ = false;
+    if (relist) dirty_ = true;  // fixed / record_load changed: index lists and chunks anew
   }
+  /// Builds of the free bodies' contact grid so far (skin criterion; see refresh_moving_grid).
+  long grid_builds() const { return grid_builds_; }
+  /// Skin of the free bodies' grid (m): half the largest particle radius.
+  Real skin() const { return max_radius_ / 2; }
   /// Number of particles whose contacts overflowed the history slots (lost springs) so far.
   int slot_overflows() const {
     const Index* p = Exec::ptr(overflow_);
@@ -399,6 +500,14 @@ class RigidBodySystem {
   }
 
  private:
+  /// out[m] = x[ids[m]].
+  void gather(const vector<Index>& ids, vector<V3>& out) {
+    out.resize(ids.size());
+    const Index* pi = Exec::ptr(ids);
+    const V3* px = Exec::ptr(x_);
+    V3* po = Exec::ptr(out);
+    Exec::for_each(ids.size(), SPHDEM_LAMBDA(int m) { po[m] = px[pi[m]]; });
+  }
   void pull_bodies() {
     if (!dirty_ && !bodies_.empty()) h_bodies_ = Exec::to_host(bodies_);
   }
@@ -408,6 +517,10 @@ class RigidBodySystem {
     if (!bodies_.empty()) {
       const auto dev = Exec::to_host(bodies_);
       for (std::size_t b = 0; b < dev.size() && b < merged.size(); ++b) merged[b] = dev[b];
+    }
+    for (Body& s : merged) {
+      s.record_load = (!s.fixed || s.building || s.record_load) ? 1 : 0;
+      if (!s.record_load) s.f_contact = s.t_contact = s.f_ext = s.t_ext = V3::Zero();  // read zero load
     }
     h_bodies_ = merged;
     Exec::from_host(bodies_, merged);
@@ -430,8 +543,36 @@ class RigidBodySystem {
       Exec::from_host(slot_id_[c], std::vector<Index>(n * kContactSlots, -1));
       Exec::from_host(slot_spring_[c], std::vector<V3>(n * kContactSlots, V3::Zero()));
     }
+    // Index lists and chunks; set_bodies_host comes back here when fixed or record_load change.
+    std::vector<Index> moving, fixed, active, lo, hi, cbody, bchunk{0};
+    const int chunk = detail::SegmentChunk<Exec>::value;
+    for (std::size_t b = 0; b < merged.size(); ++b) {
+      const Body& s = merged[b];
+      for (Index k = s.first; k < s.first + s.count; ++k) {
+        (s.fixed ? fixed : moving).push_back(k);
+        if (s.record_load) active.push_back(k);
+      }
+      if (s.record_load)
+        for (Index k = s.first; k < s.first + s.count; k += (chunk > 0 ? chunk : s.count)) {
+          lo.push_back(k);
+          hi.push_back(chunk > 0 ? std::min<Index>(k + chunk, s.first + s.count) : s.first + s.count);
+          cbody.push_back(static_cast<Index>(b));
+        }
+      bchunk.push_back(static_cast<Index>(lo.size()));
+    }
+    Exec::from_host(moving_ids_, moving);
+    Exec::from_host(static_ids_, fixed);
+    Exec::from_host(active_ids_, active);
+    Exec::from_host(chunk_lo_, lo);
+    Exec::from_host(chunk_hi_, hi);
+    Exec::from_host(chunk_body_, cbody);
+    Exec::from_host(body_chunk_, bchunk);
+    Exec::from_host(chunk_f_, std::vector<V3>(lo.size(), V3::Zero()));
+    Exec::from_host(chunk_t_, std::vector<V3>(lo.size(), V3::Zero()));
     dirty_ = false;
     primed_ = false;
+    static_stale_ = true;
+    moving_built_ = false;
     update_particles(false);
   }
 
@@ -459,7 +600,16 @@ class RigidBodySystem {
   vector<Index> overflow_;
   vector<Index> slot_id_[2];
   vector<V3> slot_spring_[2];
-  neighbor::CellGrid<Exec, Real, 3> grid_;
+  // Contact grids and the index lists that drive the loops (built in upload()).
+  vector<Index> moving_ids_, static_ids_, active_ids_;  // free / fixed / load-summed bodies' particles
+  vector<V3> moving_x_, static_x_;                      // positions at the last grid build
+  neighbor::CellGrid<Exec, Real, 3> moving_grid_, static_grid_;
+  bool moving_built_ = false, static_stale_ = true;
+  long grid_builds_ = 0;
+  // Segmented body sums: chunk c covers particles [lo, hi) of body chunk_body[c]; body b owns
+  // chunks [body_chunk[b], body_chunk[b + 1]) (none when its load is not summed).
+  vector<Index> chunk_lo_, chunk_hi_, chunk_body_, body_chunk_;
+  vector<V3> chunk_f_, chunk_t_;
 };
 
 }  // namespace sphdem::dem

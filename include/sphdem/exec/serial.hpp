@@ -18,6 +18,8 @@ struct HostMemory {
   template <class T>
   using vector = std::vector<T>;
   static constexpr bool on_device = false;
+  /// Segmented sums (e.g. per rigid body) run one thread per segment, elements in order.
+  static constexpr int segment_chunk = 0;
 
   template <class T>
   static T* ptr(vector<T>& v) { return v.data(); }
@@ -35,7 +37,8 @@ struct HostMemory {
 ///
 /// Every backend provides the same members (see docs/design.md, "Backend"):
 /// `vector<T>`, `ptr`, `to_host`, `from_host`, `for_each`, `reduce`,
-/// `exclusive_scan`, `sort_by_key`, `fill`, `name`, `on_device`.
+/// `exclusive_scan`, `sort_by_key`, `fill`, `name`, `on_device`; optionally `segment_chunk`
+/// (the chunk length of segmented sums, 0 for one thread per segment; see dem::RigidBodySystem).
 struct Serial : detail::HostMemory {
   static constexpr const char* name = "serial";
 

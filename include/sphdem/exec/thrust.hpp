@@ -50,6 +50,10 @@ struct Thrust {
   static constexpr const char* name = "thrust-tbb";
   static constexpr bool on_device = false;
 #endif
+  /// Segmented sums (e.g. per rigid body) split each segment into chunks of this many
+  /// elements, one thread per chunk, then sum the chunks: a 1e5-particle body is not
+  /// summed by one GPU thread.
+  static constexpr int segment_chunk = 128;
 
   template <class T>
   static T* ptr(vector<T>& v) { return thrust::raw_pointer_cast(v.data()); }
