@@ -1,0 +1,89 @@
+// GPU benchmark of the soil step (issue 14, part 3): the 3D Bui column collapse (set 1
+// material, free-slip side walls) on exec::Cuda at given soil particle counts. Per size:
+// soil particle-steps/s, ms per step and bytes per particle (device memory in use after the
+// warm-up, from cudaMemGetInfo, less what was in use before the solver was made).
+//   sphdem_gpu_collapse [steps=50] [millions of soil particles ...=0.1 1 4 16]
+// Built as sphdem_gpu_collapse (double) and sphdem_gpu_collapse_float (SPHDEM_BENCH_FLOAT).
+#include <cuda_runtime.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <exception>
+#include <vector>
+
+#include "sphdem/exec/cuda.hpp"
+#include "sphdem/kernel/kernels.hpp"
+#include "sphdem/soil.hpp"
+
+using namespace sphdem;
+#if defined(SPHDEM_BENCH_FLOAT)
+using Real = float;
+static const char* kScalar = "float";
+#else
+using Real = double;
+static const char* kScalar = "double";
+#endif
+
+static double used_bytes() {
+  std::size_t free_b = 0, total_b = 0;
+  cudaDeviceSynchronize();
+  cudaMemGetInfo(&free_b, &total_b);
+  return static_cast<double>(total_b - free_b);
+}
+
+static void run(double millions, int steps) {
+  using S = soil::SoilSolver<kernel::WendlandC2<3, Real>, soil::DruckerPrager<>, exec::Cuda, Real, 3>;
+  // Soil count = (0.2 / dx)(0.1 / dx)(0.05 / dx) = 1e-3 / dx^3.
+  const double dx = std::cbrt(1e-3 / (millions * 1e6));
+  const double mem0 = used_bytes();
+  const auto t_build = std::chrono::steady_clock::now();
+  typename S::Params p;
+  p.material.young = Real(0.84e6);
+  p.material.poisson = Real(0.3);
+  p.material.friction_deg = Real(19.8);
+  p.material.cohesion = 0;
+  p.density = 2650;
+  p.dx = static_cast<Real>(dx);
+  S s(p);
+  soil::ColumnGeometry<Real> g;
+  g.dx = static_cast<Real>(dx);
+  g.depth = Real(0.05);
+  g.floor_length = Real(0.6);
+  const auto x0 = soil::build_column(s, g);
+  soil::set_geostatic_stress(s, [](const typename S::Point&) { return Real(0.1); }, soil::k0_elastic(Real(0.3)));
+  for (int k = 0; k < 3; ++k) s.step(s.stable_dt());  // warm-up: lists built, every buffer allocated
+  const double mem = used_bytes() - mem0;
+  const double build_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_build).count();
+  const Real dt = s.stable_dt();
+  const auto t0 = std::chrono::steady_clock::now();
+  for (int k = 0; k < steps; ++k) s.step(dt);
+  cudaDeviceSynchronize();
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double ns = static_cast<double>(x0.size()), na = static_cast<double>(s.size());
+  std::printf("%-6s soil %9.0f  all %9.0f  dx %.3g mm  %5.2f ms/step  %.3g soil particle-steps/s  %.3g all  "
+              "%.0f bytes/particle (%.0f per soil)  setup %.1f s\n",
+              kScalar, ns, na, dx * 1e3, 1e3 * wall / steps, steps * ns / wall, steps * na / wall, mem / na, mem / ns,
+              build_s);
+  std::fflush(stdout);
+}
+
+int main(int argc, char** argv) {
+  const int steps = argc > 1 ? std::atoi(argv[1]) : 50;
+  std::vector<double> sizes;
+  for (int a = 2; a < argc; ++a) sizes.push_back(std::atof(argv[a]));
+  if (sizes.empty()) sizes = {0.1, 1, 4, 16};
+  cudaDeviceProp prop{};
+  cudaGetDeviceProperties(&prop, 0);
+  std::printf("device %s, %.1f GiB; %d timed steps per size\n", prop.name, prop.totalGlobalMem / 1073741824.0, steps);
+  for (double m : sizes) {
+    try {
+      run(m, steps);
+    } catch (const std::exception& e) {
+      std::printf("%s: %.3g M soil particles failed: %s\n", kScalar, m, e.what());
+      return 1;
+    }
+  }
+  return 0;
+}
