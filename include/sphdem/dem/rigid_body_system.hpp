@@ -224,6 +224,14 @@ class RigidBodySystem {
     }
   }
 
+  /// out[m] = x[ids[m]].
+  void gather(const vector<Index>& ids, vector<V3>& out) {
+    out.resize(ids.size());
+    const Index* pi = Exec::ptr(ids);
+    const V3* px = Exec::ptr(x_);
+    V3* po = Exec::ptr(out);
+    Exec::for_each(ids.size(), SPHDEM_LAMBDA(int m) { po[m] = px[pi[m]]; });
+  }
   /// Rebuilds the free bodies' grid when one of their particles has moved more than the skin
   /// since the last build (one reduction; the only host round trip of a step without rebuild).
   void refresh_moving_grid() {
@@ -500,14 +508,6 @@ class RigidBodySystem {
   }
 
  private:
-  /// out[m] = x[ids[m]].
-  void gather(const vector<Index>& ids, vector<V3>& out) {
-    out.resize(ids.size());
-    const Index* pi = Exec::ptr(ids);
-    const V3* px = Exec::ptr(x_);
-    V3* po = Exec::ptr(out);
-    Exec::for_each(ids.size(), SPHDEM_LAMBDA(int m) { po[m] = px[pi[m]]; });
-  }
   void pull_bodies() {
     if (!dirty_ && !bodies_.empty()) h_bodies_ = Exec::to_host(bodies_);
   }
