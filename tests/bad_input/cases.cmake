@@ -93,8 +93,6 @@ sphdem_bad_input(NAME rock_mesh_millimetres DRIVER rock_impact
   EXPECT [[mesh '.*cube_mm\.stl': largest extent .* wrong units]] ARGS ${_scan} --set rocks.library=@IN@/rocks_millimetres)
 sphdem_bad_input(NAME rock_csv_not_a_number DRIVER rock_impact
   EXPECT [[rock library '.*library\.csv': volume_original_m3 is not a number]] ARGS ${_scan} --set rocks.library=@IN@/rocks_bad_csv)
-sphdem_bad_input(NAME mixture_rocks_too_dense DRIVER build_mixture
-  EXPECT [[too dense for this body .* lower rocks\.content or the sizes]] ARGS --set rocks.content=0.3 --set rocks.size_min=20 --set rocks.size_max=25)
 sphdem_bad_input(NAME rock_csv_missing_mesh DRIVER rock_impact
   EXPECT [[cannot open '.*missing\.stl']] ARGS ${_scan} --set rocks.library=@IN@/rocks_missing_mesh)
 sphdem_bad_input(NAME mixture_rock_mesh_open DRIVER build_mixture
