@@ -16,14 +16,15 @@ for block in re.split(r"\n(?=sphdem_bad_input\(|# ---)", text):
     m = re.match(r"# --- (.*?) -+", block)
     if m:
         group = m.group(1)
-    c = re.search(r"sphdem_bad_input\(NAME (\S+) DRIVER (\S+)(.*?)\)\s*$", block, re.S)
+    body = "\n".join(l for l in block.splitlines() if not l.startswith("#"))
+    c = re.search(r"sphdem_bad_input\(NAME (\S+) DRIVER (\S+)(.*?)\)\s*$", body, re.S)
     if not c:
         continue
     name, driver, rest = c.groups()
     args = re.search(r"ARGS (.*)", rest, re.S).group(1).strip()
     for k, v in macros.items():
         args = args.replace(k, v)
-    args = args.replace("@IN@/", "").replace('"', "")
+    args = args.replace("@IN@/", "").replace("@IN@", "inputs/").replace('"', "")
     opts = " ".join(o for o in ("FSIZE_KB 16",) if o in rest)
     err = os.path.join(build, "bad_input", name + ".log", "stderr")
     msg = ""
