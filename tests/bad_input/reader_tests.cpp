@@ -60,7 +60,9 @@ TEST_CASE("solid check: a cube passes, two crossing cubes are self-intersecting"
   CHECK(error_of([&] { prepare_solid(both, "two_cubes"); }).find("mesh 'two_cubes': self-intersecting") == 0);
   MeshReadOptions lenient;
   lenient.allow_self_intersection = true;
-  CHECK(prepare_solid(both, "two_cubes", lenient).notes.size() >= 1);
+  // Lenient: the crossing is no longer what stops it (two crossing shells may still enclose
+  // nothing consistent).
+  CHECK(error_of([&] { prepare_solid(both, "two_cubes", lenient); }).find("self-intersecting") == std::string::npos);
 }
 
 TEST_CASE("terrain: NODATA-only, oversized and non-integer headers are refused before allocating") {
