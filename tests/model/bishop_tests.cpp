@@ -1,5 +1,5 @@
 // Bishop's simplified method against the limit-equilibrium references of
-// ../shared/validation/benchmarks.md section D.
+// the published limit-equilibrium references (ACADS 1(a), Fredlund & Krahn 1977).
 #include <doctest/doctest.h>
 
 #include "sphdem/model/bishop.hpp"
