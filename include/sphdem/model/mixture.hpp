@@ -227,6 +227,178 @@ inline double bounding_radius(const geometry::TriangleMesh& m, const Eigen::Vect
   return r;
 }
 
+namespace detail {
+/// The state of one place_rocks call; each step is one member, in the order of the random draws.
+template <class Body>
+class RockPlacer {
+ public:
+  RockPlacer(const Body& body, const RockLibrary& lib, const RockOptions& o, double gap, double dx,
+             double lattice_ratio)
+      : body_(body), lib_(lib), o_(o), gap_(gap), dx_(dx), lattice_ratio_(lattice_ratio), rng_(o.seed) {}
+
+  std::vector<RockInstance> run() {
+    draw_sizes();
+    rocks_.reserve(sizes_.size());
+    for (std::size_t k = 0; k < sizes_.size(); ++k) {
+      if (k == 0) {
+        rocks_.clear();
+        bound_r_.clear();
+        v_mesh_sum_ = v_part_sum_ = 0;
+      }
+      if (place_one(k)) continue;
+      if (restarts_ < o_.max_restarts) {
+        // Jammed: start the placement again from a seed derived from (seed, restart).
+        ++restarts_;
+        rng_.seed(o_.seed ^ (0x9E3779B97F4A7C15ull * static_cast<std::uint64_t>(restarts_)));
+        k = static_cast<std::size_t>(-1);  // the loop's ++k makes it 0
+        continue;
+      }
+      throw std::runtime_error(jammed_message(k));
+    }
+    return std::move(rocks_);
+  }
+
+ private:
+  // sizes: volume-equivalent diameters (the placement spheres); shapes fixed per rock only for
+  // the longest-extent definition, where a rock's volume depends on its shape.
+  void draw_sizes() {
+    const double vb = body_.volume();
+    if (o_.size_definition == SizeDefinition::Equivalent) {
+      sizes_ = draw_rock_sizes_in_range(o_.content * vb, o_.size_min, o_.size_max, rng_);
+      size_by_def_ = sizes_;
+      return;
+    }
+    for (const auto& q : draw_rocks_longest(o_.content * vb, o_.size_min, o_.size_max, lib_, rng_)) {
+      sizes_.push_back(geometry::equivalent_sphere_diameter(q.volume));
+      size_by_def_.push_back(q.size);
+      fixed_shape_.push_back(q.shape);
+    }
+  }
+
+  // Mesh m with centroid c and bounding radius rb: inside the body and clear of placed rocks?
+  bool valid(const geometry::TriangleMesh& m, const Eigen::Vector3d& c, double rb) const {
+    // clearance is a lower bound of the distance to the body's surface: a centre that clear
+    // puts the whole bounding ball inside, else every vertex is tested.
+    if (body_.clearance(c) < rb + gap_)
+      for (const auto& v : m.vertices)
+        if (body_.clearance(v) < gap_) return false;
+    for (std::size_t j = 0; j < rocks_.size(); ++j) {
+      const double dist = (rocks_[j].position - c).norm();
+      if (dist >= rb + bound_r_[j] + gap_) continue;
+      // Only vertices within the other rock's bounding sphere (+ gap) can be inside or near it.
+      const geometry::MeshInside in_j(rocks_[j].part.mesh);
+      for (const auto& v : m.vertices) {
+        if ((v - rocks_[j].position).norm() >= bound_r_[j] + gap_) continue;
+        if (in_j(v) || (gap_ > 0 && geometry::distance_to_surface(rocks_[j].part.mesh, v) < gap_)) return false;
+      }
+      const geometry::MeshInside in_m(m);
+      for (const auto& v : rocks_[j].part.mesh.vertices)
+        if ((v - c).norm() < rb && in_m(v)) return false;
+    }
+    return true;
+  }
+
+  // Random sphere centres for rock k, each tried in several orientations.
+  bool place_one(std::size_t k) {
+    const double d = sizes_[k];
+    const geometry::Aabb box = body_.box();
+    for (int t = 0; t < o_.max_position_tries; ++t) {
+      const Eigen::Vector3d c(box.lo.x() + (box.hi.x() - box.lo.x()) * geometry::uniform01(rng_),
+                              box.lo.y() + (box.hi.y() - box.lo.y()) * geometry::uniform01(rng_),
+                              box.lo.z() + (box.hi.z() - box.lo.z()) * geometry::uniform01(rng_));
+      if (body_.clearance(c) < 0.5 * d + gap_) continue;
+      bool free = true;
+      for (const auto& r : rocks_) free = free && (r.position - c).norm() >= 0.5 * (r.diameter + d) + gap_;
+      if (!free) continue;
+      for (int q = 0; q < o_.orientation_tries; ++q)
+        if (try_orientation(k, c)) return true;
+    }
+    return false;
+  }
+
+  // A random shape and rotation of rock k at centre c; kept (and shifted) when valid.
+  bool try_orientation(std::size_t k, const Eigen::Vector3d& c) {
+    const double d = sizes_[k];
+    const int shape = !fixed_shape_.empty()
+                          ? fixed_shape_[k]
+                          : std::min(static_cast<int>(geometry::uniform01(rng_) * lib_.shapes.size()),
+                                     static_cast<int>(lib_.shapes.size()) - 1);
+    const RockShape& sh = lib_.shapes[static_cast<std::size_t>(shape)];
+    const Eigen::Quaterniond rot = geometry::random_rotation(rng_);
+    const double scale = d / sh.props.equivalent_diameter;
+    geometry::TriangleMesh m = sh.mesh;
+    const Eigen::Matrix3d R = rot.toRotationMatrix();
+    for (auto& v : m.vertices) v = c + scale * (R * (v - sh.props.centroid));
+    const double rb = bounding_radius(m, c);
+    if (!valid(m, c, rb)) return false;
+    const double v_mesh = geometry::mass_properties(m).volume;
+    const Eigen::Vector3d shift = dx_ > 0 ? lattice_shift(m, c, rb, v_mesh) : Eigen::Vector3d(Eigen::Vector3d::Zero());
+    geometry::translate(m, shift);
+    RockInstance ri;
+    ri.shape = shape;
+    ri.shape_name = sh.name;
+    ri.diameter = d;
+    ri.size = size_by_def_[k];
+    ri.scale = scale;
+    ri.rotation = rot;
+    ri.position = c + shift;
+    ri.part.mesh = std::move(m);
+    ri.part.props = geometry::mass_properties(ri.part.mesh, o_.density);
+    v_mesh_sum_ += ri.part.props.volume;
+    if (dx_ > 0)
+      v_part_sum_ += static_cast<double>(geometry::lattice_fill_mesh(ri.part.mesh, dx_).size()) * dx_ * dx_ * dx_;
+    rocks_.push_back(std::move(ri));
+    bound_r_.push_back(rb);
+    return true;
+  }
+
+  // Of 32 shifts below half a cell (the first none), the valid one whose lattice particle
+  // volume leaves the smallest running particle-volume error.
+  Eigen::Vector3d lattice_shift(const geometry::TriangleMesh& m, const Eigen::Vector3d& c, double rb,
+                                double v_mesh) {
+    std::vector<std::pair<double, Eigen::Vector3d>> cand;
+    for (int s = 0; s < 32; ++s) {
+      Eigen::Vector3d sh3 = Eigen::Vector3d::Zero();
+      if (s > 0)
+        for (int a = 0; a < 3; ++a) sh3[a] = (geometry::uniform01(rng_) - 0.5) * dx_;
+      geometry::TriangleMesh ms = m;
+      geometry::translate(ms, sh3);
+      const double vp = static_cast<double>(geometry::lattice_fill_mesh(ms, dx_).size()) * dx_ * dx_ * dx_;
+      cand.emplace_back(std::abs(v_part_sum_ + vp - lattice_ratio_ * (v_mesh_sum_ + v_mesh)), sh3);
+    }
+    std::stable_sort(cand.begin(), cand.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    for (const auto& [err, sh3] : cand) {
+      (void)err;
+      geometry::TriangleMesh ms = m;
+      geometry::translate(ms, sh3);
+      if (sh3.isZero() || valid(ms, c + sh3, rb)) return sh3;
+    }
+    return Eigen::Vector3d::Zero();
+  }
+
+  std::string jammed_message(std::size_t k) const {
+    std::ostringstream s;
+    s << "rocks: could not place rock " << k + 1 << " of " << sizes_.size() << " (diameter " << sizes_[k] << " m) in "
+      << o_.max_restarts + 1 << " attempts of " << o_.max_position_tries << " positions per rock: content "
+      << o_.content << " with sizes [" << o_.size_min << ", " << o_.size_max << "] m is too dense for this body ("
+      << body_.volume() << " m3); lower rocks.content or the sizes";
+    return s.str();
+  }
+
+  const Body& body_;
+  const RockLibrary& lib_;
+  const RockOptions& o_;
+  double gap_, dx_, lattice_ratio_;
+  std::mt19937_64 rng_;
+  std::vector<double> sizes_, size_by_def_;
+  std::vector<int> fixed_shape_;
+  std::vector<RockInstance> rocks_;
+  std::vector<double> bound_r_;  // bounding radius of each placed mesh about its centroid
+  double v_mesh_sum_ = 0, v_part_sum_ = 0;
+  int restarts_ = 0;
+};
+}  // namespace detail
+
 /// Places rocks in the body: a random sphere centre where a sphere of the rock's size fits
 /// (clear of the body's surfaces and the other rocks' spheres by `gap`), then a random library
 /// shape scaled to the sphere's volume and rotated uniformly on SO(3); the rock is kept when
@@ -247,140 +419,7 @@ std::vector<RockInstance> place_rocks(const Body& body, const RockLibrary& lib, 
   if (o.content < 0 || o.content > 0.3) throw std::invalid_argument("rocks.content must be in [0, 0.3] (a fraction)");
   if (!(o.size_min > 0) || o.size_max < o.size_min)
     throw std::invalid_argument("rocks.size_min/size_max: need 0 < size_min <= size_max");
-  std::mt19937_64 rng(o.seed);
-  const double vb = body.volume();
-  // sizes: volume-equivalent diameters (the placement spheres); shapes fixed per rock only for
-  // the longest-extent definition, where a rock's volume depends on its shape.
-  std::vector<double> sizes, size_by_def;
-  std::vector<int> fixed_shape;
-  if (o.size_definition == SizeDefinition::Equivalent) {
-    sizes = detail::draw_rock_sizes_in_range(o.content * vb, o.size_min, o.size_max, rng);
-    size_by_def = sizes;
-  } else {
-    for (const auto& q : detail::draw_rocks_longest(o.content * vb, o.size_min, o.size_max, lib, rng)) {
-      sizes.push_back(geometry::equivalent_sphere_diameter(q.volume));
-      size_by_def.push_back(q.size);
-      fixed_shape.push_back(q.shape);
-    }
-  }
-  const geometry::Aabb box = body.box();
-  std::vector<RockInstance> rocks;
-  std::vector<double> bound_r;  // bounding radius of each placed mesh about its centroid
-  rocks.reserve(sizes.size());
-  double v_mesh_sum = 0, v_part_sum = 0;
-  int restarts = 0;
-  // Mesh m with centroid c and bounding radius rb: inside the body and clear of placed rocks?
-  auto valid = [&](const geometry::TriangleMesh& m, const Eigen::Vector3d& c, double rb) {
-    // clearance is a lower bound of the distance to the body's surface: a centre that clear
-    // puts the whole bounding ball inside, else every vertex is tested.
-    if (body.clearance(c) < rb + gap)
-      for (const auto& v : m.vertices)
-        if (body.clearance(v) < gap) return false;
-    for (std::size_t j = 0; j < rocks.size(); ++j) {
-      const double dist = (rocks[j].position - c).norm();
-      if (dist >= rb + bound_r[j] + gap) continue;
-      // Only vertices within the other rock's bounding sphere (+ gap) can be inside or near it.
-      const geometry::MeshInside in_j(rocks[j].part.mesh);
-      for (const auto& v : m.vertices) {
-        if ((v - rocks[j].position).norm() >= bound_r[j] + gap) continue;
-        if (in_j(v) || (gap > 0 && geometry::distance_to_surface(rocks[j].part.mesh, v) < gap)) return false;
-      }
-      const geometry::MeshInside in_m(m);
-      for (const auto& v : rocks[j].part.mesh.vertices)
-        if ((v - c).norm() < rb && in_m(v)) return false;
-    }
-    return true;
-  };
-  for (std::size_t k = 0; k < sizes.size(); ++k) {
-    const double d = sizes[k];
-    bool placed = false;
-    if (k == 0) {
-      rocks.clear();
-      bound_r.clear();
-      v_mesh_sum = v_part_sum = 0;
-    }
-    for (int t = 0; t < o.max_position_tries && !placed; ++t) {
-      const Eigen::Vector3d c(box.lo.x() + (box.hi.x() - box.lo.x()) * geometry::uniform01(rng),
-                              box.lo.y() + (box.hi.y() - box.lo.y()) * geometry::uniform01(rng),
-                              box.lo.z() + (box.hi.z() - box.lo.z()) * geometry::uniform01(rng));
-      if (body.clearance(c) < 0.5 * d + gap) continue;
-      bool free = true;
-      for (const auto& r : rocks) free = free && (r.position - c).norm() >= 0.5 * (r.diameter + d) + gap;
-      if (!free) continue;
-      for (int q = 0; q < o.orientation_tries && !placed; ++q) {
-        const int shape = !fixed_shape.empty()
-                              ? fixed_shape[k]
-                              : std::min(static_cast<int>(geometry::uniform01(rng) * lib.shapes.size()),
-                                         static_cast<int>(lib.shapes.size()) - 1);
-        const RockShape& sh = lib.shapes[static_cast<std::size_t>(shape)];
-        const Eigen::Quaterniond rot = geometry::random_rotation(rng);
-        const double scale = d / sh.props.equivalent_diameter;
-        geometry::TriangleMesh m = sh.mesh;
-        const Eigen::Matrix3d R = rot.toRotationMatrix();
-        for (auto& v : m.vertices) v = c + scale * (R * (v - sh.props.centroid));
-        const double rb = bounding_radius(m, c);
-        if (!valid(m, c, rb)) continue;
-        Eigen::Vector3d shift = Eigen::Vector3d::Zero();
-        const double v_mesh = geometry::mass_properties(m).volume;
-        if (dx > 0) {
-          // Candidate shifts ordered by the running particle-volume error they leave.
-          std::vector<std::pair<double, Eigen::Vector3d>> cand;
-          for (int s = 0; s < 32; ++s) {
-            Eigen::Vector3d sh3 = Eigen::Vector3d::Zero();
-            if (s > 0)
-              for (int a = 0; a < 3; ++a) sh3[a] = (geometry::uniform01(rng) - 0.5) * dx;
-            geometry::TriangleMesh ms = m;
-            geometry::translate(ms, sh3);
-            const double vp = static_cast<double>(geometry::lattice_fill_mesh(ms, dx).size()) * dx * dx * dx;
-            cand.emplace_back(std::abs(v_part_sum + vp - lattice_ratio * (v_mesh_sum + v_mesh)), sh3);
-          }
-          std::stable_sort(cand.begin(), cand.end(),
-                           [](const auto& a, const auto& b) { return a.first < b.first; });
-          for (const auto& [err, sh3] : cand) {
-            (void)err;
-            geometry::TriangleMesh ms = m;
-            geometry::translate(ms, sh3);
-            if (sh3.isZero() || valid(ms, c + sh3, rb)) {
-              shift = sh3;
-              break;
-            }
-          }
-        }
-        geometry::translate(m, shift);
-        RockInstance ri;
-        ri.shape = shape;
-        ri.shape_name = sh.name;
-        ri.diameter = d;
-        ri.size = size_by_def[k];
-        ri.scale = scale;
-        ri.rotation = rot;
-        ri.position = c + shift;
-        ri.part.mesh = std::move(m);
-        ri.part.props = geometry::mass_properties(ri.part.mesh, o.density);
-        v_mesh_sum += ri.part.props.volume;
-        if (dx > 0)
-          v_part_sum += static_cast<double>(geometry::lattice_fill_mesh(ri.part.mesh, dx).size()) * dx * dx * dx;
-        rocks.push_back(std::move(ri));
-        bound_r.push_back(rb);
-        placed = true;
-      }
-    }
-    if (!placed && restarts < o.max_restarts) {
-      // Jammed: start the placement again from a seed derived from (seed, restart).
-      ++restarts;
-      rng.seed(o.seed ^ (0x9E3779B97F4A7C15ull * static_cast<std::uint64_t>(restarts)));
-      k = static_cast<std::size_t>(-1);  // the loop's ++k makes it 0
-      continue;
-    }
-    if (!placed) {
-      std::ostringstream s;
-      s << "rocks: could not place rock " << k + 1 << " of " << sizes.size() << " (diameter " << d << " m) in "
-        << o.max_restarts + 1 << " attempts of " << o.max_position_tries << " positions per rock: content " << o.content << " with sizes [" << o.size_min << ", "
-        << o.size_max << "] m is too dense for this body (" << vb << " m3); lower rocks.content or the sizes";
-      throw std::runtime_error(s.str());
-    }
-  }
-  return rocks;
+  return detail::RockPlacer<Body>(body, lib, o, gap, dx, lattice_ratio).run();
 }
 
 /// Particles of a rigid part on the lattice: fill and its surface layer.
