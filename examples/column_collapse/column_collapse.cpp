@@ -371,6 +371,7 @@ int run(int argc, char** argv) {
     throw std::invalid_argument("resolution.kernel must be \"wendland_c2\" or \"cubic_spline\", got \"" + in.kernel + "\"");
   in.t_end = scene.get<double>("time.end", in.t_end);
   in.frames = scene.get<int>("time.frames", in.frames);
+  if (in.frames < 1) throw std::invalid_argument("time.frames must be >= 1, got " + std::to_string(in.frames));
   in.cfl = scene.get<double>("numerics.cfl", in.cfl);
   in.visc_alpha = scene.get<double>("numerics.visc_alpha", in.visc_alpha);
   in.wall_repulsion = scene.get<double>("numerics.wall_repulsion", in.wall_repulsion);

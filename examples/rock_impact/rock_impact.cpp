@@ -490,6 +490,7 @@ Inputs read_inputs(const sphdem::io::Scene& scene) {
   in.dx = scene.get<double>("resolution.dx", in.dx);
   in.t_end = scene.get<double>("time.end", in.t_end);
   in.frames = scene.get<int>("time.frames", in.frames);
+  if (in.frames < 1) throw std::invalid_argument("time.frames must be >= 1, got " + std::to_string(in.frames));
   in.force_interval = scene.get<double>("time.force_interval", in.force_interval);
   in.dem_spc = scene.get<double>("time.dem_steps_per_contact", in.dem_spc);
   in.interface_stiffness = scene.get<double>("coupling.interface_stiffness", in.interface_stiffness);

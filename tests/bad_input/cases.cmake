@@ -34,6 +34,11 @@ sphdem_bad_input(NAME cli_unknown_argument DRIVER column_collapse
 sphdem_bad_input(NAME cli_missing_value DRIVER column_collapse
   EXPECT [[missing value after --scene]] ARGS --out @OUT@ --scene)
 
+sphdem_bad_input(NAME frames_negative DRIVER column_collapse
+  EXPECT [[time\.frames must be >= 1, got -3]] ARGS --set time.frames=-3)
+sphdem_bad_input(NAME dx_too_fine DRIVER column_collapse
+  EXPECT [[column: dx = 1e-09 m gives about .* particles, above the 2e9]] ARGS --set resolution.dx=1e-9)
+
 # --- Physical values ----------------------------------------------------------------------
 sphdem_bad_input(NAME density_negative DRIVER column_collapse
   EXPECT [[density must be > 0, got -1]] ARGS --set material.density=-1)
