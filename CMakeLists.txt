@@ -127,6 +127,12 @@ endif()
 add_library(sphdem_project_options INTERFACE)
 target_compile_options(sphdem_project_options INTERFACE
   $<$<COMPILE_LANGUAGE:CXX>:-Wall -Wextra -Wpedantic>)
+# GCC 12 reports -Wfree-nonheap-object inside std::vector<Eigen::Vector3d>'s destructor once
+# SoilSolver::add_wall is inlined into a caller (a false positive: the pointer is the vector's own
+# allocation, offset by nothing); it comes and goes with the inliner's choices.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_GREATER_EQUAL 12)
+  target_compile_options(sphdem_project_options INTERFACE $<$<COMPILE_LANGUAGE:CXX>:-Wno-free-nonheap-object>)
+endif()
 if(SPHDEM_WARNINGS_AS_ERRORS)
   target_compile_options(sphdem_project_options INTERFACE $<$<COMPILE_LANGUAGE:CXX>:-Werror>)
 endif()
