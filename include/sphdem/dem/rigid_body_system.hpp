@@ -223,10 +223,14 @@ class RigidBodySystem {
     });
     if (all) {
       gather(static_ids_, static_x_);
-      static_grid_.build(static_x_, Real(2) * max_radius_);
+      static_grid_.build(static_x_, contact_cell());
       static_stale_ = false;
     }
   }
+
+  /// Contact grid cell: the largest contact distance, 2 r_max (1 m with no particle at all,
+  /// where the grid is empty and any positive edge will do).
+  Real contact_cell() const { return max_radius_ > Real(0) ? Real(2) * max_radius_ : Real(1); }
 
   /// out[m] = x[ids[m]].
   void gather(const vector<Index>& ids, vector<V3>& out) {
@@ -249,7 +253,7 @@ class RigidBodySystem {
       if (d2 <= skin() * skin()) return;
     }
     gather(moving_ids_, moving_x_);
-    moving_grid_.build(moving_x_, Real(2) * max_radius_ + skin());
+    moving_grid_.build(moving_x_, contact_cell() + skin());
     moving_built_ = true;
     ++grid_builds_;
   }
