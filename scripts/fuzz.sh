@@ -20,7 +20,8 @@ run_one() {
   local n=$1
   mkdir -p "$work/$n/corpus"
   # -timeout: one input running 10 s is a hang; -rss_limit_mb: 2 GB is an out-of-memory finding.
-  if "$build/fuzz/fuzz_$n" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len=65536 \
+  # -seed: the same inputs in the same order on every machine (a slower one stops earlier).
+  if "$build/fuzz/fuzz_$n" -seed="${SPHDEM_FUZZ_SEED:-1}" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len=65536 \
       -print_final_stats=1 -artifact_prefix="$work/$n/" "$work/$n/corpus" "$root/fuzz/corpus/$n" \
       > "$work/$n/log" 2>&1; then
     echo "fuzz $n: $(grep -E '^#[0-9]+.*DONE' "$work/$n/log" | tail -1)"

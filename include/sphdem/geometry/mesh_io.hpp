@@ -198,7 +198,7 @@ inline TriangleMesh read_ply_soup(const std::filesystem::path& path) {
           if (index && !(v >= 0 && v < static_cast<double>(nv)))
             throw std::runtime_error(name + "face " + std::to_string(i) + " refers to vertex " + std::to_string(v) +
                                      ", outside the " + std::to_string(nv) + " vertices");
-          face.push_back(static_cast<int>(v));
+          if (index) face.push_back(static_cast<int>(v));  // other lists may hold any value: not cast
         }
         if (index)
           for (std::size_t j = 1; j + 1 < face.size(); ++j) m.triangles.push_back({face[0], face[j], face[j + 1]});
