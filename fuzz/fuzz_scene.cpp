@@ -75,7 +75,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       try { (void)scene.get_points(k, {}); } catch (const sphdem::io::SceneError&) {}
     }
     scene.reject_unknown();
-    (void)scene.inputs().dump();
+    // As io::Summary writes it: invalid UTF-8 in a string value is replaced, not thrown.
+    (void)scene.inputs().dump(2, ' ', false, nlohmann::json::error_handler_t::replace);
   } catch (const sphdem::io::SceneError& e) {
     const std::string what = e.what();
     if (what.empty()) std::abort();
