@@ -56,9 +56,9 @@ static void run(double millions, int steps) {
   for (int k = 0; k < 3; ++k) s.step(s.stable_dt());  // warm-up: lists built, every buffer allocated
   const double mem = used_bytes() - mem0;
   const double build_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_build).count();
-  const Real dt = s.stable_dt();
   const auto t0 = std::chrono::steady_clock::now();
-  for (int k = 0; k < steps; ++k) s.step(dt);
+  // The stable step shrinks as the column starts to move: take it afresh, as the drivers do.
+  for (int k = 0; k < steps; ++k) s.step(s.stable_dt());
   cudaDeviceSynchronize();
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const double ns = static_cast<double>(x0.size()), na = static_cast<double>(s.size());

@@ -32,7 +32,7 @@ int main(int argc, char** argv) {
   std::sort(files.begin(), files.end());
   std::ofstream csv(out / "library.csv");
   csv << "file,source,triangles_original,triangles,volume_original_m3,volume_m3,volume_change,"
-         "equivalent_diameter_m,extent_x_m,extent_y_m,extent_z_m,method\n";
+         "equivalent_diameter_m,extent_x_m,extent_y_m,extent_z_m,method,self_intersection\n";
   int bad = 0;
   try {
     for (const auto& f : files) {
@@ -60,7 +60,7 @@ int main(int argc, char** argv) {
       const Eigen::Vector3d ext = bounding_box(m1).extent();
       csv << stem + ".stl," << name << "," << r0.mesh.triangles.size() << "," << back.mesh.triangles.size() << ","
           << p0.volume << "," << back.volume << "," << change_file << "," << p1.equivalent_diameter << "," << ext.x()
-          << "," << ext.y() << "," << ext.z() << "," << method << "\n";
+          << "," << ext.y() << "," << ext.z() << "," << method << ",\n";  // strict: nothing accepted
       std::printf("%-34s %6zu -> %5zu tris  V %.6e m3  change %+.4f %%  %s%s\n", name.c_str(),
                   r0.mesh.triangles.size(), back.mesh.triangles.size(), p0.volume, 100 * change_file, method.c_str(),
                   std::abs(change) < 0.01 ? "" : "  <-- over 1 %");

@@ -6,6 +6,10 @@
 #include "sphdem/model/mixture.hpp"
 
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
 
 using namespace sphdem;
 using namespace sphdem::model;
@@ -184,4 +188,32 @@ TEST_CASE("rock size as the longest principal extent: placed sizes in range, mor
     CHECK(r.size >= 1.5 - 1e-9);
     CHECK(r.size <= 2.5 + 1e-9);
   }
+}
+
+TEST_CASE("rock library copied elsewhere: its csv, not its path, accepts the three folded scans") {
+  namespace fs = std::filesystem;
+  const fs::path src = default_rock_dir();
+  const fs::path dst = fs::temp_directory_path() / "sphdem_rock_library_copy";
+  fs::remove_all(dst);
+  fs::create_directories(dst);
+  for (const auto& e : fs::directory_iterator(src))
+    if (e.path().extension() == ".stl" || e.path().filename() == "library.csv") fs::copy_file(e.path(), dst / e.path().filename());
+  CHECK(load_rock_library(dst).shapes.size() == load_rock_library(src).shapes.size());
+  // Without the mark the same mesh is checked strictly and refused, naming the file.
+  std::ifstream in(dst / "library.csv");
+  std::stringstream text;
+  text << in.rdbuf();
+  in.close();
+  std::string csv = text.str();
+  for (std::size_t at; (at = csv.find(",accepted")) != std::string::npos;) csv.erase(at + 1, 8);
+  std::ofstream(dst / "library.csv") << csv;
+  std::string message;
+  try {
+    load_rock_library(dst);
+  } catch (const std::exception& e) {
+    message = e.what();
+  }
+  CHECK(message.find("self-intersecting") != std::string::npos);
+  CHECK(message.find("eesd_scan_01.stl") != std::string::npos);
+  fs::remove_all(dst);
 }

@@ -47,10 +47,9 @@ inline RockLibrary load_rock_library(const std::filesystem::path& dir = default_
   if (!std::filesystem::is_directory(dir))
     throw std::runtime_error("rock library '" + dir.string() + "': not a directory");
   RockLibrary lib;
-  std::error_code ec;
-  const bool carried = std::filesystem::equivalent(dir, default_rock_dir(), ec);
   std::vector<std::string> names;
   std::vector<double> vol, vol0;
+  std::vector<bool> folds;  // the library's own csv accepts a known self-intersection
   std::ifstream csv(dir / "library.csv");
   if (csv) {
     std::string line;
@@ -74,6 +73,7 @@ inline RockLibrary load_rock_library(const std::filesystem::path& dir = default_
       names.push_back(cols[0]);
       vol0.push_back(number(cols[4], "volume_original_m3"));
       vol.push_back(number(cols[5], "volume_m3"));
+      folds.push_back(cols.size() > 12 && cols[12] == "accepted");
     }
   } else {
     for (const auto& e : std::filesystem::directory_iterator(dir))
@@ -81,16 +81,17 @@ inline RockLibrary load_rock_library(const std::filesystem::path& dir = default_
     std::sort(names.begin(), names.end());
     vol.assign(names.size(), -1.0);
     vol0.assign(names.size(), -1.0);
+    folds.assign(names.size(), false);
   }
   if (names.empty()) throw std::runtime_error("rock library '" + dir.string() + "': no rock meshes");
   for (std::size_t i = 0; i < names.size(); ++i) {
     const std::string path = (dir / names[i]).string();
     geometry::MeshReadOptions opt;
     opt.recentre = true;
-    // Three decimated scans of the carried library (eesd_scan_01, _12, ibois A0) fold locally
-    // through themselves; they stay usable until regenerated. Any other folder is checked
-    // strictly.
-    opt.allow_self_intersection = carried;
+    // Three decimated scans of the carried library fold locally through themselves; its csv
+    // marks them (column self_intersection = accepted), wherever the folder is installed.
+    // Every mesh not so marked is checked strictly.
+    opt.allow_self_intersection = folds[i];
     RockShape s;
     s.name = names[i];
     s.mesh = geometry::prepare_solid(geometry::read_stl_soup(path), path, opt).mesh;
