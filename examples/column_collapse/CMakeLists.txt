@@ -1,6 +1,7 @@
 if(TARGET sphdem::io AND TARGET sphdem::tbb)
   add_executable(column_collapse column_collapse.cpp)
-  target_compile_definitions(column_collapse PRIVATE SPHDEM_EXAMPLE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+  target_compile_definitions(column_collapse PRIVATE SPHDEM_EXAMPLE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
+                            SPHDEM_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
   target_link_libraries(column_collapse PRIVATE sphdem::io sphdem::tbb sphdem_project_options)
 endif()
 

@@ -1,7 +1,10 @@
-// Granular column collapse (Bui et al. 2008), plane strain or 3D, with the SPH soil solver.
-// Default scene: the aluminium-bar column, L0 = 0.2 m, H0 = 0.1 m, Feng et al. 2021's
-// parameters, dx = 5 mm (20 particles over H0), 1 s, on TBB (about 30 s on 2 cores). Writes summary.json, time_series.csv, profile.csv,
-// soil/wall VTU series and profile.png (final surface over the references).
+// Granular column collapse, plane strain or 3D, with the SPH soil solver.
+// Default scene: column L0 = 0.2 m, H0 = 0.1 m with the SPHinXsys column-collapse material
+// (rho 2040, E 5.84 MPa, phi 21.9: not Bui's experiment), dx = 5 mm, 1 s, on TBB.
+// `--scene examples/column_collapse/bui2008_a05.toml`: Bui et al. 2008's aluminium-rod
+// experiment (rho 2650, E 0.84 MPa, phi 19.8) against its digitized final surface and failure
+// line (data/validation). Writes summary.json, time_series.csv, profile.csv,
+// surface_vs_experiment.csv (with a reference), soil/wall VTU series and profile.png.
 #include <tbb/global_control.h>
 
 #include <array>
@@ -9,10 +12,12 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <memory>
 #include <string>
 #include <vector>
 
+#include "sphdem/analysis/column_observables.hpp"
 #include "sphdem/exec/tbb.hpp"
 #include "sphdem/io/csv.hpp"
 #include "sphdem/io/driver.hpp"
@@ -26,13 +31,15 @@
 
 namespace {
 
-const char* kDefaultScene = R"(# Bui et al. 2008 aluminium-bar collapse, a = 0.5 (benchmarks.md C, parameter set of Feng et al. 2021)
+const char* kDefaultScene = R"(# Column a = 0.5 with the SPHinXsys column-collapse material; NOT Bui et al. 2008's
+# experiment (that is examples/column_collapse/bui2008_a05.toml)
 dim = 2
 [column]
 width = 0.2        # L0 [m]
 height = 0.1       # H0 [m]
 depth = 0.05       # 3D only [m]
 [material]
+name = "SPHinXsys column-collapse set: rho 2040, E 5.84 MPa, phi 21.9, not Bui 2008"
 density = 2040.0
 young = 5.84e6
 poisson = 0.3
@@ -56,6 +63,9 @@ wall_repulsion_range = 0.75  # acts below this many dx from a wall particle
 gradient_correction = false   # option::GradientCorrection (2D, wendland_c2, double)
 scalar = "double"   # double | float
 threads = 0         # 0: all
+[reference]
+experiment = "none"       # none | bui2008_a05 (data/validation/<name>_final_surface.csv, _failure_line.csv)
+move_threshold = 0.0015   # undeformed region: accumulated displacement below this [m]
 )";
 
 struct Inputs {
@@ -73,6 +83,8 @@ struct Inputs {
   double cfl = 0.2, visc_alpha = 0.1;
   double wall_repulsion = 1.0, wall_repulsion_range = 0.75;
   std::string scalar = "double";
+  std::string material_name, experiment = "none";
+  double move_threshold = 0.0015;
 };
 
 template <class Real, int Dim>
@@ -254,10 +266,78 @@ void report(sphdem::io::Summary& sum, const std::string& profile_csv, S& s, cons
     for (std::size_t b = 0; b < obs.profile_x.size(); ++b) prof.row({double(obs.profile_x[b]), double(obs.profile_h[b])});
   }
   const double a = in.height / in.width;
+  const double across = Dim == 3 ? in.depth : 1.0;
+  // The deposit by particle volume (analysis/column_observables.hpp): fronts at a fixed
+  // thickness, the failure line, and with an experiment the surface error.
+  std::vector<std::array<double, Dim>> x0d(ns), xfd(ns);
+  for (std::size_t i = 0; i < ns; ++i)
+    for (int d = 0; d < Dim; ++d) {
+      x0d[i][d] = double(x0[i][d]);
+      xfd[i][d] = double(xf[i][d]);
+    }
+  analysis::DepositSettings set;
+  set.move_threshold = in.move_threshold;
+  analysis::ReferenceCurve surface, line;
+  const bool has_ref = in.experiment != "none";
+  if (has_ref) {
+    const std::string base = std::string(SPHDEM_DATA_DIR) + "/validation/" + in.experiment;
+    surface = analysis::ReferenceCurve::read_csv(base + "_final_surface.csv");
+    line = analysis::ReferenceCurve::read_csv(base + "_failure_line.csv");
+  } else {
+    surface.x = {0.0, in.width};  // stations for the profile only; no error is reported
+    surface.y = {in.height, in.height};
+  }
+  const auto dep = analysis::measure_deposit(x0d, xfd, in.dx, across, surface, set);
+  auto num_or_null = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); };
+  sum["material_set"] = in.material_name;
+  sum["front_2cm_m"] = dep.front_2cm_m;
+  sum["front_1cm_m"] = dep.front_1cm_m;
+  sum["toe_m"] = dep.toe_m;
+  sum["failure_line_angle_deg"] = num_or_null(dep.failure.angle_deg);
+  sum["failure_line_foot_m"] = num_or_null(dep.failure.foot_m);
+  sum["failure_line_points"] = dep.failure.x.size();
+  {
+    const auto v = Exec::to_host(s.v());
+    const auto m = Exec::to_host(s.mass());
+    double ke = 0, vmax = 0;
+    for (std::size_t i = 0; i < ns; ++i) {
+      ke += 0.5 * double(m[i]) * double(v[i].squaredNorm());
+      vmax = std::max(vmax, double(v[i].norm()));
+    }
+    sum["final_kinetic_J"] = ke;  // at rest: the deposit is final
+    sum["final_max_speed_mps"] = vmax;
+  }
+  {
+    io::CsvWriter fl(std::filesystem::path(profile_csv).replace_filename("failure_line.csv").string(), {"x_m", "y_m"});
+    for (std::size_t k = 0; k < dep.failure.x.size(); ++k) fl.row({dep.failure.x[k], dep.failure.y[k]});
+  }
+  if (has_ref) {
+    sum["experiment"] = in.experiment;
+    sum["surface_error_pd"] = dep.surface_error_pd;
+    sum["max_surface_deviation_m"] = dep.max_dh_m;
+    io::CsvWriter cmp(std::filesystem::path(profile_csv).replace_filename("surface_vs_experiment.csv").string(),
+                      {"x_m", "h_experiment_m", "h_sph_m", "dh_m"});
+    for (std::size_t k = 0; k < dep.stations.size(); ++k)
+      cmp.row({dep.stations[k], dep.h_exp[k], dep.h_num[k], dep.h_num[k] - dep.h_exp[k]});
+    // The sourced targets (Bui et al. 2008, data/validation/README.md), with pass flags.
+    auto check = [&](const char* key, double v, double target, double tol) {
+      sum["checks"][key] = {{"value", v}, {"target", target}, {"tolerance", tol},
+                            {"pass", std::isfinite(v) && std::abs(v - target) <= tol}};
+    };
+    if (in.experiment == "bui2008_a05") {
+      check("final_height_m", dep.final_height_m, 0.100, 0.002);
+      check("front_2cm_m", dep.front_2cm_m, 0.31, 0.02);
+      check("front_1cm_m", dep.front_1cm_m, 0.36, 0.03);
+      check("max_surface_deviation_m", dep.max_dh_m, 0.0, 0.005);
+      check("surface_error_pd", dep.surface_error_pd, 0.0, 0.08);
+      check("failure_line_angle_deg", dep.failure.angle_deg, 33.0, 5.0);
+      check("failure_line_foot_m", dep.failure.foot_m, 0.18, 0.02);
+    }
+    sum["experiment_failure_line"] = {{"x_m", line.x}, {"y_m", line.y}};
+  }
   sum["runout_m"] = double(obs.runout);
   sum["final_height_m"] = double(obs.final_height);
   // Front where the deposit is H0/5 thick, by volume in 1 cm bins: resolution independent.
-  const double across = Dim == 3 ? in.depth : 1.0;
   sum["deposit_front_m"] = double(soil::deposit_front<Real, Dim>(xf, Real(in.dx), Real(in.height / 5), Real(0.01), Real(across)));
   sum["failure_angle_deg"] = std::isfinite(angle) ? nlohmann::json(angle) : nlohmann::json(nullptr);
   sum["rankine_angle_deg"] = 45 + in.friction / 2;
@@ -277,6 +357,10 @@ void report(sphdem::io::Summary& sum, const std::string& profile_csv, S& s, cons
   sum["kernel"] = Kernel::name;
   sum["h_m"] = double(s.h());
   sum["wave_speed_m_s"] = double(s.wave_speed());
+  if (has_ref)
+    std::printf("column_collapse: %s: final height %.4f m, front 2 cm %.4f m, 1 cm %.4f m, Pd %.2f %%, max |dh| %.1f mm, failure line %.1f deg foot %.3f m, toe %.3f m\n",
+                in.experiment.c_str(), dep.final_height_m, dep.front_2cm_m, dep.front_1cm_m, 100 * dep.surface_error_pd,
+                1e3 * dep.max_dh_m, dep.failure.angle_deg, dep.failure.foot_m, dep.toe_m);
   std::printf("column_collapse: runout %.4f m, final height %.4f m, failure angle %.1f deg, %ld steps, %.1f s (%.3g soil particle-steps/s)\n",
               double(obs.runout), double(obs.final_height), angle, s.steps(), run_s, double(s.steps()) * double(ns) / run_s);
 }
@@ -379,6 +463,12 @@ int run(int argc, char** argv) {
   in.gradient_correction = scene.get<bool>("numerics.gradient_correction", false);
   in.scalar = scene.get<std::string>("numerics.scalar", in.scalar);
   const int threads = scene.get<int>("numerics.threads", 0);
+  in.material_name = scene.get<std::string>("material.name", "");
+  in.experiment = scene.get<std::string>("reference.experiment", in.experiment);
+  if (in.experiment != "none" && in.experiment != "bui2008_a05")
+    throw std::invalid_argument("reference.experiment must be \"none\" or \"bui2008_a05\", got \"" + in.experiment + "\"");
+  in.move_threshold = scene.get<double>("reference.move_threshold", in.move_threshold);
+  if (!(in.move_threshold > 0)) throw std::invalid_argument("reference.move_threshold must be > 0 [m]");
   scene.reject_unknown();
   if (in.dim != 2 && in.dim != 3) throw std::invalid_argument("dim must be 2 or 3, got " + std::to_string(in.dim));
   if (in.scalar != "double" && in.scalar != "float")

@@ -11,6 +11,37 @@ with open(out + "/profile.csv") as f:
     for row in r:
         x.append(float(row["x"])); h.append(float(row["h"]))
 L0, H0, phi = s["inputs"]["column.width"], s["inputs"]["column.height"], s["inputs"]["material.friction_deg"]
+import os
+if "experiment" in s:
+    # Against the experiment: surface at the stations, fronts, failure lines.
+    rows = list(csv.DictReader(open(out + "/surface_vs_experiment.csv")))
+    xs = [float(r["x_m"]) for r in rows]
+    fig, ax = plt.subplots(figsize=(9, 3.8))
+    ax.fill_between(x, 0, h, step="mid", color="tan", alpha=0.6, label="SPH particles, top per bin (t = %.2f s)" % s["simulated_s"])
+    ax.plot(xs, [float(r["h_sph_m"]) for r in rows], "b.-", lw=1, label="SPH deposit thickness (particle volume, 1 cm hat)")
+    ax.plot(xs, [float(r["h_experiment_m"]) for r in rows], "ko", ms=3.5, label="experiment, Bui et al. 2008 (digitized)")
+    ax.plot([0, L0, L0], [H0, H0, 0], "k--", lw=0.8, label="initial column")
+    fl = s.get("experiment_failure_line")
+    if fl:
+        ax.plot(fl["x_m"], fl["y_m"], "rs", ms=3.5, mfc="none", label="experimental failure line (33 deg, foot 0.18 m)")
+    if os.path.exists(out + "/failure_line.csv"):
+        pts = list(csv.DictReader(open(out + "/failure_line.csv")))
+        if pts:
+            ax.plot([float(r["x_m"]) for r in pts], [float(r["y_m"]) for r in pts], "r+", ms=5, label="SPH edge of the undeformed region")
+    ang, foot = s.get("failure_line_angle_deg"), s.get("failure_line_foot_m")
+    if ang is not None and foot is not None:
+        t = np.tan(np.radians(ang)); xf = np.array([max(foot - H0 / t, 0), foot])
+        ax.plot(xf, (foot - xf) * t, "r-", lw=1, label="SPH least-squares line %.1f deg, foot %.3f m" % (ang, foot))
+    for key, th in (("front_2cm_m", 0.02), ("front_1cm_m", 0.01)):
+        ax.plot([s[key]], [th], "bv", ms=6)
+    ax.set_xlim(0, 0.55); ax.set_ylim(0, H0 * 1.25); ax.set_aspect("equal")
+    ax.set_xlabel("x (m)"); ax.set_ylabel("y (m)")
+    ax.legend(fontsize=6.5, loc="upper right", framealpha=0.9)
+    ax.set_title("Bui 2008 column a = %.2f, dx = %g mm: fronts 2 cm %.3f m, 1 cm %.3f m (exp. 0.31, 0.36), Pd %.1f %%, height %.3f m"
+                 % (H0 / L0, 1e3 * s["inputs"]["resolution.dx"], s["front_2cm_m"], s["front_1cm_m"], 100 * s["surface_error_pd"],
+                    s["final_height_m"]), fontsize=8)
+    fig.tight_layout(); fig.savefig(out + "/profile.png", dpi=130)
+    sys.exit(0)
 fig, ax = plt.subplots(figsize=(9, 3.6))
 ax.fill_between(x, 0, h, step="mid", color="tan", alpha=0.8, label="SPH final surface (t = %.2f s)" % s["simulated_s"])
 ax.plot([0, L0, L0], [H0, H0, 0], "k--", lw=1, label="initial column")

@@ -10,6 +10,8 @@ sphdem_add_test(NAME sphdem_soil_verification_tests
   SOURCES main.cpp geostatic_tests.cpp collapse_tests.cpp
   LINK $<TARGET_NAME_IF_EXISTS:sphdem::tbb>
   LABELS verification)
+# The experimental Bui 2008 surface (data/validation) for collapse_tests.cpp.
+target_compile_definitions(sphdem_soil_verification_tests PRIVATE SPHDEM_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 
 if(TARGET sphdem::thrust_tbb)
   sphdem_add_test(NAME sphdem_soil_thrust_tbb_tests

@@ -1,17 +1,25 @@
-// Column collapses, plane strain (benchmarks.md C):
-// - Bui et al. 2008 (Int. J. Numer. Anal. Meth. Geomech. 32:1537) aluminium-bar
-//   column, L0 = 0.2 m, H0 = 0.1 m (a = 0.5), base no-slip, both published
-//   parameter sets; final height 0.100 m within 5 % (undisturbed inner region,
-//   Feng et al. 2021), runout within the Lube (0.32 m) - Lajeunesse (0.38 m)
-//   band widened by 10 % (0.29-0.42 m), failure line within 5 deg of 45 + phi/2.
-// - a = 1 (L0 = H0 = 0.1 m): runout within the band of the planar laws
-//   (Lube et al. 2005: 1 + 1.2 a; Lajeunesse et al. 2005: 1 + 1.8 a), +-15 %.
-// dx = 5 mm (20 particles over H0), 1 s simulated, Wendland C2, h = 1.5 dx.
+// Column collapses, plane strain, against Bui et al. 2008 (Int. J. Numer. Anal. Meth. Geomech.
+// 32:1537): aluminium rods, rho 2650, E 0.84 MPa, nu 0.3, phi 19.8 deg, c 0, psi 0, rough
+// (no-slip) base, back wall free-slip, one side released. Targets: the digitized experimental
+// final surface and failure line (data/validation/, +-1 mm), with fixed physical tolerances:
+// - a = 0.5 (L0 0.20 m, H0 0.10 m): final height 0.100 +- 0.002 m; deposit 2 cm thick at
+//   0.31 +- 0.02 m, 1 cm thick at 0.36 +- 0.03 m; |dh| <= 5 mm at the 2 cm stations for
+//   x <= 0.40 m and Pd <= 8 %; failure line 33 +- 5 deg with its foot at 0.18 +- 0.02 m.
+//   The one-particle toe is printed, not gated (a sheet one rod thick reaches ~0.46 m in the
+//   photo; one spacing thick it is not a convergent measure).
+// - a = 1 (L0 = H0 = 0.10 m): the column collapses fully, final height below the initial one
+//   (Feng et al. 2021, Comput. Geotech. 138:104356).
+// Withdrawn: the band 0.29-0.42 m for the one-spacing toe, the 55 deg (Rankine) final angle,
+// which describes only the first mechanism, and the rho 2040 / E 5.84 MPa / phi 21.9 set,
+// which is not Bui's experiment (docs/validation.md).
+// dx = 5 mm (20 particles over H0), Wendland C2, h = 1.5 dx, 1 s simulated (at rest by 0.6 s).
 #include <doctest/doctest.h>
 
+#include <array>
 #include <cmath>
 #include <map>
-#include <utility>
+#include <string>
+#include <vector>
 
 #if defined(SPHDEM_HAVE_TBB)
 #include "sphdem/exec/tbb.hpp"
@@ -20,6 +28,7 @@ using CollapseExec = sphdem::exec::Tbb;
 #include "sphdem/exec/serial.hpp"
 using CollapseExec = sphdem::exec::Serial;
 #endif
+#include "sphdem/analysis/column_observables.hpp"
 #include "sphdem/kernel/kernels.hpp"
 #include "sphdem/soil.hpp"
 
@@ -29,17 +38,13 @@ namespace {
 struct Material {
   double rho, young, poisson, phi;
 };
-// Set 1: Kratos MPM validation "according to Bui 2008"; set 2: Feng et al. 2021's table.
-const Material kSet1{2650, 0.84e6, 0.3, 19.8};
-const Material kSet2{2040, 5.84e6, 0.3, 21.9};
-
-struct Outcome {
-  double runout = 0, height = 0, angle = 0;
-};
+const Material kBui{2650, 0.84e6, 0.3, 19.8};
+// Used only by the dilatancy cut-off test below (a numerical property, not a validation).
+const Material kSphinxsys{2040, 5.84e6, 0.3, 21.9};
 
 using Collapse = soil::SoilSolver<kernel::WendlandC2<2, double>, soil::DruckerPrager<>, CollapseExec, double, 2>;
+using P2 = std::array<double, 2>;
 
-/// Cohesionless Drucker-Prager of `m` at spacing dx (psi = 0 unless changed).
 Collapse::Params collapse_params(const Material& m, double dx) {
   Collapse::Params p;
   p.material.young = m.young;
@@ -52,68 +57,110 @@ Collapse::Params collapse_params(const Material& m, double dx) {
   return p;
 }
 
-Outcome collapse(const Material& m, double width, double height) {
+struct Outcome {
+  analysis::ColumnDeposit dep;
+  double vmax_end = 0;
+};
+
+Outcome bui_collapse(double width, double height) {
   using S = Collapse;
   const double dx = 0.005;
-  S s(collapse_params(m, dx));
+  S s(collapse_params(kBui, dx));
   soil::ColumnGeometry<double> g;
   g.width = width;
   g.height = height;
   g.dx = dx;
   g.floor_length = 0.6;
   const auto x0 = soil::build_column(s, g);
-  soil::set_geostatic_stress(s, [&](const S::Point&) { return height; }, soil::k0_elastic(m.poisson));
-  const double t_end = 1.0;
-  while (s.time() < t_end) s.step(s.stable_dt());
-  auto x = CollapseExec::to_host(s.x());
-  x.resize(x0.size());  // soil particles come first
-  const auto obs = soil::ColumnObservables<double, 2>::measure(x, dx);
+  soil::set_geostatic_stress(s, [&](const S::Point&) { return height; }, soil::k0_elastic(kBui.poisson));
+  while (s.time() < 1.0) s.step(s.stable_dt());
+  const auto x = CollapseExec::to_host(s.x());
+  const auto v = CollapseExec::to_host(s.v());
+  std::vector<P2> a0(x0.size()), a(x0.size());  // soil particles come first
   Outcome o;
-  o.runout = obs.runout;
-  o.height = obs.final_height;
-  o.angle = soil::failure_angle_deg<double, 2>(x0, x, dx, 0.5 * dx);
-  MESSAGE("phi " << m.phi << " L0 " << width << ": runout " << o.runout << " m, final height " << o.height
-                 << " m, failure angle " << o.angle << " deg (Rankine " << 45 + m.phi / 2 << "), steps " << s.steps());
+  for (std::size_t i = 0; i < x0.size(); ++i) {
+    a0[i] = {x0[i][0], x0[i][1]};
+    a[i] = {x[i][0], x[i][1]};
+    o.vmax_end = std::max(o.vmax_end, v[i].norm());
+  }
+  const auto surface = analysis::ReferenceCurve::read_csv(std::string(SPHDEM_DATA_DIR) + "/validation/bui2008_a05_final_surface.csv");
+  o.dep = analysis::measure_deposit(a0, a, dx, 1.0, surface);
+  const auto& d = o.dep;
+  MESSAGE("Bui column L0 " << width << " H0 " << height << " dx 5 mm, 1 s (" << s.steps() << " steps): final height "
+                           << d.final_height_m << " m, front 2 cm " << d.front_2cm_m << " m, 1 cm " << d.front_1cm_m
+                           << " m, Pd " << 100 * d.surface_error_pd << " %, max |dh| (x <= 0.40) " << 1e3 * d.max_dh_m
+                           << " mm, failure line " << d.failure.angle_deg << " deg, foot " << d.failure.foot_m
+                           << " m, toe (not gated) " << d.toe_m << " m, max speed at 1 s " << o.vmax_end << " m/s");
   return o;
 }
 
-const Outcome& cached(int set, double width) {
-  static std::map<std::pair<int, double>, Outcome> done;
-  const auto key = std::make_pair(set, width);
-  auto it = done.find(key);
-  if (it == done.end()) it = done.emplace(key, collapse(set == 1 ? kSet1 : kSet2, width, 0.1)).first;
+const Outcome& cached(double width) {
+  static std::map<double, Outcome> done;
+  auto it = done.find(width);
+  if (it == done.end()) it = done.emplace(width, bui_collapse(width, 0.1)).first;
   return it->second;
 }
 }  // namespace
 
-TEST_CASE("Bui 2008 collapse a = 0.5, set 2 (rho 2040, E 5.84 MPa, phi 21.9): final height 0.100 m +-5 %") {
-  CHECK(std::abs(cached(2, 0.2).height - 0.100) <= 0.005);
+TEST_CASE("the experimental Bui surface reads back and has its own fronts (data/validation)") {
+  const auto s = analysis::ReferenceCurve::read_csv(std::string(SPHDEM_DATA_DIR) + "/validation/bui2008_a05_final_surface.csv");
+  REQUIRE(s.x.size() == 26);
+  CHECK(s.y.front() == doctest::Approx(0.100));
+  // The surface against itself: Pd 0, and the failure line's own fit gives the quoted 33 deg.
+  CHECK(analysis::surface_error_pd(s.y, s.y) == 0.0);
+  const auto l = analysis::ReferenceCurve::read_csv(std::string(SPHDEM_DATA_DIR) + "/validation/bui2008_a05_failure_line.csv");
+  double sy = 0, sx = 0, syy = 0, sxy = 0;
+  const double n = double(l.x.size());
+  for (std::size_t k = 0; k < l.x.size(); ++k) {
+    sy += l.y[k], sx += l.x[k], syy += l.y[k] * l.y[k], sxy += l.y[k] * l.x[k];
+  }
+  const double b = (n * sxy - sx * sy) / (n * syy - sy * sy);
+  CHECK(std::atan2(1.0, std::abs(b)) * 180 / std::acos(-1.0) == doctest::Approx(33.0).epsilon(0.01));
+  CHECK((sx - b * sy) / n == doctest::Approx(0.18).epsilon(0.01));
 }
-TEST_CASE("Bui 2008 collapse a = 0.5, set 2: runout in 0.29-0.42 m") {
-  const double r = cached(2, 0.2).runout;
-  CHECK(r >= 0.29);
-  CHECK(r <= 0.42);
+
+TEST_CASE("deposit observers on a lattice: thickness, fronts and failure line of known shapes") {
+  // A wedge h(x) = 0.1 (1 - x / 0.4) of particles on a 1 mm lattice: the 2 cm front at 0.32 m.
+  const double dx = 0.001;
+  std::vector<P2> x, x0, moved;
+  for (int i = 0; i < 400; ++i)
+    for (int j = 0; (j + 0.5) * dx < 0.1 * (1 - (i + 0.5) * dx / 0.4); ++j) x.push_back({(i + 0.5) * dx, (j + 0.5) * dx});
+  CHECK(analysis::thickness_front(x, 0.02, dx * dx, 0.01) == doctest::Approx(0.32).epsilon(0.01));
+  CHECK(analysis::thickness_front(x, 0.01, dx * dx, 0.01) == doctest::Approx(0.36).epsilon(0.01));
+  CHECK(analysis::deposit_thickness(x, 0.0, dx * dx, 0.01) == doctest::Approx(0.1).epsilon(0.02));  // mirrored wall
+  // A block whose particles right of x = 0.1 + y (45 deg line, foot 0.1) moved 1 cm.
+  for (int i = 0; i < 100; ++i)
+    for (int j = 0; j < 50; ++j) {
+      const P2 p{(i + 0.5) * dx * 2, (j + 0.5) * dx};
+      x0.push_back(p);
+      moved.push_back(p[0] > 0.1 - p[1] ? P2{p[0] + 0.01, p[1]} : p);
+    }
+  const auto f = analysis::failure_line(x0, moved, dx, 0.0015);
+  CHECK(f.angle_deg == doctest::Approx(45.0).epsilon(0.02));
+  CHECK(f.foot_m == doctest::Approx(0.1).epsilon(0.03));
 }
-TEST_CASE("Bui 2008 collapse a = 0.5, set 2: failure line within 5 deg of 45 + phi/2" * doctest::may_fail()) {
-  CHECK(std::abs(cached(2, 0.2).angle - (45 + 21.9 / 2)) <= 5.0);
+
+TEST_CASE("Bui 2008 a = 0.5: the deposit is at rest at 1 s (max speed <= 0.01 m/s)") { CHECK(cached(0.2).vmax_end <= 0.01); }
+TEST_CASE("Bui 2008 a = 0.5: final height 0.100 +- 0.002 m") {
+  CHECK(std::abs(cached(0.2).dep.final_height_m - 0.100) <= 0.002);
 }
-TEST_CASE("Bui 2008 collapse a = 0.5, set 1 (rho 2650, E 0.84 MPa, phi 19.8): final height 0.100 m +-5 %") {
-  CHECK(std::abs(cached(1, 0.2).height - 0.100) <= 0.005);
+TEST_CASE("Bui 2008 a = 0.5: deposit 2 cm thick at 0.31 +- 0.02 m") {
+  CHECK(std::abs(cached(0.2).dep.front_2cm_m - 0.31) <= 0.02);
 }
-TEST_CASE("Bui 2008 collapse a = 0.5, set 1: runout in 0.29-0.42 m" * doctest::may_fail()) {
-  const double r = cached(1, 0.2).runout;
-  CHECK(r >= 0.29);
-  CHECK(r <= 0.42);
+TEST_CASE("Bui 2008 a = 0.5: deposit 1 cm thick at 0.36 +- 0.03 m") {
+  CHECK(std::abs(cached(0.2).dep.front_1cm_m - 0.36) <= 0.03);
 }
-TEST_CASE("Bui 2008 collapse a = 0.5, set 1: failure line within 5 deg of 45 + phi/2" * doctest::may_fail()) {
-  CHECK(std::abs(cached(1, 0.2).angle - (45 + 19.8 / 2)) <= 5.0);
+TEST_CASE("Bui 2008 a = 0.5: surface |dh| <= 5 mm at the 2 cm stations for x <= 0.40 m, Pd <= 8 %") {
+  CHECK(cached(0.2).dep.max_dh_m <= 0.005);
+  CHECK(cached(0.2).dep.surface_error_pd <= 0.08);
 }
-TEST_CASE("planar collapse a = 1 (set 2): runout in the Lube-Lajeunesse band +-15 %" * doctest::may_fail()) {
-  const double L0 = 0.1, a = 1.0;
-  const double lube = L0 * (1 + 1.2 * a), laj = L0 * (1 + 1.8 * a);
-  const double r = cached(2, L0).runout;
-  CHECK(r >= 0.85 * lube);
-  CHECK(r <= 1.15 * laj);
+TEST_CASE("Bui 2008 a = 0.5: final failure line 33 +- 5 deg, foot 0.18 +- 0.02 m") {
+  CHECK(std::abs(cached(0.2).dep.failure.angle_deg - 33.0) <= 5.0);
+  CHECK(std::abs(cached(0.2).dep.failure.foot_m - 0.18) <= 0.02);
+}
+TEST_CASE("Bui material a = 1 (L0 = H0 = 0.1 m): the column collapses fully, final height below the initial 0.100 m") {
+  // Below by more than the 2 mm height tolerance of a = 0.5, where the top stays.
+  CHECK(cached(0.1).dep.final_height_m < 0.098);
 }
 
 // Associated flow (psi = phi) without a critical state dilates a shearing flow without
@@ -124,14 +171,14 @@ namespace {
 double associated_collapse_speed_at_1s(double max_dilation) {
   using S = Collapse;
   const double dx = 0.01;
-  auto p = collapse_params(kSet2, dx);
-  p.material.dilatancy_deg = kSet2.phi;
+  auto p = collapse_params(kSphinxsys, dx);
+  p.material.dilatancy_deg = kSphinxsys.phi;
   p.material.max_dilation = max_dilation;
   S s(p);
   soil::ColumnGeometry<double> g;
   g.dx = dx;
   const auto x0 = soil::build_column(s, g);
-  soil::set_geostatic_stress(s, [&](const S::Point&) { return 0.1; }, soil::k0_elastic(kSet2.poisson));
+  soil::set_geostatic_stress(s, [&](const S::Point&) { return 0.1; }, soil::k0_elastic(kSphinxsys.poisson));
   while (s.time() < 1.0) s.step(s.stable_dt());
   const auto v = CollapseExec::to_host(s.v());
   double vmax = 0;
@@ -141,7 +188,7 @@ double associated_collapse_speed_at_1s(double max_dilation) {
 }
 }  // namespace
 
-TEST_CASE("collapse with psi = phi comes to rest under the dilatancy cut-off, not without it (set 2, dx = 10 mm)") {
+TEST_CASE("collapse with psi = phi comes to rest under the dilatancy cut-off, not without it (rho 2040 set, dx = 10 mm)") {
   CHECK(associated_collapse_speed_at_1s(0.1) < 0.05);
   CHECK(associated_collapse_speed_at_1s(1e9) > 0.05);
 }
