@@ -199,8 +199,8 @@ class Frames {
   std::size_t ns_;
 };
 
-/// One time_series.csv row: runout, height, kinetic energy, peak speed, dt and the boundary
-/// of the unmoved region as it develops (the failure line starts near the Rankine angle and
+/// One time_series.csv row: runout, height, kinetic energy, peak speed, dt and the failure
+/// line (edge of the region that moved less than reference.move_threshold) as it develops (the failure line starts near the Rankine angle and
 /// retreats while the flow erodes the static wedge, docs/validation.md).
 template <class S, int Dim, class Points>
 std::vector<double> series_row(S& s, const Inputs& in, const Points& x0) {
@@ -210,7 +210,13 @@ std::vector<double> series_row(S& s, const Inputs& in, const Points& x0) {
   auto x = Exec::to_host(s.x());
   x.resize(ns);
   const auto o = sphdem::soil::ColumnObservables<Real, Dim>::measure(x, Real(in.dx));
-  const double angle_now = double(sphdem::soil::failure_angle_deg<Real, Dim>(x0, x, Real(in.dx), Real(0.5 * in.dx)));
+  std::vector<std::array<double, Dim>> a0(ns), a(ns);
+  for (std::size_t i = 0; i < ns; ++i)
+    for (int d = 0; d < Dim; ++d) {
+      a0[i][d] = double(x0[i][d]);
+      a[i][d] = double(x[i][d]);
+    }
+  const auto line_now = sphdem::analysis::failure_line(a0, a, in.dx, in.move_threshold);
   const auto v = Exec::to_host(s.v());
   const auto m = Exec::to_host(s.mass());
   double ke = 0, vmax = 0;
@@ -219,7 +225,7 @@ std::vector<double> series_row(S& s, const Inputs& in, const Points& x0) {
     ke += 0.5 * double(m[i]) * v2;
     vmax = std::max(vmax, std::sqrt(v2));
   }
-  return {double(s.time()), double(o.runout), double(o.final_height), ke, vmax, double(s.stable_dt()), angle_now};
+  return {double(s.time()), double(o.runout), double(o.final_height), ke, vmax, double(s.stable_dt()), line_now.angle_deg, line_now.foot_m};
 }
 
 /// The time loop: rows every t_end / 200, frames every t_end / frames; returns its wall time.
@@ -374,7 +380,7 @@ int simulate(const Inputs& in, sphdem::io::Scene& scene, std::chrono::steady_clo
   const std::string out = scene.out_dir();
   Frames<S, Model, Dim> frames(out, s, x0);
   io::CsvWriter csv(scene.path("time_series.csv"),
-                    {"t", "runout_m", "height_m", "kinetic_J", "vmax_m_s", "dt_s", "failure_angle_deg"});
+                    {"t", "runout_m", "height_m", "kinetic_J", "vmax_m_s", "dt_s", "failure_angle_deg", "failure_foot_m"});
   const double run_s = time_loop(s, in, frames, csv, x0);
   io::Summary sum(scene);
   report<Kernel>(sum, scene.path("profile.csv"), s, in, x0, run_s, t_start);

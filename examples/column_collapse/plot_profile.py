@@ -41,33 +41,35 @@ if "experiment" in s:
                  % (H0 / L0, 1e3 * s["inputs"]["resolution.dx"], s["front_2cm_m"], s["front_1cm_m"], 100 * s["surface_error_pd"],
                     s["final_height_m"]), fontsize=8)
     fig.tight_layout(); fig.savefig(out + "/profile.png", dpi=130)
-    sys.exit(0)
-fig, ax = plt.subplots(figsize=(9, 3.6))
-ax.fill_between(x, 0, h, step="mid", color="tan", alpha=0.8, label="SPH final surface (t = %.2f s)" % s["simulated_s"])
-ax.plot([0, L0, L0], [H0, H0, 0], "k--", lw=1, label="initial column")
-lo, la = s["reference_runout_lube_m"], s["reference_runout_lajeunesse_m"]
-ax.axvspan(lo, la, color="steelblue", alpha=0.25, label="runout: Lube 2005 - Lajeunesse 2005 (%.3f-%.3f m)" % (lo, la))
-t = np.tan(np.radians(45 + phi / 2))
-xf = np.array([max(L0 - H0 / t, 0), L0])
-ax.plot(xf, (L0 - xf) * t, "r-", lw=1.2, label="Rankine failure line 45+phi/2 from the foot")
-ax.axvline(s["runout_m"], color="k", lw=0.8, ls=":")
-ax.text(s["runout_m"], H0 * 0.35, " runout %.3f m" % s["runout_m"], fontsize=8)
-ax.set_xlim(0, max(la * 1.2, s["runout_m"] * 1.1))
-ax.set_ylim(0, H0 * 1.3)
-ax.set_aspect("equal")
-ax.set_xlabel("x (m)"); ax.set_ylabel("y (m)")
-ax.legend(fontsize=7, loc="upper right", framealpha=0.9)
-ang = s["failure_angle_deg"]
-ax.set_title("Column collapse a = %.2f, phi = %.1f deg: final height %.3f m, failure angle %s"
-             % (H0 / L0, phi, s["final_height_m"], "%.1f deg" % ang if ang is not None else "n/a"), fontsize=9)
-fig.tight_layout()
-fig.savefig(out + "/profile.png", dpi=130)
+else:
+    fig, ax = plt.subplots(figsize=(9, 3.6))
+    ax.fill_between(x, 0, h, step="mid", color="tan", alpha=0.8, label="SPH final surface (t = %.2f s)" % s["simulated_s"])
+    ax.plot([0, L0, L0], [H0, H0, 0], "k--", lw=1, label="initial column")
+    lo, la = s["reference_runout_lube_m"], s["reference_runout_lajeunesse_m"]
+    ax.axvspan(lo, la, color="steelblue", alpha=0.25, label="runout: Lube 2005 - Lajeunesse 2005 (%.3f-%.3f m)" % (lo, la))
+    t = np.tan(np.radians(45 + phi / 2))
+    xf = np.array([max(L0 - H0 / t, 0), L0])
+    ax.plot(xf, (L0 - xf) * t, "r-", lw=1.2, label="Rankine failure line 45+phi/2 from the foot")
+    ax.axvline(s["runout_m"], color="k", lw=0.8, ls=":")
+    ax.text(s["runout_m"], H0 * 0.35, " runout %.3f m" % s["runout_m"], fontsize=8)
+    ax.set_xlim(0, max(la * 1.2, s["runout_m"] * 1.1))
+    ax.set_ylim(0, H0 * 1.3)
+    ax.set_aspect("equal")
+    ax.set_xlabel("x (m)"); ax.set_ylabel("y (m)")
+    ax.legend(fontsize=7, loc="upper right", framealpha=0.9)
+    ang = s.get("failure_line_angle_deg")
+    ax.set_title("Column collapse a = %.2f, phi = %.1f deg: final height %.3f m, failure angle %s"
+                 % (H0 / L0, phi, s["final_height_m"], "%.1f deg" % ang if ang is not None else "n/a"), fontsize=9)
+    fig.tight_layout()
+    fig.savefig(out + "/profile.png", dpi=130)
 rows = list(csv.DictReader(open(out + "/time_series.csv")))
 ta = [(float(r["t"]), float(r["failure_angle_deg"])) for r in rows if r.get("failure_angle_deg") not in (None, "", "nan")]
 if ta:
     fig, ax = plt.subplots(figsize=(6, 3.4))
-    ax.plot([a for a, _ in ta], [b for _, b in ta], label="boundary of the unmoved region (moved > dx/2)")
-    ax.axhline(45 + phi / 2, color="r", ls="--", lw=1, label="Rankine 45 + phi/2")
+    ax.plot([a for a, _ in ta], [b for _, b in ta], label="failure line: edge of the region that moved < %g mm" % (1e3 * s["inputs"].get("reference.move_threshold", 0.0015)))
+    ax.axhline(45 + phi / 2, color="r", ls="--", lw=1, label="Rankine 45 + phi/2 (first mechanism)")
+    if "experiment" in s:
+        ax.axhline(33, color="k", ls=":", lw=1, label="experiment, final line (33 deg)")
     ax.set_ylim(0, 90); ax.set_xlabel("t (s)"); ax.set_ylabel("failure line angle (deg)")
     ax.legend(fontsize=8); ax.grid(alpha=0.3)
     fig.tight_layout(); fig.savefig(out + "/failure_angle.png", dpi=130)
