@@ -200,8 +200,9 @@ class Frames {
 };
 
 /// One time_series.csv row: runout, height, kinetic energy, peak speed, dt and the failure
-/// line (edge of the region that moved less than reference.move_threshold) as it develops (the failure line starts near the Rankine angle and
-/// retreats while the flow erodes the static wedge, docs/validation.md).
+/// line (edge of the region that moved less than reference.move_threshold) as it develops: it
+/// starts near the Rankine angle and rotates about its foot while the flow erodes the static
+/// wedge (docs/validation.md).
 template <class S, int Dim, class Points>
 std::vector<double> series_row(S& s, const Inputs& in, const Points& x0) {
   using Exec = typename S::exec_type;
