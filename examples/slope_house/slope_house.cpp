@@ -152,7 +152,7 @@ void add_bodies(Model& m, const model::MixtureModel& M, const std::vector<Eigen:
     const Eigen::Vector2d a = base[i], b = base[i + 1];
     const Eigen::Vector2d t = (b - a).normalized();
     const Eigen::Vector3d mid(0.5 * (a.x() + b.x()), 0.5 * M.width, 0.5 * (a.y() + b.y()));
-    m.walls.push_back({mid, Eigen::Vector3d(-t.y(), 0, t.x()), 0.5 * (b - a).norm() + r, 0.5 * M.width + 4 * in.dx,
+    m.walls.push_back({mid, Eigen::Vector3d(-t.y(), 0, t.x()), 0.5 * (b - a).norm(), 0.5 * M.width + 4 * in.dx,
                        Eigen::Vector3d(t.x(), 0, t.y())});
   }
   m.walls.push_back({Eigen::Vector3d(m.slope.section.surface.x_max(), 0, 0), Eigen::Vector3d(-1, 0, 0)});

@@ -351,15 +351,28 @@ class RigidBodySystem {
           const V3 nrm(wl.normal[0], wl.normal[1], wl.normal[2]);
           const V3 rel = xi - o;
           const Real dist = rel.dot(nrm);
-          const Real overlap = ri - dist;
-          if (!(overlap > Real(0)) || dist < -ri) continue;
+          if (!(ri - dist > Real(0)) || dist < -ri) continue;
           const V3 uu(wl.u[0], wl.u[1], wl.u[2]);
           const V3 ww(wl.w[0], wl.w[1], wl.w[2]);
           const Real pu = rel.dot(uu), pw2 = rel.dot(ww);
-          if (pu > wl.half_u || pu < -wl.half_u || pw2 > wl.half_w || pw2 < -wl.half_w) continue;
-          const V3 xc = xi - nrm * (ri - overlap / 2);
+          // Nearest point of the bounded rectangle: a particle beyond an edge touches the edge,
+          // so the overlap grows from zero as it comes round a convex corner (the plane's
+          // overlap there, up to 2 r at once, threw rocks at 70 m/s: docs/validation.md).
+          const Real cu = pu > wl.half_u ? wl.half_u : (pu < -wl.half_u ? -wl.half_u : pu);
+          const Real cw = pw2 > wl.half_w ? wl.half_w : (pw2 < -wl.half_w ? -wl.half_w : pw2);
+          V3 nrm_c = nrm;
+          Real overlap = ri - dist;
+          if (cu != pu || cw != pw2) {
+            if (!(dist > Real(0))) continue;  // behind the plane and off the rectangle
+            const V3 d = rel - uu * cu - ww * cw;
+            const Real de = d.norm();
+            if (!(de < ri)) continue;
+            nrm_c = d / de;
+            overlap = ri - de;
+          }
+          const V3 xc = xi - nrm_c * (ri - overlap / 2);
           const V3 vrel = a.v_sweep + a.omega_sweep.cross(V3(xc - a.x));
-          apply(Index(-2 - w), nrm, overlap, xc, vrel, effective_young(a.young, a.poisson, wl.young, wl.poisson),
+          apply(Index(-2 - w), nrm_c, overlap, xc, vrel, effective_young(a.young, a.poisson, wl.young, wl.poisson),
                 effective_shear(a.young, a.poisson, wl.young, wl.poisson), ri, a.mass);
         }
       }

@@ -34,8 +34,11 @@ struct WallRepulsion {
   template <class Real, int Dim>
   SPHDEM_INLINE static void accelerate(const Params<Real>& p, const MomentumPair<Real, Dim>& q, bool wall_j,
                                        Vec<Real, Dim>& acc) {
-    const Real r2 = q.g.r2;
-    if (!(wall_j && r2 < p.r0sq && p.strength > Real(0))) return;
+    if (!(wall_j && q.g.r2 < p.r0sq && p.strength > Real(0))) return;
+    // r >= r0 / 100 in the magnitude: a soil particle on a wall particle (r = 0) got 0 / 0 = NaN;
+    // below r0 / 100 the push fades linearly to 0 along the (vanishing) x_ij.
+    const Real floor2 = Real(1e-4) * p.r0sq;
+    const Real r2 = q.g.r2 > floor2 ? q.g.r2 : floor2;
     const Real q2 = p.r0sq / r2;
     const Real approach = q.vx < Real(0) ? q.vx * q.vx / r2 : Real(0);
     acc += (p.strength * (p.c * p.c + Real(4) * approach) * (q2 * q2 - q2) / r2) * q.g.xij;
