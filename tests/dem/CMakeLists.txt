@@ -27,3 +27,8 @@ if(SPHDEM_HAVE_CUDA)
   target_link_libraries(sphdem_dem_cuda_tests PRIVATE sphdem::cuda doctest::doctest)
   target_compile_features(sphdem_dem_cuda_tests PRIVATE cxx_std_17 cuda_std_17)
 endif()
+
+# Energy bound and leak-free walls where bodies act (issue 13): seconds in Release.
+sphdem_add_test(NAME sphdem_dem_energy_bound_tests
+  SOURCES main.cpp energy_bound_tests.cpp
+  LABELS verification)
