@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "sphdem/exec/tbb.hpp"
+#include "sphdem/io/checkpoint.hpp"
 #include "sphdem/io/csv.hpp"
 #include "sphdem/io/driver.hpp"
 #include "sphdem/io/plot.hpp"
@@ -179,6 +180,8 @@ class Frames {
     }
     soil_.write(double(s_.time()), pts, f);
   }
+  template <class Ar>
+  void checkpoint(Ar& ar) { soil_.checkpoint(ar, "out.soil"); }
 
  private:
   sphdem::io::VtuSeries soil_;
@@ -210,14 +213,23 @@ std::vector<double> series_row(S& s, const Inputs& in, const Points& x0) {
   return {double(s.time()), double(o.runout), double(o.final_height), ke, vmax, double(s.stable_dt()), angle_now};
 }
 
-/// The time loop: rows every t_end / 200, frames every t_end / frames; returns its wall time.
+/// The time loop: rows every t_end / 200, frames every t_end / frames, checkpoints when due;
+/// returns its wall time.
 template <class S, class F, class Points>
-double time_loop(S& s, const Inputs& in, F& frames, sphdem::io::CsvWriter& csv, const Points& x0) {
+double time_loop(S& s, const Inputs& in, F& frames, sphdem::io::CsvWriter& csv, const Points& x0,
+                 sphdem::io::RunCheckpoint& ck) {
   constexpr int Dim = S::dim;
   sphdem::io::Progress progress(in.t_end, "column_collapse");
-  frames.write();
   const double frame_dt = in.t_end / std::max(1, in.frames);
   double next_frame = frame_dt, next_row = 0;
+  auto state = [&](auto& ar) {
+    s.checkpoint(ar);
+    frames.checkpoint(ar);
+    ar.value("loop.next_frame", next_frame);
+    ar.value("loop.next_row", next_row);
+  };
+  if (ck.restarting()) ck.restore(state);
+  else frames.write();
   const auto t_wall0 = std::chrono::steady_clock::now();
   while (double(s.time()) < in.t_end * (1 - 1e-9)) {
     s.step(s.stable_dt());
@@ -230,6 +242,7 @@ double time_loop(S& s, const Inputs& in, F& frames, sphdem::io::CsvWriter& csv, 
       next_frame += frame_dt;
     }
     progress.update(double(s.time()), s.steps());
+    ck.step_boundary(state);
   }
   const double run_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_wall0).count();
   progress.update(double(s.time()), s.steps(), true);
@@ -289,12 +302,14 @@ int simulate(const Inputs& in, sphdem::io::Scene& scene, std::chrono::steady_clo
   const auto x0 = build<Kernel>(s, in);
   const std::string out = scene.out_dir();
   Frames<S, Model, Dim> frames(out, s, x0);
-  io::CsvWriter csv(scene.path("time_series.csv"),
-                    {"t", "runout_m", "height_m", "kinetic_J", "vmax_m_s", "dt_s", "failure_angle_deg"});
-  const double run_s = time_loop(s, in, frames, csv, x0);
+  io::RunCheckpoint ck(scene.checkpoint(), io::soil_meta(s));
+  const auto csv = ck.csv("time_series", scene.path("time_series.csv"),
+                          {"t", "runout_m", "height_m", "kinetic_J", "vmax_m_s", "dt_s", "failure_angle_deg"});
+  const double run_s = time_loop(s, in, frames, *csv, x0, ck);
   io::Summary sum(scene);
   report<Kernel>(sum, scene.path("profile.csv"), s, in, x0, run_s, t_start);
   sum.write();
+  ck.finished();
   io::run_plot_script(std::string(SPHDEM_EXAMPLE_DIR) + "/plot_profile.py", scene.out_dir(), {out});
   return 0;
 }
@@ -379,6 +394,7 @@ int run(int argc, char** argv) {
   in.gradient_correction = scene.get<bool>("numerics.gradient_correction", false);
   in.scalar = scene.get<std::string>("numerics.scalar", in.scalar);
   const int threads = scene.get<int>("numerics.threads", 0);
+  scene.checkpoint();  // checkpoint.interval_s: checked here, used in simulate()
   scene.reject_unknown();
   if (in.dim != 2 && in.dim != 3) throw std::invalid_argument("dim must be 2 or 3, got " + std::to_string(in.dim));
   if (in.scalar != "double" && in.scalar != "float")

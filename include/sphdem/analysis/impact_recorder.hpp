@@ -64,6 +64,27 @@ class ImpactRecorder {
   const std::vector<std::vector<double>>& history() const { return history_; }
 
   /// Passes the rows added since `cursor` to `row` and moves the cursor past them.
+  /// Saves or restores the peaks, the force history and the last sample time (io/checkpoint.hpp).
+  template <class Ar>
+  void checkpoint(Ar& ar, const std::string& p = "impact") {
+    std::vector<double> peaks, hist;
+    if constexpr (Ar::saving) {
+      for (const auto& q : peaks_) peaks.insert(peaks.end(), {q.force, q.time, q.vector.x(), q.vector.y(), q.vector.z()});
+      for (const auto& h : history_) hist.insert(hist.end(), h.begin(), h.end());
+    }
+    ar.value(p + ".last", last_);
+    ar.host(p + ".peaks", peaks);
+    ar.host(p + ".history", hist);
+    if constexpr (!Ar::saving) {
+      if (peaks.size() != 5 * peaks_.size() || hist.size() % 6 != 0)
+        throw std::runtime_error("checkpoint: impact history does not match this run's buildings");
+      for (std::size_t k = 0; k < peaks_.size(); ++k)
+        peaks_[k] = {peaks[5 * k], peaks[5 * k + 1], Eigen::Vector3d(peaks[5 * k + 2], peaks[5 * k + 3], peaks[5 * k + 4])};
+      history_.clear();
+      for (std::size_t i = 0; i < hist.size(); i += 6) history_.emplace_back(hist.begin() + i, hist.begin() + i + 6);
+    }
+  }
+
   template <class Row>
   void for_each_new(std::size_t& cursor, Row&& row) const {
     for (; cursor < history_.size(); ++cursor) row(history_[cursor]);

@@ -39,6 +39,7 @@ class Solver {
   using Coupling = std::conditional_t<has_dem, coupling::StressCoupling<Kernel, Exec, Real>, detail::NoDem>;
   using real_type = Real;
   using exec_type = Exec;
+  using contact_type = Contact;
   static constexpr int dim = Dim;
 
   explicit Solver(const typename Soil::Params& soil_params, const dem::ContactSettings& contact = {})
@@ -94,6 +95,16 @@ class Solver {
       (void)on_dem_step;
       soil_.step(dt);
     }
+  }
+
+  /// Saves or restores the soil, the bodies and the DEM sub-step (io/checkpoint.hpp). The
+  /// coupling carries nothing from one step to the next (its grid and stresses are rebuilt in
+  /// every apply()).
+  template <class Ar>
+  void checkpoint(Ar& ar) {
+    soil_.checkpoint(ar, "soil");
+    if constexpr (has_dem) dem_.checkpoint(ar, "dem");
+    ar.value("coupled.dem_dt", dem_dt_);
   }
 
   /// Total linear momentum of soil particles and free bodies (host reduction).

@@ -500,6 +500,43 @@ class RigidBodySystem {
     return Exec::reduce(overflow_.size(), 0, SPHDEM_LAMBDA(int i) { return static_cast<int>(p[i]); }, exec::Plus{});
   }
 
+  /// Saves (Ar::saving) or restores the state a step carries to the next (io/checkpoint.hpp):
+  /// bodies (pose, quaternion, momenta, loads, impulses), particle arrays, the tangential
+  /// springs of both history buffers, counters. Restore after adding the same bodies and walls;
+  /// the contact grids are rebuilt from the positions of their last build, as the run built them.
+  template <class Ar>
+  void checkpoint(Ar& ar, const std::string& p = "dem") {
+    if (dirty_) upload();
+    ar.template vec<Exec>(p + ".bodies", bodies_, true);
+    ar.template vec<Exec>(p + ".x", x_, true);
+    ar.template vec<Exec>(p + ".v", v_, true);
+    ar.template vec<Exec>(p + ".force", force_, true);
+    ar.template vec<Exec>(p + ".torque", torque_, true);
+    ar.template vec<Exec>(p + ".ext", ext_, true);
+    ar.template vec<Exec>(p + ".overflow", overflow_, true);
+    for (int c = 0; c < 2; ++c) {
+      ar.template vec<Exec>(p + ".slot_id" + std::to_string(c), slot_id_[c], true);
+      ar.template vec<Exec>(p + ".slot_spring" + std::to_string(c), slot_spring_[c], true);
+    }
+    ar.template vec<Exec>(p + ".moving_x", moving_x_);
+    ar.template vec<Exec>(p + ".static_x", static_x_);
+    ar.template vec<Exec>(p + ".chunk_f", chunk_f_, true);
+    ar.template vec<Exec>(p + ".chunk_t", chunk_t_, true);
+    ar.value(p + ".params", params_);
+    ar.value(p + ".time", time_);
+    ar.value(p + ".steps", steps_);
+    ar.value(p + ".primed", primed_);
+    ar.value(p + ".cur", cur_);
+    ar.value(p + ".moving_built", moving_built_);
+    ar.value(p + ".static_stale", static_stale_);
+    ar.value(p + ".grid_builds", grid_builds_);
+    if constexpr (!Ar::saving) {
+      h_bodies_ = Exec::to_host(bodies_);
+      if (moving_built_) moving_grid_.build(moving_x_, contact_cell() + skin());
+      if (!static_stale_) static_grid_.build(static_x_, contact_cell());
+    }
+  }
+
   /// Total linear momentum of the free bodies.
   Eigen::Vector3d momentum() {
     Eigen::Vector3d p = Eigen::Vector3d::Zero();

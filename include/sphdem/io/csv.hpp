@@ -23,6 +23,23 @@ class CsvWriter {
     std::fprintf(file_, "\n");
     flush();
   }
+  /// Continues `path` from a checkpoint: the file is cut back to the `bytes` it held then
+  /// (the rows a killed run wrote later are written again), and rows append.
+  CsvWriter(const std::string& path, const std::vector<std::string>& columns, long bytes) : columns_(columns.size()) {
+    file_ = std::fopen(path.c_str(), "r+");
+    if (!file_) throw std::runtime_error("cannot continue " + path + " from the checkpoint: " + std::strerror(errno));
+    path_ = path;
+    std::fseek(file_, 0, SEEK_END);
+    const long have = std::ftell(file_);
+    if (have < bytes)
+      throw std::runtime_error("cannot continue " + path + " from the checkpoint: it holds " + std::to_string(have) +
+                               " bytes, the checkpoint says " + std::to_string(bytes) + " (changed since?)");
+    if (::ftruncate(::fileno(file_), bytes) != 0 || std::fseek(file_, bytes, SEEK_SET) != 0)
+      throw std::runtime_error("cannot continue " + path + " from the checkpoint: " + std::strerror(errno));
+    good_ = bytes;
+  }
+  /// Bytes written so far (all flushed): what a checkpoint records.
+  long bytes() const { return good_; }
   CsvWriter(const CsvWriter&) = delete;
   CsvWriter& operator=(const CsvWriter&) = delete;
   ~CsvWriter() {

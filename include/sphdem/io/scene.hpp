@@ -3,8 +3,9 @@
 /// \brief Scene files for example drivers: TOML with dotted keys, `--set`
 /// overrides, a record of every value used, and an error for unknown keys.
 ///
-/// Command line: `<driver> [--scene FILE.toml] [--set key=value ...] [--out DIR]`.
-/// Precedence: built-in default scene < scene file < --set.
+/// Command line: `<driver> [--scene FILE.toml] [--set key=value ...] [--out DIR]`, or
+/// `<driver> --restart DIR` to continue the run whose output folder is DIR from its checkpoint
+/// (its scene comes from the checkpoint). Precedence: built-in default scene < scene file < --set.
 #include <toml++/toml.h>
 
 #include <array>
@@ -20,6 +21,8 @@
 #include <stdexcept>
 #include <string>
 #include <vector>
+
+#include "sphdem/io/checkpoint.hpp"
 
 namespace sphdem::io {
 
@@ -38,6 +41,8 @@ class Scene {
     state->root = parse_text(default_toml, "<built-in default scene of " + driver + ">");
     std::string out = "out/" + driver;
     std::vector<std::string> sets;
+    std::string restart;
+    bool other = false;  // --scene, --set or --out: not with --restart
     for (int i = 1; i < argc; ++i) {
       const std::string arg = argv[i];
       auto next = [&](const char* what) -> std::string {
@@ -57,23 +62,56 @@ class Scene {
         // out keeps the built-in value.
         merge(state->root, parse_text(text.str(), "scene file " + path));
         state->scene_file = path;
+        state->scene_text = text.str();
+        other = true;
       } else if (arg == "--set") {
         sets.push_back(next("--set"));
+        other = true;
       } else if (arg.rfind("--set=", 0) == 0) {
         sets.push_back(arg.substr(6));
+        other = true;
       } else if (arg == "--out") {
         out = next("--out");
+        other = true;
+      } else if (arg == "--restart") {
+        restart = next("--restart");
       } else if (arg == "--help" || arg == "-h") {
-        throw SceneError("usage: " + driver + " [--scene FILE.toml] [--set key=value ...] [--out DIR]");
+        throw SceneError("usage: " + driver + " [--scene FILE.toml] [--set key=value ...] [--out DIR] | --restart DIR");
       } else {
         throw SceneError("unknown argument '" + arg + "' (usage: " + driver +
-                         " [--scene FILE.toml] [--set key=value ...] [--out DIR])");
+                         " [--scene FILE.toml] [--set key=value ...] [--out DIR] | --restart DIR)");
       }
+    }
+    state->fingerprint = fingerprint(default_toml);
+    if (!restart.empty()) {
+      if (other) throw SceneError("--restart " + restart + " takes no --scene, --set or --out: the run continues as it was set up");
+      restore(*state, restart);
+      return Scene(state, &state->root, "");
     }
     for (const auto& s : sets) apply_set(state->root, s);
     state->out_dir = out;
     state->overrides = sets;
     return Scene(state, &state->root, "");
+  }
+
+  /// Checkpoint settings of this run: `checkpoint.interval_s` (wall seconds between
+  /// checkpoints, default 600, 0: only on SIGINT/SIGTERM). Not recorded among the inputs of
+  /// summary.json: it does not change the results. A driver that checkpoints calls this
+  /// before reject_unknown() (which refuses the key otherwise).
+  CheckpointSettings checkpoint() const {
+    CheckpointSettings c;
+    const std::string key = "checkpoint.interval_s";
+    if (auto node = table_->at_path(key)) c.interval_s = convert<double>(node, key);
+    state_->used.insert(full(key));
+    if (!(c.interval_s >= 0)) throw SceneError("checkpoint.interval_s must be >= 0, got " + std::to_string(c.interval_s));
+    c.dir = state_->out_dir;
+    c.driver = state_->driver;
+    c.restart = state_->restart;
+    c.scene_file = state_->scene_file;
+    c.scene_text = state_->scene_text;
+    for (const auto& s : state_->overrides) c.sets += s + "\n";
+    c.fingerprint = state_->fingerprint;
+    return c;
   }
 
   /// The scene `from_args` would build from `--scene` holding `scene_text` and the given
@@ -232,7 +270,44 @@ class Scene {
     std::string out_dir, driver = "sphdem", scene_file;
     std::vector<std::string> overrides;
     bool out_checked = false;
+    std::string scene_text, fingerprint;
+    bool restart = false;
   };
+
+  static std::string fingerprint(const std::string& default_toml) {
+    char buf[24];
+    std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(detail::fnv1a(default_toml)));
+    return buf;
+  }
+
+  /// The scene of the run in `dir`, from its checkpoint's run record.
+  static void restore(State& state, const std::string& dir) {
+    if (!std::filesystem::is_directory(dir)) throw SceneError("--restart " + dir + ": no such folder");
+    const std::string file = (std::filesystem::path(dir) / kCheckpointFile).string();
+    if (!std::filesystem::exists(file))
+      throw SceneError("--restart " + dir + ": no checkpoint there (" + file +
+                       " not found; a run writes one every checkpoint.interval_s and on SIGINT/SIGTERM, and removes it when it finishes)");
+    const CheckpointReader ck(file);
+    const std::string by = ck.has("meta.driver") ? ck.get_string("meta.driver") : "(unknown)";
+    if (by != state.driver) throw SceneError("checkpoint " + file + " was written by " + by + ", not " + state.driver);
+    if (ck.get_string("run.fingerprint") != state.fingerprint)
+      throw SceneError("checkpoint " + file + ": the built-in scene of " + state.driver +
+                       " has changed since it was written (another build)");
+    state.scene_file = ck.get_string("run.scene_file");
+    state.scene_text = ck.get_string("run.scene_text");
+    if (!state.scene_file.empty())
+      merge(state.root, parse_text(state.scene_text, "scene file " + state.scene_file + " (as saved in " + file + ")"));
+    const std::string sets = ck.get_string("run.sets");
+    for (std::size_t at = 0; at < sets.size();) {
+      const std::size_t nl = sets.find('\n', at);
+      const std::size_t end = nl == std::string::npos ? sets.size() : nl;
+      state.overrides.push_back(sets.substr(at, end - at));
+      at = end + 1;
+    }
+    for (const auto& s : state.overrides) apply_set(state.root, s);
+    state.out_dir = dir;
+    state.restart = true;
+  }
   Scene(std::shared_ptr<State> s, toml::table* t, std::string prefix)
       : state_(std::move(s)), table_(t), prefix_(std::move(prefix)) {}
 

@@ -119,6 +119,37 @@ class VtuSeries {
   }
 
   std::size_t frames() const { return frames_.size(); }
+  /// The frames so far (time, file) and, for a restart, the series as a checkpoint had it.
+  const std::vector<std::pair<double, std::string>>& entries() const { return frames_; }
+  void restore(std::vector<std::pair<double, std::string>> frames) {
+    frames_ = std::move(frames);
+    write_pvd();
+  }
+  /// Checkpoint sections `prefix.t` and `prefix.files` (names joined by newlines).
+  template <class Ar>
+  void checkpoint(Ar& ar, const std::string& prefix) {
+    std::vector<double> t;
+    std::string files;
+    if constexpr (Ar::saving) {
+      for (const auto& [ti, f] : frames_) {
+        t.push_back(ti);
+        files += f + "\n";
+      }
+    }
+    ar.host(prefix + ".t", t);
+    ar.text(prefix + ".files", files);
+    if constexpr (!Ar::saving) {
+      std::vector<std::pair<double, std::string>> fr;
+      std::size_t at = 0;
+      for (double ti : t) {
+        const std::size_t nl = files.find('\n', at);
+        if (nl == std::string::npos) throw std::runtime_error("checkpoint: series " + prefix + " is damaged");
+        fr.emplace_back(ti, files.substr(at, nl - at));
+        at = nl + 1;
+      }
+      restore(std::move(fr));
+    }
+  }
   std::string pvd_path() const { return (std::filesystem::path(dir_) / (name_ + ".pvd")).string(); }
 
  private:

@@ -154,6 +154,46 @@ class SoilSolver {
   /// Rebuilds the grid now (e.g. after moving particles from outside).
   void invalidate_grid() { rebuild_ = ghost_dirty_ = true; }
 
+  // ---- checkpoint ---------------------------------------------------------
+  /// Saves (Ar::saving) or restores every field a step carries to the next (io/checkpoint.hpp's
+  /// CheckpointWriter / CheckpointReader). Restore after building the same scene: sizes must
+  /// match. The neighbour list is not saved: it is rebuilt from the positions of its last
+  /// build, as the run built it, so the sweeps' order (and the sums) stay bit-identical.
+  template <class Ar>
+  void checkpoint(Ar& ar, const std::string& p = "soil") {
+    ar.template vec<Exec>(p + ".x", x_, true);
+    ar.template vec<Exec>(p + ".v", v_, true);
+    ar.template vec<Exec>(p + ".rho", rho_, true);
+    ar.template vec<Exec>(p + ".mass", mass_, true);
+    ar.template vec<Exec>(p + ".stress", stress_, true);
+    ar.template vec<Exec>(p + ".kind", kind_, true);
+    ar.template vec<Exec>(p + ".normal", normal_, true);
+    ar.template vec<Exec>(p + ".x_build", x_build_);
+    ar.template vec<Exec>(p + ".vg", vg_);
+    ar.template vec<Exec>(p + ".accel", accel_);
+    ar.template vec<Exec>(p + ".mu_max", mu_max_);
+    ar.template vec<Exec>(p + ".rec", rec_);
+    if constexpr (needs_plastic_strain) ar.template vec<Exec>(p + ".kappa", kappa_, true);
+    if constexpr (has_xsph) ar.template vec<Exec>(p + ".xsph", xsph_);
+    if constexpr (has_artificial_stress) ar.template vec<Exec>(p + ".art", art_);
+    ar.value(p + ".params", params_);
+    ar.value(p + ".stable_dt", stable_dt_);
+    ar.value(p + ".dt", dt_);
+    ar.value(p + ".time", time_);
+    ar.value(p + ".steps", steps_);
+    ar.value(p + ".rebuilds", rebuilds_);
+    ar.value(p + ".n_soil", n_soil_);
+    ar.value(p + ".rebuild", rebuild_);
+    ar.value(p + ".ghost_dirty", ghost_dirty_);
+    if constexpr (!Ar::saving) {
+      if (!rebuild_ && size() > 0) {
+        const Real radius = support_ * (Real(1) + params_.skin);
+        grid_.build(x_build_, radius);
+        neighbors_.build(grid_.view(), x_build_, radius, detail::SoilListFilter{Exec::ptr(kind_)});
+      }
+    }
+  }
+
   // ---- time stepping ----------------------------------------------------
   /// Stable time step from the last rate evaluation (initially from gravity and
   /// the P-wave speed): cfl * min(sqrt(h/|a|), h / (c_p + mu_max)).

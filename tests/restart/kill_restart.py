@@ -1,0 +1,132 @@
+#!/usr/bin/env python3
+"""Kill/restart check of a driver (ctest label restart).
+
+1. runs the driver uninterrupted into WORK/full;
+2. runs it again into WORK/killed with a tiny checkpoint.interval_s, waits for its first
+   checkpoint, SIGKILLs it at a random moment after that and restarts it with --restart;
+3. requires summary.json equal to the uninterrupted run's (wall-time keys and the checkpoint
+   override left out) and the listed output files byte-identical.
+Exit 0 when all hold; prints the first difference otherwise.
+
+usage: kill_restart.py --work DIR [--seed N] [--env K=V ...] [--file F ...] [--study] -- DRIVER ARGS...
+"""
+import argparse
+import json
+import os
+import random
+import shutil
+import signal
+import subprocess
+import sys
+import time
+
+WALL_KEYS = ("wall_s", "run_s", "loop_wall_s", "particle_steps_per_s", "soil_particle_steps_per_s")
+
+
+def clean(summary):
+    """summary.json without what depends on wall time or on the checkpoint setting."""
+    out = {}
+    for k, v in summary.items():
+        if k in WALL_KEYS or k.endswith("_per_s") or k.endswith("wall_s"):
+            continue
+        if k == "overrides":
+            v = [o for o in v if not o.startswith("checkpoint.")]
+            if not v:
+                continue
+        if isinstance(v, dict):
+            v = clean(v)
+        if isinstance(v, list):
+            v = [clean(e) if isinstance(e, dict) else e for e in v]
+        out[k] = v
+    return out
+
+
+def run(cmd, env, log):
+    with open(log, "w") as f:
+        return subprocess.run(cmd, env=env, stdout=f, stderr=subprocess.STDOUT).returncode
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--work", required=True)
+    ap.add_argument("--seed", type=int, default=None)
+    ap.add_argument("--env", action="append", default=[])
+    ap.add_argument("--file", action="append", default=[])
+    ap.add_argument("--interval", default="0.2")
+    ap.add_argument("--max-delay", type=float, default=3.0)
+    ap.add_argument("--summaries", action="append", default=[],
+                    help="summary.json paths relative to the output folder (default summary.json)")
+    ap.add_argument("cmd", nargs=argparse.REMAINDER)
+    a = ap.parse_args()
+    cmd = a.cmd[1:] if a.cmd and a.cmd[0] == "--" else a.cmd
+    seed = a.seed if a.seed is not None else int(time.time())
+    rng = random.Random(seed)
+    env = dict(os.environ)
+    for kv in a.env:
+        k, v = kv.split("=", 1)
+        env[k] = v
+    summaries = a.summaries or ["summary.json"]
+    full, killed = os.path.join(a.work, "full"), os.path.join(a.work, "killed")
+    for d in (full, killed):
+        shutil.rmtree(d, ignore_errors=True)
+    os.makedirs(a.work, exist_ok=True)
+
+    rc = run(cmd + ["--out", full], env, os.path.join(a.work, "full.log"))
+    if rc != 0:
+        print(f"uninterrupted run failed (exit {rc}), see {a.work}/full.log")
+        return 1
+
+    ck = os.path.join(killed, "checkpoint.bin")
+    for attempt in range(4):
+        shutil.rmtree(killed, ignore_errors=True)
+        delay = rng.uniform(0, a.max_delay / (2 ** attempt))
+        log = open(os.path.join(a.work, "killed.log"), "w")
+        p = subprocess.Popen(cmd + ["--out", killed, "--set", "checkpoint.interval_s=" + a.interval],
+                             env=env, stdout=log, stderr=subprocess.STDOUT)
+        while p.poll() is None and not os.path.exists(ck):
+            time.sleep(0.01)
+        time.sleep(delay)
+        if p.poll() is None:
+            p.send_signal(signal.SIGKILL)
+            p.wait()
+            log.close()
+            # Killed after the run removed its checkpoint (it was plotting): too late, again.
+            if os.path.exists(ck):
+                print(f"seed {seed}: killed {delay:.2f} s after the first checkpoint")
+                break
+        log.close()
+        print(f"seed {seed}: the run ended before the kill ({delay:.2f} s after its first checkpoint); again")
+    else:
+        print("the run always ended before it could be killed: make it longer")
+        return 1
+    if not os.path.exists(ck):
+        print("no checkpoint after the kill")
+        return 1
+    rc = run(cmd[:1] + ["--restart", killed], env, os.path.join(a.work, "restart.log"))
+    if rc != 0:
+        print(f"restart failed (exit {rc}): " + open(os.path.join(a.work, "restart.log")).read()[-2000:])
+        return 1
+    if os.path.exists(ck):
+        print("the finished run left its checkpoint")
+        return 1
+
+    ok = True
+    for s in summaries:
+        a_s = clean(json.load(open(os.path.join(full, s))))
+        b_s = clean(json.load(open(os.path.join(killed, s))))
+        if a_s != b_s:
+            ok = False
+            for k in sorted(set(a_s) | set(b_s)):
+                if a_s.get(k) != b_s.get(k):
+                    print(f"{s}: '{k}' differs: uninterrupted {a_s.get(k)!r}, restarted {b_s.get(k)!r}")
+    for f in a.file:
+        x, y = open(os.path.join(full, f), "rb").read(), open(os.path.join(killed, f), "rb").read()
+        if x != y:
+            ok = False
+            print(f"{f} differs ({len(x)} bytes uninterrupted, {len(y)} restarted)")
+    print("identical" if ok else "DIFFERENT")
+    return 0 if ok else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())
