@@ -16,6 +16,7 @@
 #include "sphdem/dem/hertz_mindlin.hpp"
 #include "sphdem/dem/mesh_body.hpp"
 #include "sphdem/dem/primitives.hpp"
+#include "sphdem/io/checkpoint.hpp"
 #include "sphdem/io/csv.hpp"
 #include "sphdem/io/driver.hpp"
 #include "sphdem/io/plot.hpp"
@@ -351,20 +352,40 @@ class Frames {
     }
     bodies_.write(s_.time(), pb, fb);
   }
+
+ public:
+  template <class Ar>
+  void checkpoint(Ar& ar) {
+    soil_.checkpoint(ar, "out.soil");
+    dem_.checkpoint(ar, "out.dem_particles");
+    bodies_.checkpoint(ar, "out.bodies");
+  }
+
+ private:
   sphdem::io::VtuSeries soil_, dem_, bodies_;
   S& s_;
 };
 
 /// The time loop: frames every t_end / frames, the impact force sampled every DEM sub-step
-/// into impact_force.csv. Returns (DEM steps, peak soil speed).
+/// into impact_force.csv, checkpoints when due. Returns (DEM steps, peak soil speed).
 template <class S, class Recorder>
 std::pair<long, double> time_loop(S& s, const Inputs& in, Frames<S>& frames, Recorder& recorder,
-                                  sphdem::io::CsvWriter& force_csv) {
+                                  sphdem::io::CsvWriter& force_csv, sphdem::io::RunCheckpoint& ck) {
   sphdem::io::Progress progress(in.t_end, "rock_impact");
   const double frame_dt = in.t_end / std::max(1, in.frames);
   double next_frame = 0, vmax_soil = 0;
   long dem_steps = 0;
   std::size_t force_rows = 0;
+  auto state = [&](auto& ar) {
+    s.checkpoint(ar);
+    frames.checkpoint(ar);
+    recorder.checkpoint(ar);
+    ar.value("loop.next_frame", next_frame);
+    ar.value("loop.vmax_soil", vmax_soil);
+    ar.value("loop.dem_steps", dem_steps);
+    ar.value("loop.force_rows", force_rows);
+  };
+  if (ck.restarting()) ck.restore(state);
   while (s.time() < in.t_end) {
     if (s.time() >= next_frame - 1e-12) {
       frames.write();
@@ -380,6 +401,7 @@ std::pair<long, double> time_loop(S& s, const Inputs& in, Frames<S>& frames, Rec
     for (const auto& vi : v) vmax_soil = std::max(vmax_soil, vi.norm());
     if (!std::isfinite(vmax_soil)) throw std::runtime_error("soil velocity is not finite at t = " + std::to_string(s.time()));
     progress.update(s.time(), s.steps());
+    ck.step_boundary(state);
   }
   frames.write();
   return {dem_steps, vmax_soil};
@@ -446,12 +468,14 @@ int simulate(const Inputs& in, sphdem::io::Scene& scene) {
   const std::string out = scene.out_dir();
   Frames<Coupled> frames(out, s, w);
   analysis::ImpactRecorder<typename Coupled::Dem> recorder(s.dem(), in.force_interval);
-  io::CsvWriter force_csv(scene.path("impact_force.csv"), {"t", "body", "fx", "fy", "fz", "f"});
+  io::RunCheckpoint ck(scene.checkpoint(), io::coupled_meta(s));
+  const auto force_csv = ck.csv("impact_force", scene.path("impact_force.csv"), {"t", "body", "fx", "fy", "fz", "f"});
   io::Summary sum(scene);
   const V3 house0 = s.dem().bodies_host()[house_id].x.template cast<double>();
-  const auto [dem_steps, vmax_soil] = time_loop(s, in, frames, recorder, force_csv);
+  const auto [dem_steps, vmax_soil] = time_loop(s, in, frames, recorder, *force_csv, ck);
   report(sum, s, recorder, house_id, house0, rocks.center.size(), dem_steps, vmax_soil);
   sum.write();
+  ck.finished();
   io::run_plot_script(std::string(SPHDEM_EXAMPLE_DIR) + "/plot_impact_force.py", scene.out_dir(), {out});
   return 0;
 }
@@ -496,6 +520,7 @@ Inputs read_inputs(const sphdem::io::Scene& scene) {
   in.interface_stiffness = scene.get<double>("coupling.interface_stiffness", in.interface_stiffness);
   in.soil_gradient = scene.get<bool>("coupling.soil_gradient", in.soil_gradient);
   in.threads = scene.get<int>("numerics.threads", in.threads);
+  scene.checkpoint();  // checkpoint.interval_s: checked here, used in simulate()
   scene.reject_unknown();
   return in;
 }
