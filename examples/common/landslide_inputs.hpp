@@ -67,6 +67,7 @@ inline RunSettings run_settings(const io::Scene& s, const SoilDefaults& d, doubl
   r.contact = contact_settings(s);
   r.coupling = coupling_settings(s, soil_gradient_default);
   r.out_dir = s.out_dir();
+  r.checkpoint = s.checkpoint();
   return r;
 }
 

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "landslide_types.hpp"
+#include "sphdem/io/checkpoint.hpp"
 #include "sphdem/io/particle_frames.hpp"
 #include "sphdem/io/progress.hpp"
 
@@ -41,15 +42,28 @@ long settle(S& sim, double t_settle, double xi, Hold&& hold) {
 /// `checkpoint(t, steps)` (the driver rewrites summary.json, so a killed run keeps what it
 /// wrote); progress and an estimate of the time left on stderr. Returns the number of steps
 /// and sets `wall_s` to the loop's wall time.
-template <class S, class OnStep, class Checkpoint>
+///
+/// With `ck`, a checkpoint is written at the step boundary when due (io/checkpoint.hpp): the
+/// solver, the frames, the loop's counters and `state(ar)`, the driver's observers; when
+/// restarting, all of these are restored first and the loop goes on from there.
+template <class S, class OnStep, class Checkpoint, class State>
 long run_loop(S& sim, io::ParticleFrames<S>& out, const std::string& label, double t_end, int frames,
-              OnStep&& on_step, Checkpoint&& checkpoint, double& wall_s) {
+              OnStep&& on_step, Checkpoint&& checkpoint, double& wall_s, io::RunCheckpoint* ck, State&& state) {
   const auto start = std::chrono::steady_clock::now();
   auto& soil = sim.soil();
-  const double t0 = soil.time();
+  double t0 = soil.time();
   io::Progress progress(t_end, label);
   double next_frame = t_end / frames;
   long steps = 0;
+  auto all = [&](auto& ar) {
+    sim.checkpoint(ar);
+    out.checkpoint(ar);
+    ar.value("loop.t0", t0);
+    ar.value("loop.next_frame", next_frame);
+    ar.value("loop.steps", steps);
+    state(ar);
+  };
+  if (ck && ck->restarting()) ck->restore(all);
   while (soil.time() - t0 < t_end * (1 - 1e-9)) {
     const double dt = std::min<double>(sim.stable_dt(), t0 + t_end - soil.time());
     sim.step(dt);
@@ -64,10 +78,18 @@ long run_loop(S& sim, io::ParticleFrames<S>& out, const std::string& label, doub
     progress.update(t, steps);
     if (!std::isfinite(speed))
       throw std::runtime_error("the run became unstable (non-finite speed) at t = " + std::to_string(t));
+    if (ck) ck->step_boundary(all);
   }
   progress.update(t_end, steps, true);
   wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return steps;
+}
+
+/// run_loop without checkpoints.
+template <class S, class OnStep, class Checkpoint>
+long run_loop(S& sim, io::ParticleFrames<S>& out, const std::string& label, double t_end, int frames,
+              OnStep&& on_step, Checkpoint&& checkpoint, double& wall_s) {
+  return run_loop(sim, out, label, t_end, frames, on_step, checkpoint, wall_s, nullptr, [](auto&) {});
 }
 
 /// The sizes and backend of a run.

@@ -7,6 +7,7 @@
 
 #include "sphdem/coupling/solver.hpp"
 #include "sphdem/dem/hertz_mindlin.hpp"
+#include "sphdem/io/checkpoint.hpp"
 #include "sphdem/kernel/kernels.hpp"
 #include "sphdem/soil/drucker_prager.hpp"
 #include "sphdem/soil/softening.hpp"
@@ -55,6 +56,7 @@ struct RunSettings {
   int frames = 1;
   double force_interval = 0;
   std::string out_dir;
+  io::CheckpointSettings checkpoint;  ///< checkpoint.interval_s, --restart (io/checkpoint.hpp)
 };
 
 /// Sizes, steps and backend of a run, for summary.json.

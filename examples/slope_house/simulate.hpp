@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -37,21 +38,34 @@ void build(S& sim, const Model& m, const RunSettings& s) {
 template <class S>
 class Observers {
  public:
-  Observers(S& sim, const Model& m, const RunSettings& s, double z_floor, const Eigen::Vector3d& house_x0)
+  Observers(S& sim, const Model& m, const RunSettings& s, double z_floor, const Eigen::Vector3d& house_x0,
+            io::RunCheckpoint& ck)
       : sim_(sim), m_(m), t0_(sim.soil().time()), z_floor_(z_floor), interval_(s.force_interval), house_x0_(house_x0),
         recorder_(sim.dem(), s.force_interval),
-        force_csv_(path(s, "impact_force.csv"), {"t", "fx", "fy", "fz", "f"}),
-        series_(path(s, "time_series.csv"),
-                {"t", "front_x", "max_speed", "house_x", "house_tilt_deg", "escaped", "body_max_speed", "soil_speed_p99"}) {}
+        force_csv_(ck.csv("impact_force", path(s, "impact_force.csv"), {"t", "fx", "fy", "fz", "f"})),
+        series_(ck.csv("time_series", path(s, "time_series.csv"),
+                       {"t", "front_x", "max_speed", "house_x", "house_tilt_deg", "escaped", "body_max_speed",
+                        "soil_speed_p99"})) {}
+
+  /// What the observers carry from step to step, for a checkpoint (io/checkpoint.hpp).
+  template <class Ar>
+  void checkpoint(Ar& ar) {
+    recorder_.checkpoint(ar);
+    ar.value("obs.t0", t0_);
+    ar.value("obs.written", written_);
+    ar.value("obs.vmax", vmax_);
+    ar.value("obs.vmax_p99", vmax_p99_);
+    ar.value("obs.next_series", next_series_);
+  }
 
   double on_step(double t, long step) {
     recorder_.sample(static_cast<double>(sim_.dem().time()));
-    recorder_.for_each_new(written_, [&](const std::vector<double>& h) { force_csv_.row({h[0] - t0_, h[2], h[3], h[4], h[5]}); });
+    recorder_.for_each_new(written_, [&](const std::vector<double>& h) { force_csv_->row({h[0] - t0_, h[2], h[3], h[4], h[5]}); });
     if (step % 10 == 0 || t >= next_series_) vmax_ = std::max(vmax_, analysis::max_speed(sim_, z_floor_));
     if (t >= next_series_) {
       const auto b = sim_.dem().bodies_host()[m_.house_id];
       const double p99 = analysis::soil_speed_quantile(sim_, 0.99, z_floor_);
-      series_.row({t, analysis::soil_front_x(sim_, z_floor_), analysis::max_speed(sim_, z_floor_),
+      series_->row({t, analysis::soil_front_x(sim_, z_floor_), analysis::max_speed(sim_, z_floor_),
                    static_cast<double>(b.x.x()), analysis::tilt_from_vertical_deg(b),
                    static_cast<double>(analysis::escaped_count(sim_, z_floor_)), analysis::body_max_speed(sim_), p99});
       vmax_p99_ = std::max(vmax_p99_, p99);
@@ -86,7 +100,7 @@ class Observers {
   double t0_, z_floor_, interval_;
   Eigen::Vector3d house_x0_;
   analysis::ImpactRecorder<typename S::Dem> recorder_;
-  io::CsvWriter force_csv_, series_;
+  std::unique_ptr<io::CsvWriter> force_csv_, series_;
   std::size_t written_ = 0;
   double vmax_ = 0, vmax_p99_ = 0, next_series_ = 0;
 };
@@ -100,21 +114,29 @@ Result simulate(const Model& m, const RunSettings& s, const Checkpoint& checkpoi
   const double k0 = soil::k0_jaky<double>(s.soil.material.friction_deg);
   soil::set_geostatic_stress(sim.soil(), [&](const Point& p) { return m.slope.section.surface(p.x()); }, k0);
   const auto bodies0 = sim.dem().bodies_host();
-  const long settle_steps = settle(sim, s.t_settle, s.settle_xi, [&] { sim.dem().set_bodies_host(bodies0); });
+  io::RunCheckpoint ck(s.checkpoint, io::coupled_meta(sim));
+  // A restarted run takes the settled state from its checkpoint.
+  long settle_steps = 0;
+  if (!ck.restarting()) settle_steps = settle(sim, s.t_settle, s.settle_xi, [&] { sim.dem().set_bodies_host(bodies0); });
   const double z_floor = analysis::bedrock_floor(sim);
   auto& soil = sim.soil();
-  std::fprintf(stderr, "[slope_house] settled in %ld steps; %d soil + %d boundary particles, %d bodies (%zu rocks)\n",
-               settle_steps, static_cast<int>(soil.soil_count()), static_cast<int>(soil.size() - soil.soil_count()),
-               static_cast<int>(sim.dem().n_bodies()), m.bodies.size() - 1);
+  if (!ck.restarting())
+    std::fprintf(stderr, "[slope_house] settled in %ld steps; %d soil + %d boundary particles, %d bodies (%zu rocks)\n",
+                 settle_steps, static_cast<int>(soil.soil_count()), static_cast<int>(soil.size() - soil.soil_count()),
+                 static_cast<int>(sim.dem().n_bodies()), m.bodies.size() - 1);
   io::ParticleFrames<S> out(s.out_dir);
-  out.write(sim, 0.0);
-  Observers<S> obs(sim, m, s, z_floor, bodies0[m.house_id].x.template cast<double>());
+  if (!ck.restarting()) out.write(sim, 0.0);
+  Observers<S> obs(sim, m, s, z_floor, bodies0[m.house_id].x.template cast<double>(), ck);
   double wall = 0;
   const long steps = run_loop(
       sim, out, "slope_house", s.t_end, s.frames, [&](double t, long step) { return obs.on_step(t, step); }, checkpoint,
-      wall);
+      wall, &ck, [&](auto& ar) {
+        obs.checkpoint(ar);
+        ar.value("settle_steps", settle_steps);
+      });
   Result r = obs.finish();
   r.stats = run_stats(sim, steps, settle_steps, s.t_end, wall);
+  ck.finished();
   return r;
 }
 

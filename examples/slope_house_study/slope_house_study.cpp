@@ -3,11 +3,14 @@
 // of peak impact force per content (their Fig. 10).
 //
 // Each run goes to <out>/runs/c<content>_s<seed>/ and is skipped when its
-// summary.json exists, so a killed study resumes where it stopped.
+// summary.json exists, so a killed study resumes where it stopped: run it again, or
+// `slope_house_study --restart <out>`; a run killed midway continues from its checkpoint.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <csignal>
+#include <sys/wait.h>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -15,6 +18,7 @@
 #include <utility>
 #include <vector>
 
+#include "sphdem/io/checkpoint.hpp"
 #include "sphdem/io/csv.hpp"
 #include "sphdem/io/driver.hpp"
 #include "sphdem/io/plot.hpp"
@@ -116,6 +120,7 @@ struct Settings {
   std::string driver;
   std::vector<std::string> extra;  ///< "key=value" overrides passed to every run (resolution, time, ...)
   bool run_missing = true;         ///< false: only collect the runs already finished (e.g. from the GPU machine)
+  std::string checkpoint_set;      ///< "--set checkpoint.interval_s=..." for each run, when the study sets it
 };
 
 Settings read_settings(const sphdem::io::Scene& scene, const char* argv0) {
@@ -126,6 +131,14 @@ Settings read_settings(const sphdem::io::Scene& scene, const char* argv0) {
   st.driver = scene.get<std::string>("study.driver", default_driver(argv0).string());
   st.extra = scene.get_strings("study.set", {});
   st.run_missing = scene.get<bool>("study.run_missing", true);
+  // checkpoint.interval_s goes to every run (and only then: the runs' summaries stay as they were).
+  const auto ck = scene.checkpoint();
+  if (scene.has("checkpoint.interval_s")) {
+    std::ostringstream o;
+    o.precision(17);
+    o << " --set checkpoint.interval_s=" << ck.interval_s;
+    st.checkpoint_set = o.str();
+  }
   scene.reject_unknown();
   if (st.driver.empty() || !fs::exists(st.driver))
     throw std::runtime_error("slope_house driver not found (set study.driver to its path): '" + st.driver + "'");
@@ -145,12 +158,23 @@ RunState run_one(const Settings& st, const fs::path& out, const std::string& nam
   if (finished(dir / "summary.json")) return RunState::done;
   if (!st.run_missing) return RunState::missing;
   std::ostringstream cmd;
-  cmd << quote(st.driver) << " --out " << quote(dir.string()) << " --set rocks.content=" << c << " --set rocks.seed=" << s;
-  for (const auto& e : st.extra) cmd << " --set " << quote(e);
-  cmd << " > " << quote((out / "runs" / (name + ".log")).string()) << " 2>&1";
+  const bool resume = fs::exists(dir / sphdem::io::kCheckpointFile);  // killed midway: continue it
+  if (resume) {
+    cmd << quote(st.driver) << " --restart " << quote(dir.string());
+  } else {
+    cmd << quote(st.driver) << " --out " << quote(dir.string()) << " --set rocks.content=" << c << " --set rocks.seed=" << s;
+    for (const auto& e : st.extra) cmd << " --set " << quote(e);
+    cmd << st.checkpoint_set;
+  }
+  cmd << (resume ? " >> " : " > ") << quote((out / "runs" / (name + ".log")).string()) << " 2>&1";
   fs::create_directories(out / "runs");
   const int rc = std::system(cmd.str().c_str());
   if (rc == 0) return RunState::done;
+  // The run stopped on SIGINT/SIGTERM (its checkpoint written): so does the study.
+  if (WIFEXITED(rc) && (WEXITSTATUS(rc) == 128 + SIGINT || WEXITSTATUS(rc) == 128 + SIGTERM))
+    throw sphdem::io::Interrupted("run " + name + " stopped with its checkpoint; continue the study with --restart " +
+                                      out.string(),
+                                  WEXITSTATUS(rc) - 128);
   std::fprintf(stderr, "run %s failed (exit %d); see %s.log\n", name.c_str(), rc, (out / "runs" / name).c_str());
   return RunState::failed;
 }
@@ -219,6 +243,9 @@ int run(int argc, char** argv) {
   auto scene = sphdem::io::Scene::from_args(argc, argv, "slope_house_study", kDefaultScene);
   const Settings st = read_settings(scene, argv[0]);
   const fs::path out = scene.out_dir();
+  // The study's own checkpoint holds only its scene, for --restart; the runs keep their state.
+  sphdem::io::RunCheckpoint ck(scene.checkpoint(), {});
+  ck.save([](auto&) {});
   sphdem::io::Summary summary(scene);
   PeakTables tables(scene, out);
   int total = 0;
@@ -234,6 +261,10 @@ int run(int argc, char** argv) {
       char name[64];
       std::snprintf(name, sizeof name, "c%02d_s%02d", static_cast<int>(std::lround(100 * c)), s);
       const RunState state = run_one(st, out, name, c, s);
+      if (sphdem::io::detail::g_stop_signal)
+        throw sphdem::io::Interrupted("the study stops after run " + std::string(name) + "; continue it with --restart " +
+                                          out.string(),
+                                      sphdem::io::detail::g_stop_signal);
       if (state != RunState::done) {
         ++(state == RunState::failed ? failed : missing);
         continue;
@@ -252,6 +283,7 @@ int run(int argc, char** argv) {
   summary["failed_runs"] = failed;
   summary["missing_runs"] = missing;
   summary.write();
+  ck.finished();
   sphdem::io::run_plot_script(std::string(SPHDEM_EXAMPLE_DIR) + "/plot_study.py", scene.out_dir(), {out.string()});
   return failed ? 1 : 0;
 }

@@ -8,7 +8,8 @@
    override left out) and the listed output files byte-identical.
 Exit 0 when all hold; prints the first difference otherwise.
 
-usage: kill_restart.py --work DIR [--seed N] [--env K=V ...] [--file F ...] [--study] -- DRIVER ARGS...
+usage: kill_restart.py --work DIR [--seed N] [--env K=V ...] [--file F ...] [--wait-for F] [--killpg]
+                      [--summaries F ...] -- DRIVER ARGS...
 """
 import argparse
 import json
@@ -54,6 +55,9 @@ def main():
     ap.add_argument("--file", action="append", default=[])
     ap.add_argument("--interval", default="0.2")
     ap.add_argument("--max-delay", type=float, default=3.0)
+    ap.add_argument("--wait-for", default="checkpoint.bin",
+                    help="file under the output folder whose appearance arms the kill")
+    ap.add_argument("--killpg", action="store_true", help="kill the whole process group (a study and its run)")
     ap.add_argument("--summaries", action="append", default=[],
                     help="summary.json paths relative to the output folder (default summary.json)")
     ap.add_argument("cmd", nargs=argparse.REMAINDER)
@@ -76,18 +80,21 @@ def main():
         print(f"uninterrupted run failed (exit {rc}), see {a.work}/full.log")
         return 1
 
-    ck = os.path.join(killed, "checkpoint.bin")
+    ck = os.path.join(killed, a.wait_for)
     for attempt in range(4):
         shutil.rmtree(killed, ignore_errors=True)
         delay = rng.uniform(0, a.max_delay / (2 ** attempt))
         log = open(os.path.join(a.work, "killed.log"), "w")
         p = subprocess.Popen(cmd + ["--out", killed, "--set", "checkpoint.interval_s=" + a.interval],
-                             env=env, stdout=log, stderr=subprocess.STDOUT)
+                             env=env, stdout=log, stderr=subprocess.STDOUT, start_new_session=a.killpg)
         while p.poll() is None and not os.path.exists(ck):
             time.sleep(0.01)
         time.sleep(delay)
         if p.poll() is None:
-            p.send_signal(signal.SIGKILL)
+            if a.killpg:
+                os.killpg(p.pid, signal.SIGKILL)
+            else:
+                p.send_signal(signal.SIGKILL)
             p.wait()
             log.close()
             # Killed after the run removed its checkpoint (it was plotting): too late, again.
@@ -106,8 +113,9 @@ def main():
     if rc != 0:
         print(f"restart failed (exit {rc}): " + open(os.path.join(a.work, "restart.log")).read()[-2000:])
         return 1
-    if os.path.exists(ck):
-        print("the finished run left its checkpoint")
+    left = [os.path.join(r, f) for r, _, fs in os.walk(killed) for f in fs if f == "checkpoint.bin"]
+    if left:
+        print("the finished run left its checkpoint: " + ", ".join(left))
         return 1
 
     ok = True

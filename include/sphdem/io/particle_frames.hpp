@@ -32,6 +32,12 @@ class ParticleFrames {
     write_soil(sim, t);
     write_dem(sim, t);
   }
+  /// The series so far, for a checkpoint (io/checkpoint.hpp); the snapshot CSVs are per frame.
+  template <class Ar>
+  void checkpoint(Ar& ar) {
+    soil_.checkpoint(ar, "out.soil");
+    dem_.checkpoint(ar, "out.dem");
+  }
 
  private:
   template <class P>

@@ -1,0 +1,43 @@
+# The kill/restart cases (see CMakeLists.txt). Threads are fixed (numerics.threads or
+# SPHDEM_THREADS = 2) so that TBB's results are bit-identical from run to run.
+
+# sphdem_restart_test(NAME n DRIVER target [MAX_DELAY s] [OPTS script options...] ARGS driver args...)
+function(sphdem_restart_test)
+  cmake_parse_arguments(R "" "NAME;DRIVER;MAX_DELAY" "OPTS;ARGS" ${ARGN})
+  if(NOT TARGET ${R_DRIVER})
+    return()
+  endif()
+  if(NOT R_MAX_DELAY)
+    set(R_MAX_DELAY 2)
+  endif()
+  add_test(NAME restart_${R_NAME}
+    COMMAND ${Python3_EXECUTABLE} ${SPHDEM_RESTART_DIR}/kill_restart.py --work ${CMAKE_BINARY_DIR}/restart/${R_NAME}
+            --max-delay ${R_MAX_DELAY} ${R_OPTS} -- $<TARGET_FILE:${R_DRIVER}> ${R_ARGS})
+  set_tests_properties(restart_${R_NAME} PROPERTIES LABELS restart TIMEOUT 600 WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+endfunction()
+
+sphdem_restart_test(NAME column_collapse DRIVER column_collapse MAX_DELAY 1
+  OPTS --file time_series.csv --file profile.csv --file soil.pvd --file soil_0002.vtu
+  ARGS --set resolution.dx=0.01 --set time.end=0.05 --set time.frames=2 --set numerics.threads=2)
+
+sphdem_restart_test(NAME rock_impact DRIVER rock_impact MAX_DELAY 2
+  OPTS --file impact_force.csv --file soil.pvd --file bodies.pvd --file dem_particles.pvd --file soil_0002.vtu
+       --file bodies_0002.vtu --file dem_particles_0002.vtu
+  ARGS --set resolution.dx=0.1 --set rocks.count=1 --set rocks.radius=0.1 --set soil.height=0.3 --set time.end=0.05
+       --set time.frames=2 --set numerics.threads=2)
+
+sphdem_restart_test(NAME slope_house DRIVER slope_house MAX_DELAY 2
+  OPTS --env SPHDEM_THREADS=2 --file impact_force.csv --file time_series.csv --file soil.pvd --file dem.pvd
+       --file soil_0004.vtu --file dem_0004.vtu --file snapshots/soil_0004.csv
+  ARGS --set resolution.dx=1.2 --set time.end=0.3 --set time.settle=0.02 --set rocks.content=0.05 --set output.frames=4)
+
+# A two-run study killed (with its run) during the second run, after that run's first checkpoint:
+# resumed with --restart, the first run is kept and the second continues from its checkpoint.
+if(TARGET slope_house)
+  sphdem_restart_test(NAME slope_house_study DRIVER slope_house_study MAX_DELAY 2
+    OPTS --env SPHDEM_THREADS=2 --wait-for runs/c05_s02/checkpoint.bin --killpg
+         --summaries summary.json --summaries runs/c05_s01/summary.json --summaries runs/c05_s02/summary.json
+         --file peaks_raw.csv --file runs/c05_s02/impact_force.csv --file runs/c05_s02/time_series.csv
+    ARGS --set "study.driver=\"$<TARGET_FILE:slope_house>\"" --set "study.contents=[0.05]" --set study.seeds=2
+         --set "study.set=[\"resolution.dx=1.2\", \"time.end=0.1\", \"time.settle=0.02\"]")
+endif()
