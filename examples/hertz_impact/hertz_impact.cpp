@@ -10,6 +10,7 @@
 #include "sphdem/dem/primitives.hpp"
 #include "sphdem/dem/rigid_body_system.hpp"
 #include "sphdem/exec/serial.hpp"
+#include "sphdem/io/checkpoint.hpp"
 #include "sphdem/io/csv.hpp"
 #include "sphdem/io/driver.hpp"
 #include "sphdem/io/plot.hpp"
@@ -42,7 +43,7 @@ struct Observed {
 
 template <class Law>
 Observed simulate(const sphdem::dem::BodySpec& spec, const sphdem::dem::ContactSettings& cs, double v0, double dt,
-                  sphdem::io::CsvWriter& csv) {
+                  sphdem::io::CsvWriter& csv, sphdem::io::RunCheckpoint& ck) {
   using namespace sphdem;
   dem::RigidBodySystem<Law, exec::Serial, double> sys(cs);
   sys.add_body(spec);
@@ -51,7 +52,16 @@ Observed simulate(const sphdem::dem::BodySpec& spec, const sphdem::dem::ContactS
   Observed o;
   o.dt = dt;
   double d_prev = r - spec.com.z(), t_prev = 0, t_in = -1, t_out = -1;
-  csv.row({0.0, d_prev, 0.0, -v0});
+  auto state = [&](auto& ar) {
+    sys.checkpoint(ar);
+    ar.value("loop.observed", o);
+    ar.value("loop.d_prev", d_prev);
+    ar.value("loop.t_prev", t_prev);
+    ar.value("loop.t_in", t_in);
+    ar.value("loop.t_out", t_out);
+  };
+  if (ck.restarting()) ck.restore(state);
+  else csv.row({0.0, d_prev, 0.0, -v0});
   const long max_steps = 1000000;
   while (t_out < 0 && o.steps < max_steps) {
     sys.step(dt);
@@ -69,6 +79,7 @@ Observed simulate(const sphdem::dem::BodySpec& spec, const sphdem::dem::ContactS
     o.max_force = std::max(o.max_force, b.f_contact.norm());
     d_prev = d;
     t_prev = t;
+    ck.step_boundary(state);
   }
   if (t_out < 0) throw std::runtime_error("the sphere did not leave the wall within " + std::to_string(max_steps) + " steps");
   o.contact_time = t_out - t_in;
@@ -120,6 +131,7 @@ int run(int argc, char** argv) {
   cs.friction = 0.0;
   const std::string damping = scene.get<std::string>("contact.damping", "tsuji");
   const double spc = scene.get<double>("time.steps_per_contact", 50.0);
+  const auto checkpoint = scene.checkpoint();
   scene.reject_unknown();
   if (!(v0 > 0)) throw std::invalid_argument("impact.speed must be > 0 m/s, got " + std::to_string(v0));
   if (!(spc >= 5)) throw std::invalid_argument("time.steps_per_contact must be >= 5, got " + std::to_string(spc));
@@ -136,20 +148,22 @@ int run(int argc, char** argv) {
   const double dt = tc / spc;
 
   io::Summary sum(scene);
-  io::CsvWriter csv(scene.path("contact.csv"), {"t_s", "overlap_m", "force_n", "vz_m_s"});
+  io::RunCheckpoint ck(checkpoint, {{"scalar", "double"}, {"contact", damping}});
+  const auto csv = ck.csv("contact", scene.path("contact.csv"), {"t_s", "overlap_m", "force_n", "vz_m_s"});
   Observed o;
   double coefficient = 0;
   if (damping == "tsuji") {
     using Law = dem::HertzMindlin<dem::damping::Tsuji>;
     coefficient = Law::make_params<double>(cs).coefficient;
-    o = simulate<Law>(spec, cs, v0, dt, csv);
+    o = simulate<Law>(spec, cs, v0, dt, *csv, ck);
   } else {
     using Law = dem::HertzMindlin<dem::damping::KuwabaraKono>;
     coefficient = Law::make_params<double>(cs).coefficient;
-    o = simulate<Law>(spec, cs, v0, dt, csv);
+    o = simulate<Law>(spec, cs, v0, dt, *csv, ck);
   }
   report(sum, o, h, spec.mass, coefficient);
   sum.write();
+  ck.finished();
   std::printf("hertz_impact (%s): t_c %.5g s (elastic Hertz %.5g), delta_max %.5g m (%.5g), F_max %.5g N (%.5g), e %.5f\n",
               damping.c_str(), o.contact_time, tc, o.max_overlap, dmax, o.max_force, fmax, o.restitution);
   io::run_plot_script(std::string(SPHDEM_EXAMPLE_DIR) + "/plot_contact.py", scene.out_dir(), {scene.out_dir()});

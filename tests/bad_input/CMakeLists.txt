@@ -19,7 +19,7 @@ set(SPHDEM_BAD_INPUT_DIR ${CMAKE_CURRENT_SOURCE_DIR} CACHE INTERNAL "bad-input f
 
 # sphdem_bad_input(NAME n DRIVER target EXPECT regex [FSIZE_KB k] [TIMEOUT s] [NO_PREFILL]
 #                  [VALID_JSON] ARGS driver args...)
-# "--out @OUT@" is appended unless ARGS name --out; @IN@ is the fixture folder inputs/.
+# "--out @OUT@" is appended unless ARGS name --out or --restart; @IN@ is the fixture folder inputs/.
 function(sphdem_bad_input)
   cmake_parse_arguments(B "NO_PREFILL;VALID_JSON" "NAME;DRIVER;EXPECT;FSIZE_KB;TIMEOUT" "ARGS" ${ARGN})
   if(NOT TARGET ${B_DRIVER})
@@ -30,7 +30,7 @@ function(sphdem_bad_input)
     string(REPLACE "@IN@" "${SPHDEM_BAD_INPUT_DIR}/inputs" a "${a}")
     list(APPEND args "${a}")
   endforeach()
-  if(NOT "--out" IN_LIST args)
+  if(NOT "--out" IN_LIST args AND NOT "--restart" IN_LIST args)
     list(APPEND args --out @OUT@)
   endif()
   set(opts "")

@@ -151,3 +151,27 @@ sphdem_bad_input(NAME out_folder_is_a_file DRIVER column_collapse NO_PREFILL
 sphdem_bad_input(NAME disk_full DRIVER column_collapse FSIZE_KB 16 VALID_JSON
   EXPECT [[cannot write .*: File too large \(disk full\?\)]]
   ARGS --set resolution.dx=0.012 --set time.end=0.2 --set time.frames=10)
+
+# --- Checkpoints and --restart (io/checkpoint.hpp); ck_* are made by inputs/make_checkpoints.py ---
+sphdem_bad_input(NAME restart_no_checkpoint DRIVER column_collapse
+  EXPECT [[--restart .*: no checkpoint there \(.*checkpoint\.bin not found]] ARGS --restart @OUT@)
+sphdem_bad_input(NAME restart_no_folder DRIVER column_collapse
+  EXPECT [[--restart .*no_such_run: no such folder]] ARGS --restart @IN@/no_such_run)
+sphdem_bad_input(NAME restart_with_set DRIVER column_collapse
+  EXPECT [[--restart .* takes no --scene, --set or --out]] ARGS --restart @IN@/ck_other_driver --set dim=3)
+sphdem_bad_input(NAME checkpoint_garbage DRIVER column_collapse
+  EXPECT [[checkpoint .*ck_garbage/checkpoint\.bin: not a sphdem checkpoint]] ARGS --restart @IN@/ck_garbage)
+sphdem_bad_input(NAME checkpoint_truncated DRIVER column_collapse
+  EXPECT [[checkpoint .*ck_truncated/checkpoint\.bin: truncated]] ARGS --restart @IN@/ck_truncated)
+sphdem_bad_input(NAME checkpoint_corrupt DRIVER column_collapse
+  EXPECT [[checkpoint .*ck_corrupt/checkpoint\.bin: corrupt \(checksum mismatch\)]] ARGS --restart @IN@/ck_corrupt)
+sphdem_bad_input(NAME checkpoint_version DRIVER column_collapse
+  EXPECT [[checkpoint .*: format version 99, this build reads version 1]] ARGS --restart @IN@/ck_version)
+sphdem_bad_input(NAME checkpoint_other_driver DRIVER column_collapse
+  EXPECT [[checkpoint .*ck_other_driver/checkpoint\.bin was written by rock_impact, not column_collapse]]
+  ARGS --restart @IN@/ck_other_driver)
+sphdem_bad_input(NAME checkpoint_other_build DRIVER column_collapse
+  EXPECT [[checkpoint .*: the built-in scene of column_collapse has changed since it was written]]
+  ARGS --restart @IN@/ck_other_build)
+sphdem_bad_input(NAME checkpoint_interval_negative DRIVER column_collapse
+  EXPECT [[checkpoint\.interval_s must be >= 0, got -1]] ARGS --set checkpoint.interval_s=-1)

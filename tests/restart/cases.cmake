@@ -41,3 +41,8 @@ if(TARGET slope_house)
     ARGS --set "study.driver=\"$<TARGET_FILE:slope_house>\"" --set "study.contents=[0.05]" --set study.seeds=2
          --set "study.set=[\"resolution.dx=1.2\", \"time.end=0.1\", \"time.settle=0.02\"]")
 endif()
+
+# One sphere on a wall, at 1e5 steps per contact time so that the run lasts long enough to be killed.
+sphdem_restart_test(NAME hertz_impact DRIVER hertz_impact MAX_DELAY 1
+  OPTS --file contact.csv
+  ARGS --set time.steps_per_contact=100000)
