@@ -152,7 +152,7 @@ sphdem_bad_input(NAME disk_full DRIVER column_collapse FSIZE_KB 16 VALID_JSON
   EXPECT [[cannot write .*: File too large \(disk full\?\)]]
   ARGS --set resolution.dx=0.012 --set time.end=0.2 --set time.frames=10)
 
-# --- Checkpoints and --restart (io/checkpoint.hpp); ck_* are made by inputs/make_checkpoints.py ---
+# --- Checkpoints and restarts (io/checkpoint.hpp; ck_* are made by inputs/make_checkpoints.py) ---
 sphdem_bad_input(NAME restart_no_checkpoint DRIVER column_collapse
   EXPECT [[--restart .*: no checkpoint there \(.*checkpoint\.bin not found]] ARGS --restart @OUT@)
 sphdem_bad_input(NAME restart_no_folder DRIVER column_collapse

@@ -3,6 +3,9 @@
 # it with --restart and requires the same summary.json (wall time left out) and byte-identical
 # outputs (kill_restart.py). Coarse scenes, a few seconds each. The drivers are defined after
 # tests/, so the tests are registered at the end of the top-level directory.
+# The solvers' save/restore on Serial: stop, save, restore, continue == never stopped, bit for bit.
+sphdem_add_test(NAME sphdem_restart_tests SOURCES main.cpp checkpoint_tests.cpp LABELS "restart;unit")
+
 if(NOT SPHDEM_BUILD_EXAMPLES OR SPHDEM_SANITIZE)
   return()
 endif()

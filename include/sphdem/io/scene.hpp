@@ -103,7 +103,11 @@ class Scene {
     const std::string key = "checkpoint.interval_s";
     if (auto node = table_->at_path(key)) c.interval_s = convert<double>(node, key);
     state_->used.insert(full(key));
-    if (!(c.interval_s >= 0)) throw SceneError("checkpoint.interval_s must be >= 0, got " + std::to_string(c.interval_s));
+    if (!(c.interval_s >= 0)) {
+      std::ostringstream v;
+      v << c.interval_s;
+      throw SceneError("checkpoint.interval_s must be >= 0, got " + v.str());
+    }
     c.dir = state_->out_dir;
     c.driver = state_->driver;
     c.restart = state_->restart;
