@@ -3,6 +3,7 @@
 // from the model, settles the soil, runs the time loop with the observers and writes the
 // frames and time series. Instantiated in simulate_tbb.cpp and simulate_cuda.cu.
 #include <algorithm>
+#include <memory>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -67,11 +68,11 @@ class Observers {
   using P = Point;
 
  public:
-  Observers(S& sim, const Model& m, const RunSettings& s)
+  Observers(S& sim, const Model& m, const RunSettings& s, io::RunCheckpoint& ck)
       : sim_(sim), m_(m), t0_(sim.soil().time()), recorder_(sim.dem(), s.force_interval),
-        force_csv_(path(s, "impact_force.csv"), {"t", "body", "fx", "fy", "fz", "f", "f_over_weight"}),
-        series_(path(s, "time_series.csv"), series_columns(m)),
-        soil_force_csv_(path(s, "soil_force.csv"), {"t", "body", "fx", "fy", "fz", "f", "f_over_weight"}),
+        force_csv_(ck.csv("impact_force", path(s, "impact_force.csv"), {"t", "body", "fx", "fy", "fz", "f", "f_over_weight"})),
+        series_(ck.csv("time_series", path(s, "time_series.csv"), series_columns(m))),
+        soil_force_csv_(ck.csv("soil_force", path(s, "soil_force.csv"), {"t", "body", "fx", "fy", "fz", "f", "f_over_weight"})),
         soil_load_(ids(m), s.force_interval) {
     xs_ = Exec::to_host(sim.soil().x());
     kind_ = Exec::to_host(sim.soil().kind());
@@ -79,11 +80,28 @@ class Observers {
     b_start_ = sim.dem().bodies_host();
   }
 
+  /// What the observers carry from step to step, for a checkpoint (io/checkpoint.hpp).
+  template <class Ar>
+  void checkpoint(Ar& ar) {
+    recorder_.checkpoint(ar);
+    soil_load_.checkpoint(ar, "obs.soil_load");
+    ar.value("obs.t0", t0_);
+    ar.value("obs.written", written_);
+    ar.value("obs.next_series", next_series_);
+    ar.value("obs.building_max_speed", building_max_speed_);
+    ar.value("obs.front0", front0_);
+    ar.host("obs.xs", xs_, true);
+    ar.host("obs.b_start", b_start_, true);
+    ar.host("obs.speed_per_particle", speeds_.per_particle);
+    ar.value("obs.speed_max", speeds_.max);
+    ar.value("obs.speed_lost", speeds_.lost);
+  }
+
   /// After each step; returns the peak speed so far (the loop stops where it is not finite).
   double on_step(double t, long step) {
     recorder_.sample(static_cast<double>(sim_.dem().time()));
     recorder_.for_each_new(written_, [&](const std::vector<double>& h) {
-      force_csv_.row({h[0] - t0_, h[1], h[2], h[3], h[4], h[5], h[5] / weight_of(static_cast<int>(h[1]))});
+      force_csv_->row({h[0] - t0_, h[1], h[2], h[3], h[4], h[5], h[5] / weight_of(static_cast<int>(h[1]))});
     });
     record_soil_load(t);
     if (step % 5 == 0) sample_speeds();
@@ -150,7 +168,7 @@ class Observers {
         t, [&](int id) { return Eigen::Vector3d(bs[id].f_ext.template cast<double>()); },
         [&](std::size_t k, const Eigen::Vector3d& f) {
           const auto& B = m_.buildings[k];
-          soil_force_csv_.row({t, static_cast<double>(B.id), f.x(), f.y(), f.z(), f.norm(), f.norm() / B.weight});
+          soil_force_csv_->row({t, static_cast<double>(B.id), f.x(), f.y(), f.z(), f.norm(), f.norm() / B.weight});
         });
   }
 
@@ -176,7 +194,7 @@ class Observers {
       for (int d = 0; d < 3; ++d) row.push_back(static_cast<double>(q.x[d]));
       row.push_back(analysis::tilt_deg(q, b_start_[B.id]));
     }
-    series_.row(row);
+    series_->row(row);
   }
 
   void write_deposit(const RunSettings& s) {
@@ -208,7 +226,7 @@ class Observers {
   const Model& m_;
   double t0_;
   analysis::ImpactRecorder<typename S::Dem> recorder_;
-  io::CsvWriter force_csv_, series_, soil_force_csv_;
+  std::unique_ptr<io::CsvWriter> force_csv_, series_, soil_force_csv_;
   analysis::BodyForcePeaks soil_load_;
   analysis::SpeedPeaks speeds_;
   double building_max_speed_ = 0, front0_ = 0, next_series_ = 0;
@@ -223,23 +241,30 @@ Result simulate(const Model& m, const RunSettings& s, const Checkpoint& checkpoi
   using S = Sim<Exec>;
   S sim(s.soil, s.contact);
   build(sim, m, s);
-  const long settle_steps = initial_state(sim, m, s);
+  io::RunCheckpoint ck(s.checkpoint, io::coupled_meta(sim));
+  // A restarted run takes the settled state from its checkpoint.
+  long settle_steps = ck.restarting() ? 0 : initial_state(sim, m, s);
   auto& soil = sim.soil();
-  std::fprintf(stderr,
+  if (!ck.restarting())
+    std::fprintf(stderr,
                "[terrain_landslide] settled in %ld steps; %d soil + %d boundary particles, %d DEM particles "
                "(%zu terrain), %zu rocks, %zu buildings; dt %.3g s, DEM sub-step %.3g s\n",
                settle_steps, static_cast<int>(soil.soil_count()), static_cast<int>(soil.size() - soil.soil_count()),
                static_cast<int>(sim.dem().n_particles()), m.terrain.particles.size(), m.rocks.size(), m.buildings.size(),
                static_cast<double>(sim.stable_dt()), static_cast<double>(sim.dem_dt()));
   io::ParticleFrames<S> out(s.out_dir);
-  out.write(sim, 0.0);
-  Observers<S> obs(sim, m, s);
+  if (!ck.restarting()) out.write(sim, 0.0);
+  Observers<S> obs(sim, m, s, ck);
   double wall = 0;
   const long steps = run_loop(
       sim, out, "terrain_landslide", s.t_end, s.frames, [&](double t, long step) { return obs.on_step(t, step); },
-      checkpoint, wall);
+      checkpoint, wall, &ck, [&](auto& ar) {
+        obs.checkpoint(ar);
+        ar.value("settle_steps", settle_steps);
+      });
   Result r = obs.finish(s);
   r.stats = run_stats(sim, steps, settle_steps, s.t_end, wall);
+  ck.finished();
   return r;
 }
 

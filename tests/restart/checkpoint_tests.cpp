@@ -53,7 +53,7 @@ Coupled make() {
   p.material.softening = {0.0, 15.0, 0.0, 20.0};
   p.density = 2000;
   p.dx = 0.02;
-  p.gravity[0] = 4;  // tilted gravity: the bed slides against a side wall
+  p.gravity[0] = 8;  // tilted gravity: the bed slides against a side wall
   return Coupled(p);
 }
 
@@ -88,7 +88,7 @@ void check_identical(Coupled& a, Coupled& b) {
 }  // namespace
 
 TEST_CASE("restart: a coupled run stopped, saved, restored and continued is bit-identical (Serial)") {
-  const int total = 120;
+  const int total = 500;
   Coupled ref = make();
   build(ref);
   for (int k = 0; k < total; ++k) ref.step(ref.stable_dt());
@@ -98,7 +98,7 @@ TEST_CASE("restart: a coupled run stopped, saved, restored and continued is bit-
   for (double k : ref.soil().kappa()) kmax = std::max(kmax, k);
   REQUIRE(kmax > 0);
 
-  for (int stop : {1, 37, 83}) {
+  for (int stop : {1, 173, 411}) {
     CAPTURE(stop);
     const std::string file = tmp_file("coupled.bin");
     {

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cstddef>
 #include <utility>
+#include <string>
 #include <vector>
 
 #include "sphdem/soil/boundary.hpp"
@@ -57,6 +58,13 @@ class BodyForcePeaks {
   }
   const std::vector<double>& peak() const { return peak_; }
   const std::vector<double>& peak_time() const { return peak_t_; }
+  /// Saves or restores the peaks and the next sample time (io/checkpoint.hpp).
+  template <class Ar>
+  void checkpoint(Ar& ar, const std::string& p) {
+    ar.value(p + ".next", next_);
+    ar.host(p + ".peak", peak_, true);
+    ar.host(p + ".peak_t", peak_t_, true);
+  }
 
  private:
   std::vector<int> ids_;
