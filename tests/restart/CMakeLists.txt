@@ -14,5 +14,6 @@ if(NOT Python3_Interpreter_FOUND)
   return()
 endif()
 set(SPHDEM_RESTART_DIR ${CMAKE_CURRENT_SOURCE_DIR} CACHE INTERNAL "restart tests")
+set(SPHDEM_RESTART_PYTHON ${Python3_EXECUTABLE} CACHE INTERNAL "restart tests")
 cmake_language(EVAL CODE
   "cmake_language(DEFER DIRECTORY [[${PROJECT_SOURCE_DIR}]] CALL include [[${CMAKE_CURRENT_SOURCE_DIR}/cases.cmake]])")

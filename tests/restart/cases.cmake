@@ -11,7 +11,7 @@ function(sphdem_restart_test)
     set(R_MAX_DELAY 2)
   endif()
   add_test(NAME restart_${R_NAME}
-    COMMAND ${Python3_EXECUTABLE} ${SPHDEM_RESTART_DIR}/kill_restart.py --work ${CMAKE_BINARY_DIR}/restart/${R_NAME}
+    COMMAND ${SPHDEM_RESTART_PYTHON} ${SPHDEM_RESTART_DIR}/kill_restart.py --work ${CMAKE_BINARY_DIR}/restart/${R_NAME}
             --max-delay ${R_MAX_DELAY} ${R_OPTS} -- $<TARGET_FILE:${R_DRIVER}> ${R_ARGS})
   set_tests_properties(restart_${R_NAME} PROPERTIES LABELS restart TIMEOUT 600 WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 endfunction()
@@ -46,3 +46,9 @@ endif()
 sphdem_restart_test(NAME hertz_impact DRIVER hertz_impact MAX_DELAY 1
   OPTS --file contact.csv
   ARGS --set time.steps_per_contact=100000)
+
+# SIGTERM: the run writes a checkpoint at the next step boundary and exits with 143.
+sphdem_restart_test(NAME rock_impact_sigterm DRIVER rock_impact MAX_DELAY 2
+  OPTS --sigterm --file impact_force.csv --file soil.pvd --file bodies_0002.vtu
+  ARGS --set resolution.dx=0.1 --set rocks.count=1 --set rocks.radius=0.1 --set soil.height=0.3 --set time.end=0.1
+       --set time.frames=2 --set numerics.threads=2)

@@ -58,6 +58,8 @@ def main():
     ap.add_argument("--wait-for", default="checkpoint.bin",
                     help="file under the output folder whose appearance arms the kill")
     ap.add_argument("--killpg", action="store_true", help="kill the whole process group (a study and its run)")
+    ap.add_argument("--sigterm", action="store_true",
+                    help="SIGTERM instead of SIGKILL: the run must write its checkpoint and exit with 143")
     ap.add_argument("--summaries", action="append", default=[],
                     help="summary.json paths relative to the output folder (default summary.json)")
     ap.add_argument("cmd", nargs=argparse.REMAINDER)
@@ -91,12 +93,16 @@ def main():
             time.sleep(0.01)
         time.sleep(delay)
         if p.poll() is None:
+            sig = signal.SIGTERM if a.sigterm else signal.SIGKILL
             if a.killpg:
-                os.killpg(p.pid, signal.SIGKILL)
+                os.killpg(p.pid, sig)
             else:
-                p.send_signal(signal.SIGKILL)
-            p.wait()
+                p.send_signal(sig)
+            rc = p.wait()
             log.close()
+            if a.sigterm and os.path.exists(ck) and rc != 128 + signal.SIGTERM:
+                print(f"SIGTERM: exit {rc}, expected 143")
+                return 1
             # Killed after the run removed its checkpoint (it was plotting): too late, again.
             if os.path.exists(ck):
                 print(f"seed {seed}: killed {delay:.2f} s after the first checkpoint")
