@@ -33,6 +33,7 @@ endfunction()
 
 sphdem_fuzz_target(stl fuzz_stl.cpp)
 sphdem_fuzz_target(asc fuzz_asc.cpp)
+sphdem_fuzz_target(checkpoint fuzz_checkpoint.cpp)
 if(TARGET sphdem::io)
   sphdem_fuzz_target(scene fuzz_scene.cpp LINK sphdem::io)
 endif()
