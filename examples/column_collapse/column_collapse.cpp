@@ -19,6 +19,7 @@
 
 #include "sphdem/analysis/column_observables.hpp"
 #include "sphdem/exec/tbb.hpp"
+#include "sphdem/io/checkpoint.hpp"
 #include "sphdem/io/csv.hpp"
 #include "sphdem/io/driver.hpp"
 #include "sphdem/io/plot.hpp"
@@ -191,6 +192,8 @@ class Frames {
     }
     soil_.write(double(s_.time()), pts, f);
   }
+  template <class Ar>
+  void checkpoint(Ar& ar) { soil_.checkpoint(ar, "out.soil"); }
 
  private:
   sphdem::io::VtuSeries soil_;
@@ -229,14 +232,23 @@ std::vector<double> series_row(S& s, const Inputs& in, const Points& x0) {
   return {double(s.time()), double(o.runout), double(o.final_height), ke, vmax, double(s.stable_dt()), line_now.angle_deg, line_now.foot_m};
 }
 
-/// The time loop: rows every t_end / 200, frames every t_end / frames; returns its wall time.
+/// The time loop: rows every t_end / 200, frames every t_end / frames, checkpoints when due;
+/// returns its wall time.
 template <class S, class F, class Points>
-double time_loop(S& s, const Inputs& in, F& frames, sphdem::io::CsvWriter& csv, const Points& x0) {
+double time_loop(S& s, const Inputs& in, F& frames, sphdem::io::CsvWriter& csv, const Points& x0,
+                 sphdem::io::RunCheckpoint& ck) {
   constexpr int Dim = S::dim;
   sphdem::io::Progress progress(in.t_end, "column_collapse");
-  frames.write();
   const double frame_dt = in.t_end / std::max(1, in.frames);
   double next_frame = frame_dt, next_row = 0;
+  auto state = [&](auto& ar) {
+    s.checkpoint(ar);
+    frames.checkpoint(ar);
+    ar.value("loop.next_frame", next_frame);
+    ar.value("loop.next_row", next_row);
+  };
+  if (ck.restarting()) ck.restore(state);
+  else frames.write();
   const auto t_wall0 = std::chrono::steady_clock::now();
   while (double(s.time()) < in.t_end * (1 - 1e-9)) {
     s.step(s.stable_dt());
@@ -249,6 +261,7 @@ double time_loop(S& s, const Inputs& in, F& frames, sphdem::io::CsvWriter& csv, 
       next_frame += frame_dt;
     }
     progress.update(double(s.time()), s.steps());
+    ck.step_boundary(state);
   }
   const double run_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_wall0).count();
   progress.update(double(s.time()), s.steps(), true);
@@ -380,12 +393,15 @@ int simulate(const Inputs& in, sphdem::io::Scene& scene, std::chrono::steady_clo
   const auto x0 = build<Kernel>(s, in);
   const std::string out = scene.out_dir();
   Frames<S, Model, Dim> frames(out, s, x0);
-  io::CsvWriter csv(scene.path("time_series.csv"),
-                    {"t", "runout_m", "height_m", "kinetic_J", "vmax_m_s", "dt_s", "failure_angle_deg", "failure_foot_m"});
-  const double run_s = time_loop(s, in, frames, csv, x0);
+  io::RunCheckpoint ck(scene.checkpoint(), io::soil_meta(s));
+  const auto csv = ck.csv("time_series", scene.path("time_series.csv"),
+                          {"t", "runout_m", "height_m", "kinetic_J", "vmax_m_s", "dt_s", "failure_angle_deg",
+                           "failure_foot_m"});
+  const double run_s = time_loop(s, in, frames, *csv, x0, ck);
   io::Summary sum(scene);
   report<Kernel>(sum, scene.path("profile.csv"), s, in, x0, run_s, t_start);
   sum.write();
+  ck.finished();
   io::run_plot_script(std::string(SPHDEM_EXAMPLE_DIR) + "/plot_profile.py", scene.out_dir(), {out});
   return 0;
 }
@@ -476,6 +492,7 @@ int run(int argc, char** argv) {
     throw std::invalid_argument("reference.experiment must be \"none\" or \"bui2008_a05\", got \"" + in.experiment + "\"");
   in.move_threshold = scene.get<double>("reference.move_threshold", in.move_threshold);
   if (!(in.move_threshold > 0)) throw std::invalid_argument("reference.move_threshold must be > 0 [m]");
+  scene.checkpoint();  // checkpoint.interval_s: checked here, used in simulate()
   scene.reject_unknown();
   if (in.dim != 2 && in.dim != 3) throw std::invalid_argument("dim must be 2 or 3, got " + std::to_string(in.dim));
   if (in.scalar != "double" && in.scalar != "float")
