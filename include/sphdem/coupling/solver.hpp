@@ -11,6 +11,7 @@
 #include "sphdem/dem/contact_law_concept.hpp"
 #include "sphdem/dem/no_contact.hpp"
 #include "sphdem/dem/rigid_body_system.hpp"
+#include "sphdem/exec/ops.hpp"
 #include "sphdem/soil/solver.hpp"
 
 namespace sphdem {
@@ -87,12 +88,39 @@ class Solver {
       soil_.step(dt, [&dem, &cpl](Soil& s) { cpl.apply(s, dem); }, cpl.gradient_term());
       const int n = dem_substeps(dt);
       for (int k = 0; k < n; ++k) {
+        const double p0 = energy_on_ ? coupling_power_on_bodies() : 0.0;
         dem_.step(dt / static_cast<Real>(n));
+        // Trapezoid over the sub-step with the coupling force held (docs/theory/energy.md).
+        if (energy_on_) coupling_work_bodies_ += 0.5 * (p0 + coupling_power_on_bodies()) * double(dt) / n;
         on_dem_step(dem_);
       }
     } else {
       (void)on_dem_step;
       soil_.step(dt);
+    }
+  }
+
+  /// Starts the energy budget of the soil and of the coupling's work on the bodies.
+  void enable_energy(bool on = true) {
+    soil_.enable_energy(on);
+    energy_on_ = on;
+  }
+  bool energy_enabled() const { return energy_on_; }
+  /// Work of the coupling forces on the bodies since enable_energy() [J] (a plain member: a
+  /// checkpoint may set it). The coupling's work on the soil is the soil's external_work.
+  double coupling_work_on_bodies() const { return coupling_work_bodies_; }
+  double& coupling_work_on_bodies() { return coupling_work_bodies_; }
+
+  /// Power of the held coupling forces on the DEM particles, sum F_k . v_k [W] (device reduction).
+  double coupling_power_on_bodies() {
+    if constexpr (has_dem) {
+      const Index n = dem_.n_particles();
+      if (n == 0) return 0.0;
+      const auto* f = Exec::ptr(dem_.external_force());
+      const auto* v = Exec::ptr(dem_.v());
+      return Exec::reduce(n, 0.0, SPHDEM_LAMBDA(int k) { return double(f[k].dot(v[k])); }, exec::Plus{});
+    } else {
+      return 0.0;
     }
   }
 
@@ -122,6 +150,8 @@ class Solver {
   Dem dem_;
   Coupling coupling_{};
   Real dem_dt_ = 0;
+  bool energy_on_ = false;
+  double coupling_work_bodies_ = 0;
 };
 
 }  // namespace sphdem

@@ -46,6 +46,14 @@ SPHDEM_INLINE Stress<Real> jaumann_elastic_trial(Real K, Real G, const Stress<Re
   return s + dt * rate;
 }
 
+/// Stored elastic energy per unit volume of an isotropic linear elastic stress state:
+/// w = I1^2 / (18 K) + J2 / (2 G) (docs/theory/energy.md). For `elastic_energy` of a model.
+template <class Real>
+SPHDEM_INLINE Real isotropic_elastic_energy(Real K, Real G, const Stress<Real>& s) {
+  const Real I1 = first_invariant(s);
+  return I1 * I1 / (Real(18) * K) + second_invariant_dev(s) / (Real(2) * G);
+}
+
 /// P-wave speed sqrt((K + 4G/3) / rho0) of an isotropic elastic model with young, poisson.
 template <class P, class Real>
 SPHDEM_INLINE Real elastic_wave_speed(const P& p, Real rho0) {

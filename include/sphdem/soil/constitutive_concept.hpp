@@ -12,6 +12,8 @@
 ///                                                          const Stress<Real>& velocity_gradient, Real dt);
 ///   template <class Real> static Real wave_speed(const Params<Real>&, Real rho0);   // sets the time step [m/s]
 ///   template <class Real> static Real reference_modulus(const Params<Real>&);      // stiffness scale [Pa]
+///   // optional: stored elastic energy per unit volume [J/m3], for the energy budget
+///   template <class Real> SPHDEM_INLINE static Real elastic_energy(const Params<Real>&, const Stress<Real>&);
 /// \endcode
 /// `update` advances the particle's stress (and kappa) over dt from the velocity gradient
 /// (3x3, zeros out of plane in 2D); jaumann_elastic_trial and dp_apex_and_scale are helpers
@@ -99,7 +101,28 @@ constexpr bool check() {
   }
   return false;
 }
+
+template <class M, class R, class = void>
+struct has_elastic_energy : std::false_type {};
+template <class M, class R>
+struct has_elastic_energy<
+    M, R,
+    std::enable_if_t<std::is_convertible_v<decltype(M::elastic_energy(std::declval<const typename M::template Params<R>&>(),
+                                                                      std::declval<const Stress<R>&>())),
+                                           R>>> : std::true_type {};
 }  // namespace concept_detail
+
+/// True when Model reports its stored elastic energy (`elastic_energy(params, stress)`).
+template <class Model, class Real>
+inline constexpr bool has_elastic_energy = concept_detail::has_elastic_energy<Model, Real>::value;
+
+/// Model's stored elastic energy per unit volume, 0 for a model that stores none (then the
+/// energy budget counts all of its stress work as dissipated).
+template <class Model, class Real>
+SPHDEM_INLINE Real elastic_energy_density(const typename Model::template Params<Real>& p, const Stress<Real>& s) {
+  if constexpr (concept_detail::has_elastic_energy<Model, Real>::value) return Model::elastic_energy(p, s);
+  else return Real(0);
+}
 
 /// True when Model is a constitutive model for scalar Real; `static_assert`s name what is
 /// missing. Use: `static_assert(is_constitutive_model<Model, Real>)`.

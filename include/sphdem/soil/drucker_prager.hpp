@@ -115,6 +115,11 @@ struct DruckerPrager {
   static Real wave_speed(const Params<Real>& p, Real rho0) { return elastic_wave_speed(p, rho0); }
   template <class Real>
   static Real reference_modulus(const Params<Real>& p) { return p.young; }
+  /// Stored elastic energy per unit volume (the Hooke part of the update).
+  template <class Real>
+  SPHDEM_INLINE static Real elastic_energy(const Params<Real>& p, const Stress<Real>& s) {
+    return isotropic_elastic_energy<Real>(bulk_modulus(p), shear_modulus(p), s);
+  }
 
   /// `volume_ratio` = V / V0 = rho0 / rho of the particle (the solver passes it): at or beyond
   /// 1 + max_dilation the flow is isochoric (psi = 0).

@@ -12,6 +12,8 @@
 #include "sphdem/neighbor/pair_sweep.hpp"
 #include "sphdem/soil/boundary.hpp"
 #include "sphdem/soil/constitutive.hpp"
+#include "sphdem/soil/constitutive_concept.hpp"
+#include "sphdem/soil/energy.hpp"
 #include "sphdem/soil/options.hpp"
 #include "sphdem/soil/stress.hpp"
 #include "sphdem/soil/time_step.hpp"
@@ -106,6 +108,7 @@ struct MomentumPass {
   typename sph::terms::MonaghanViscosity::Params<Real> visc;
   typename sph::terms::ArtificialStress::Params<Real> art_params;
   typename sph::terms::WallRepulsion::Params<Real> repulsion;
+  MomentumSplit<Real, Dim>* split = nullptr;  ///< energy budget on: each term's acceleration
 
   template <class Pairs>
   SPHDEM_INLINE void operator()(Index i, const Pairs& pairs) const {
@@ -118,6 +121,9 @@ struct MomentumPass {
     const Record<Real, Dim> ri = rec[i];
     Point acc = Point::Zero();
     Real mmax = 0;
+    const bool track = split != nullptr;
+    // The budget's copies: recomputed beside acc so acc's arithmetic is unchanged.
+    Point av = Point::Zero(), ar = Point::Zero(), aa = Point::Zero(), ao = Point::Zero();
     pairs.for_each(i, ri.x, [&](const auto& g) {
       const Record<Real, Dim>& rj = rec[g.j];
       const MomentumPair<Real, Dim> p{ri, rj, g, (ri.v - rj.v).dot(g.xij)};
@@ -130,9 +136,20 @@ struct MomentumPass {
       StressMomentum::accelerate(p, T, acc);
       WallRepulsion::accelerate(repulsion, p, rj.kind != kSoil, acc);
       (option::detail::add_momentum<Options>(p, acc), ...);
+      if (track) {
+        Tensor Tv = Tensor::Zero();
+        MonaghanViscosity::add_to_pair_tensor(visc, p.vx, mu, ri.rho, rj.rho, Tv);
+        av.noalias() += rj.m * (Tv * g.gw);
+        Tensor Ta = Tensor::Zero();
+        if constexpr (ArtStress) ArtificialStress::add_to_pair_tensor(art_params, art[i], art[g.j], g.w, Ta);
+        aa.noalias() += rj.m * (Ta * g.gw);
+        WallRepulsion::accelerate(repulsion, p, rj.kind != kSoil, ar);
+        (option::detail::add_momentum<Options>(p, ao), ...);
+      }
     });
     accel[i] = acc + g;
     mu_max[i] = mmax;
+    if (track) split[i] = MomentumSplit<Real, Dim>{av, ar, aa, ao};
   }
 };
 
@@ -185,6 +202,7 @@ struct StressPass {
   GradientTerm term;
   sph::terms::DensityDiffusion::Params<Real> diffusion;
   Real xsph_eps, dx, rho0, dt;
+  StressWork<Real>* work = nullptr;  ///< energy budget on: this update's stress work
 
   template <class Pairs>
   SPHDEM_INLINE void operator()(Index i, const Pairs& pairs) const {
@@ -216,9 +234,25 @@ struct StressPass {
     if constexpr (Correction) GradientCorrection::correct(L, M);
     PointState<Real> st{stress[i], Real(0), rho0 / rho[i], dx};
     if constexpr (Model::needs_plastic_strain) st.kappa = kappa[i];
-    Model::update(material, st, embed3<Real, Dim>(L), dt);
+    const Stress<Real> L3 = embed3<Real, Dim>(L);
+    Model::update(material, st, L3, dt);
     if constexpr (Model::needs_plastic_strain) kappa[i] = st.kappa;
+    if (work) work[i] = stress_work(stress[i], st.stress, L3, rec[i].vol, rec[i].m / rho[i]);
     stress[i] = st.stress;
+  }
+
+  /// Stress power over the step with the mid-step stress and volume (exact for the elastic
+  /// part of a Hooke update, docs/theory/energy.md) and its part not stored elastically.
+  SPHDEM_INLINE StressWork<Real> stress_work(const Stress<Real>& s0, const Stress<Real>& s1, const Stress<Real>& L3,
+                                             Real vol0, Real vol1) const {
+    const Stress<Real> D = Real(0.5) * (L3 + L3.transpose());
+    const Real p = Real(0.25) * (vol0 + vol1) * (s0 + s1).cwiseProduct(D).sum() * dt;
+    const Real e0 = vol0 * elastic_energy_density<Model, Real>(material, s0);
+    const Real e1 = vol1 * elastic_energy_density<Model, Real>(material, s1);
+    StressWork<Real> w;
+    w.stress = p;
+    w.plastic = p - (e1 - e0);
+    return w;
   }
 };
 
@@ -241,6 +275,72 @@ struct KickDrift {
     else x[i] += dt * vn;
   }
 };
+
+/// Work of each momentum term over the coming kick, with the step's mid velocity
+/// v + dt/2 a (the kick's own), so the sums add up to the kinetic energy change exactly.
+template <class Exec, class Real, int Dim>
+MomentumWorkSums momentum_work(Index n, const int* kind, const Real* mass, const Vec<Real, Dim>* v,
+                               const Vec<Real, Dim>* accel, const Vec<Real, Dim>* accel_internal,
+                               const MomentumSplit<Real, Dim>* split, const Vec<Real, Dim>* xsph, Vec<Real, Dim> g,
+                               Real dt, Real damp) {
+  using Point = Vec<Real, Dim>;
+  return Exec::reduce(n, MomentumWorkSums{}, SPHDEM_LAMBDA(int i) {
+    MomentumWorkSums s;
+    if (kind[i] != kSoil) return s;
+    Point a = accel[i];
+    if (damp > Real(0)) a -= damp * v[i];
+    const Point vm = v[i] + (Real(0.5) * dt) * a;
+    const double mdt = double(mass[i]) * double(dt);
+    const MomentumSplit<Real, Dim> sp = split[i];
+    s.gravity = mdt * double(g.dot(vm));
+    s.viscosity = -mdt * double(sp.viscosity.dot(vm));
+    s.repulsion = -mdt * double(sp.repulsion.dot(vm));
+    s.art_stress = -mdt * double(sp.art_stress.dot(vm));
+    s.options = -mdt * double(sp.options.dot(vm));
+    s.damping = damp > Real(0) ? mdt * double(damp * v[i].dot(vm)) : 0.0;
+    s.external = mdt * double((accel[i] - accel_internal[i]).dot(vm));
+    const Point as = accel_internal[i] - g - sp.viscosity - sp.repulsion - sp.art_stress - sp.options;
+    s.stress = mdt * double(as.dot(vm));
+    s.xsph = xsph ? mdt * double(g.dot(xsph[i])) : 0.0;
+    return s;
+  }, exec::Plus{});
+}
+
+/// Sums of the last stress update's work: a = stress power, b = its dissipated part.
+template <class Exec, class Real>
+Sum3 stress_work_sums(Index n, const int* kind, const StressWork<Real>* w) {
+  return Exec::reduce(n, Sum3{}, SPHDEM_LAMBDA(int i) {
+    Sum3 s;
+    if (kind[i] != kSoil) return s;
+    s.a = double(w[i].stress);
+    s.b = double(w[i].plastic);
+    return s;
+  }, exec::Plus{});
+}
+
+/// Kinetic, potential (-m g . x) and elastic energy of the soil particles.
+template <class Exec, class Model, class Real, int Dim>
+Sum3 energy_state(Index n, const int* kind, const Real* mass, const Real* rho, const Vec<Real, Dim>* x,
+                  const Vec<Real, Dim>* v, const Stress<Real>* stress, typename Model::template Params<Real> material,
+                  Vec<Real, Dim> g) {
+  return Exec::reduce(n, Sum3{}, SPHDEM_LAMBDA(int i) {
+    Sum3 s;
+    if (kind[i] != kSoil) return s;
+    const double m = double(mass[i]);
+    s.a = 0.5 * m * double(v[i].squaredNorm());
+    s.b = -m * double(g.dot(x[i]));
+    s.c = double(mass[i] / rho[i]) * double(elastic_energy_density<Model, Real>(material, stress[i]));
+    return s;
+  }, exec::Plus{});
+}
+
+/// Largest soil-particle speed.
+template <class Exec, class Real, int Dim>
+Real max_speed(Index n, const int* kind, const Vec<Real, Dim>* v) {
+  if (n == 0) return Real(0);
+  return Exec::reduce(n, Real(0), SPHDEM_LAMBDA(int i) { return kind[i] == kSoil ? v[i].norm() : Real(0); },
+                      exec::Max{});
+}
 
 /// Smallest stable step over the soil particles (infinity without soil).
 template <class Exec, class Real, int Dim>

@@ -23,6 +23,7 @@
 #include "sphdem/neighbor/pair_sweep.hpp"
 #include "sphdem/soil/boundary.hpp"
 #include "sphdem/soil/constitutive_concept.hpp"
+#include "sphdem/soil/energy.hpp"
 #include "sphdem/soil/options.hpp"
 #include "sphdem/soil/params.hpp"
 #include "sphdem/soil/passes.hpp"
@@ -154,6 +155,26 @@ class SoilSolver {
   /// Rebuilds the grid now (e.g. after moving particles from outside).
   void invalidate_grid() { rebuild_ = ghost_dirty_ = true; }
 
+  // ---- energy budget (docs/theory/energy.md) ----------------------------
+  /// Starts (or stops) accumulating the energy channels; off by default, at no cost then.
+  void enable_energy(bool on = true) {
+    energy_on_ = on;
+    resize_energy(on ? x_.size() : 0);
+  }
+  bool energy_enabled() const { return energy_on_; }
+  /// The channels accumulated since enable_energy() (plain doubles: a checkpoint may set them).
+  const SoilEnergyChannels& energy_channels() const { return energy_; }
+  SoilEnergyChannels& energy_channels() { return energy_; }
+  /// Kinetic, potential and elastic energy of the soil now (device reductions).
+  SoilEnergyState energy_state() const {
+    const auto s = detail::energy_state<Exec, Constitutive, Real, Dim>(
+        size(), Exec::ptr(kind_), Exec::ptr(mass_), Exec::ptr(rho_), Exec::ptr(x_), Exec::ptr(v_), Exec::ptr(stress_),
+        params_.material, gravity());
+    return {s.a, s.b, s.c};
+  }
+  /// Fastest soil particle now [m/s].
+  Real max_speed() const { return detail::max_speed<Exec, Real, Dim>(size(), Exec::ptr(kind_), Exec::ptr(v_)); }
+
   // ---- time stepping ----------------------------------------------------
   /// Stable time step from the last rate evaluation (initially from gravity and
   /// the P-wave speed): cfl * min(sqrt(h/|a|), h / (c_p + mu_max)).
@@ -189,13 +210,16 @@ class SoilSolver {
   void step(Real dt, AddExternal&& add_external, const GradientTerm& term) {
     check_dt(dt, "step");
     compute_rates();
+    if (energy_on_) accel_internal_ = accel_;
     add_external(*this);
     update_stable_dt();
+    if (energy_on_) add_momentum_work(dt);
     kick_drift(dt);
     if (moved_beyond_skin()) rebuild_ = true;
     prepare_neighbors();
     wall_velocity();
     update_stress(dt, term);
+    if (energy_on_) add_stress_work();
     time_ += dt;
     ++steps_;
   }
@@ -228,7 +252,50 @@ class SoilSolver {
         Exec::ptr(rec_), Exec::ptr(kind_), pR, Exec::ptr(accel_), Exec::ptr(mu_max_), g,
         Visc::make(params_.visc_alpha, params_.visc_beta, c_, h_),
         {params_.art_stress_eps, params_.art_stress_n, Real(1) / Kernel::value(params_.dx, h_)},
-        {params_.wall_repulsion, r0 * r0, c_}});
+        {params_.wall_repulsion, r0 * r0, c_}, energy_on_ ? Exec::ptr(split_) : nullptr});
+  }
+
+  Point gravity() const {
+    Point g;
+    for (int d = 0; d < Dim; ++d) g[d] = params_.gravity[d];
+    return g;
+  }
+  Real damping_rate() const {
+    const Real modulus = Constitutive::reference_modulus(params_.material);
+    return params_.damping * std::sqrt(modulus / (params_.density * h_ * h_));
+  }
+
+  /// Each momentum term's work over the coming kick (the kick's mid velocity).
+  void add_momentum_work(Real dt) {
+    const Point* pxs = nullptr;
+    if constexpr (has_xsph) pxs = Exec::ptr(xsph_);
+    const auto w = detail::momentum_work<Exec, Real, Dim>(size(), Exec::ptr(kind_), Exec::ptr(mass_), Exec::ptr(v_),
+                                                          Exec::ptr(accel_), Exec::ptr(accel_internal_),
+                                                          Exec::ptr(split_), pxs, gravity(), dt, damping_rate());
+    energy_.gravity_work += w.gravity;
+    energy_.viscosity += w.viscosity;
+    energy_.wall_repulsion += w.repulsion;
+    energy_.artificial_stress += w.art_stress;
+    energy_.momentum_options += w.options;
+    energy_.damping += w.damping;
+    energy_.external_work += w.external;
+    energy_.stress_work_momentum += w.stress;
+    energy_.xsph += w.xsph;
+  }
+  /// The constitutive update's stress work and its dissipated part.
+  void add_stress_work() {
+    const auto w = detail::stress_work_sums<Exec, Real>(size(), Exec::ptr(kind_), Exec::ptr(work_));
+    energy_.stress_work_constitutive += w.a;
+    energy_.plastic += w.b;
+  }
+  void resize_energy(std::size_t n) {
+    split_.resize(n);
+    work_.resize(n);
+    accel_internal_.resize(n);
+    if (n == 0) return;
+    Exec::fill(split_, detail::MomentumSplit<Real, Dim>{Point::Zero(), Point::Zero(), Point::Zero(), Point::Zero()});
+    Exec::fill(work_, detail::StressWork<Real>{});
+    Exec::fill(accel_internal_, Point(Point::Zero()));
   }
 
   /// Stable step of the state just evaluated (after add_external).
@@ -266,7 +333,8 @@ class SoilSolver {
                                     has_gradient_correction>;
     sweep(Pass{Exec::ptr(x_), Exec::ptr(v_), Exec::ptr(vg_), Exec::ptr(rec_), Exec::ptr(kind_), Exec::ptr(rho_),
                Exec::ptr(stress_), pkap, pxs, params_.material, term,
-               {Real(2) * params_.diffusion_delta * h_ * c_}, params_.xsph_eps, params_.dx, params_.density, dt});
+               {Real(2) * params_.diffusion_delta * h_ * c_}, params_.xsph_eps, params_.dx, params_.density, dt,
+               energy_on_ ? Exec::ptr(work_) : nullptr});
   }
 
   /// True once any particle has moved half the skin since the last neighbor build.
@@ -374,6 +442,7 @@ class SoilSolver {
     Exec::fill(accel_, Point(Point::Zero()));
     Exec::fill(vg_, Point(Point::Zero()));
     Exec::fill(mu_max_, Real(0));
+    if (energy_on_) resize_energy(n);
     rebuild_ = true;
     ghost_dirty_ = true;
   }
@@ -397,6 +466,12 @@ class SoilSolver {
   std::conditional_t<has_xsph, vector<Point>, detail::Empty> xsph_;
   std::conditional_t<has_artificial_stress, vector<Tensor>, detail::Empty> art_;
   Grid grid_;
+  // Energy budget: the channels (plain doubles) and the work arrays (sized only when on).
+  bool energy_on_ = false;
+  SoilEnergyChannels energy_;
+  vector<detail::MomentumSplit<Real, Dim>> split_;
+  vector<detail::StressWork<Real>> work_;
+  vector<Point> accel_internal_;
 };
 
 }  // namespace sphdem::soil

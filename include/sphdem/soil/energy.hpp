@@ -1,0 +1,86 @@
+#pragma once
+/// \file
+/// \brief The soil's energy budget: what SoilSolver accumulates once `enable_energy()` is on.
+/// Equations and signs: docs/theory/energy.md.
+#include "sphdem/core/macros.hpp"
+#include "sphdem/core/types.hpp"
+
+namespace sphdem::soil {
+
+/// \brief Energy channels of the soil, each integrated over the steps since enable_energy() [J].
+/// Dissipation channels are energy removed (>= 0 for a dissipative term); work channels are
+/// energy put into the soil. Plain doubles so a checkpoint can store and restore them.
+struct SoilEnergyChannels {
+  double plastic = 0;            ///< constitutive stress work not stored as elastic energy
+  double viscosity = 0;          ///< artificial viscosity (soil-soil and soil-wall pairs)
+  double wall_repulsion = 0;     ///< short-range wall repulsion
+  double damping = 0;            ///< gravity-loading velocity damping (0 in dynamic runs)
+  double artificial_stress = 0;  ///< option::ArtificialStress
+  double momentum_options = 0;   ///< user momentum terms (option with momentum_term)
+  double xsph = 0;               ///< potential energy lost to the XSPH position correction
+  double external_work = 0;      ///< work of `add_external` on the soil (the coupling)
+  /// Diagnostics, not part of the balance: the stress forces' work on the soil's kinetic
+  /// energy (momentum side) and the stress power the constitutive update receives,
+  /// integral of V sigma : D dt (constitutive side). Their sum is zero for a discretisation
+  /// whose stress work is consistent.
+  double stress_work_momentum = 0;
+  double stress_work_constitutive = 0;
+  double gravity_work = 0;  ///< work of gravity on the kinetic energy (integrator check)
+
+  /// Sum of the dissipation channels.
+  double dissipated() const {
+    return plastic + viscosity + wall_repulsion + damping + artificial_stress + momentum_options + xsph;
+  }
+};
+
+/// \brief The soil's energy at one instant [J]: kinetic, gravitational potential (-m g . x, zero
+/// at the origin) and stored elastic energy (the model's elastic_energy, 0 if it has none).
+struct SoilEnergyState {
+  double kinetic = 0, potential = 0, elastic = 0;
+};
+
+namespace detail {
+/// Per-particle accelerations of the momentum terms that do not store energy, written by the
+/// momentum sweep when the budget is on.
+template <class Real, int Dim>
+struct MomentumSplit {
+  Vec<Real, Dim> viscosity, repulsion, art_stress, options;
+};
+/// Per-particle work of the last stress update: stress power V sigma : D dt and the part of
+/// it not stored as elastic energy.
+template <class Real>
+struct StressWork {
+  Real stress = 0, plastic = 0;
+};
+/// Sums of a step's momentum work, reduced over the soil particles.
+struct MomentumWorkSums {
+  double gravity = 0, viscosity = 0, repulsion = 0, art_stress = 0, options = 0, damping = 0, external = 0,
+         stress = 0, xsph = 0;
+  SPHDEM_INLINE MomentumWorkSums operator+(const MomentumWorkSums& o) const {
+    MomentumWorkSums r;
+    r.gravity = gravity + o.gravity;
+    r.viscosity = viscosity + o.viscosity;
+    r.repulsion = repulsion + o.repulsion;
+    r.art_stress = art_stress + o.art_stress;
+    r.options = options + o.options;
+    r.damping = damping + o.damping;
+    r.external = external + o.external;
+    r.stress = stress + o.stress;
+    r.xsph = xsph + o.xsph;
+    return r;
+  }
+};
+/// Three sums in one reduction.
+struct Sum3 {
+  double a = 0, b = 0, c = 0;
+  SPHDEM_INLINE Sum3 operator+(const Sum3& o) const {
+    Sum3 r;
+    r.a = a + o.a;
+    r.b = b + o.b;
+    r.c = c + o.c;
+    return r;
+  }
+};
+}  // namespace detail
+
+}  // namespace sphdem::soil

@@ -1,0 +1,92 @@
+// Energy budget of the 2D column collapse (Bui et al. 2008 geometry, L0 = 0.2 m, H0 = 0.1 m,
+// no-slip base, cohesionless Drucker-Prager, psi = 0), coarse dx = 10 mm, 1 s: the soil starts
+// at rest with its geostatic stress, so E(0) = V + U_el, and at the end nearly all the released
+// potential energy is in the dissipation channels (docs/theory/energy.md).
+#include <doctest/doctest.h>
+
+#include <cmath>
+
+#if defined(SPHDEM_HAVE_TBB)
+#include "sphdem/exec/tbb.hpp"
+using EnergyExec = sphdem::exec::Tbb;
+#else
+#include "sphdem/exec/serial.hpp"
+using EnergyExec = sphdem::exec::Serial;
+#endif
+#include "sphdem/analysis/energy.hpp"
+#include "sphdem/kernel/kernels.hpp"
+#include "sphdem/soil.hpp"
+
+using namespace sphdem;
+
+namespace {
+using Collapse = soil::SoilSolver<kernel::WendlandC2<2, double>, soil::DruckerPrager<>, EnergyExec, double, 2>;
+
+struct CollapseBudget {
+  double balance = 0, released = 0, min_channel = 0, plastic = 0, viscosity = 0, repulsion = 0;
+  double stress_mom = 0, stress_con = 0, max_speed = 0, bound = 0;
+  long leaked = 0;
+};
+
+CollapseBudget run_collapse() {
+  const double dx = 0.01, width = 0.2, height = 0.1;
+  Collapse::Params p;
+  p.material.young = 5.84e6;
+  p.material.poisson = 0.3;
+  p.material.friction_deg = 21.9;
+  p.density = 2040;
+  p.dx = dx;
+  Collapse s(p);
+  soil::ColumnGeometry<double> g;
+  g.width = width;
+  g.height = height;
+  g.dx = dx;
+  g.floor_length = 0.6;
+  soil::build_column(s, g);
+  soil::set_geostatic_stress(s, [&](const Collapse::Point&) { return height; }, soil::k0_elastic(p.material.poisson));
+  analysis::EnergyProbe<Collapse> probe(s);
+  while (s.time() < 1.0) {
+    s.step(s.stable_dt());
+    probe.sample();
+  }
+  const auto& L = probe.ledger();
+  const auto& last = L.series().back();
+  CollapseBudget b;
+  b.balance = L.balance_error();
+  b.released = L.potential_released();
+  b.min_channel = L.min_dissipation_channel();
+  b.plastic = last.channels.plastic;
+  b.viscosity = last.channels.viscosity;
+  b.repulsion = last.channels.wall_repulsion;
+  b.stress_mom = last.channels.stress_work_momentum;
+  b.stress_con = last.channels.stress_work_constitutive;
+  b.max_speed = probe.max_speed();
+  b.bound = probe.speed_bound();
+  b.leaked = probe.leaked();
+  MESSAGE("collapse dx 10 mm: released " << b.released << " J/m, balance error " << b.balance << ", plastic "
+          << b.plastic << ", viscosity " << b.viscosity << ", wall repulsion " << b.repulsion
+          << ", stress work momentum " << b.stress_mom << " constitutive " << b.stress_con << ", min channel "
+          << b.min_channel << ", residual " << last.residual << ", max speed " << b.max_speed << " (bound "
+          << b.bound << "), leaked " << b.leaked << ", steps " << s.steps());
+  return b;
+}
+
+const CollapseBudget& collapse() {
+  static const CollapseBudget b = run_collapse();
+  return b;
+}
+}  // namespace
+
+TEST_CASE("column collapse: energy balance within 2 % of the potential energy released") {
+  const auto& b = collapse();
+  REQUIRE(b.released > 0);
+  CHECK(b.balance <= 0.02);
+}
+TEST_CASE("column collapse: no dissipation channel goes negative") {
+  // Round-off allowance: 1e-9 of the released energy.
+  CHECK(collapse().min_channel >= -1e-9 * collapse().released);
+}
+TEST_CASE("column collapse: below free fall, nothing leaked") {
+  CHECK(collapse().max_speed <= collapse().bound);
+  CHECK(collapse().leaked == 0);
+}
