@@ -42,9 +42,12 @@ struct EnergySample {
   BodyEnergy bodies;
   DemContactChannels dem;             ///< dissipated parts since the first sample
   double coupling_work_soil = 0;      ///< work of the coupling forces on the soil
-  double coupling_work_bodies = 0;    ///< ... and on the bodies (their sum: net work of the coupling)
+  double coupling_work_bodies = 0;    ///< ... and on the bodies
+  /// -(coupling_work_soil + coupling_work_bodies): what the soil-body interface removed (its
+  /// viscosity, plus what its spring holds now). Negative: the coupling created energy.
+  double coupling_dissipated = 0;
   double energy = 0;                  ///< E = soil (K + V + U_el) + bodies (K + V) + contact elastic
-  double dissipated = 0;              ///< D = soil channels + contact damping + friction
+  double dissipated = 0;              ///< D = soil channels + coupling + contact damping + friction
   double external_work = 0;           ///< W_ext (0 unless the caller passes one)
   double residual = 0;                ///< E + D - E(0) - W_ext
 };
@@ -78,8 +81,10 @@ class EnergyLedger {
     s.dem.friction_dissipated = dem.friction_dissipated - dem0_.friction_dissipated;
     s.coupling_work_soil = s.channels.external_work;
     s.coupling_work_bodies = coupling_work_bodies - cb0_;
+    s.coupling_dissipated = -(s.coupling_work_soil + s.coupling_work_bodies);
     s.energy = soil.kinetic + soil.potential + soil.elastic + bodies.kinetic + bodies.potential + dem.elastic;
-    s.dissipated = s.channels.dissipated() + s.dem.damping_dissipated + s.dem.friction_dissipated;
+    s.dissipated =
+        s.channels.dissipated() + s.coupling_dissipated + s.dem.damping_dissipated + s.dem.friction_dissipated;
     s.external_work = external_work - w0_;
     if (!started_) {
       e0_ = s.energy;
@@ -91,7 +96,7 @@ class EnergyLedger {
     released_ = std::max(released_, v0_ - (soil.potential + bodies.potential));
     min_channel_ = std::min({min_channel_, s.channels.plastic, s.channels.viscosity, s.channels.wall_repulsion,
                              s.channels.damping, s.channels.artificial_stress, s.dem.damping_dissipated,
-                             s.dem.friction_dissipated});
+                             s.dem.friction_dissipated, s.coupling_dissipated});
     if (series_.empty() || keep_every_ <= 0 || t >= next_keep_ * (1 - 1e-12)) {
       series_.push_back(s);
       next_keep_ = t + keep_every_;
@@ -126,7 +131,7 @@ class EnergyLedger {
             "kinetic_soil_J", "potential_soil_J", "elastic_soil_J", "kinetic_bodies_J", "potential_bodies_J",
             "contact_elastic_J", "plastic_J", "viscosity_J", "wall_repulsion_J", "damping_J",
             "artificial_stress_J", "momentum_options_J", "xsph_J", "contact_damping_J", "contact_friction_J",
-            "coupling_work_soil_J", "coupling_work_bodies_J", "stress_work_momentum_J",
+            "coupling_work_soil_J", "coupling_work_bodies_J", "coupling_dissipated_J", "stress_work_momentum_J",
             "stress_work_constitutive_J", "gravity_work_J", "energy_J", "dissipated_J", "external_work_J",
             "residual_J"};
   }
@@ -135,7 +140,7 @@ class EnergyLedger {
     return {s.t, s.soil.kinetic, s.soil.potential, s.soil.elastic, s.bodies.kinetic, s.bodies.potential,
             s.dem.elastic, c.plastic, c.viscosity, c.wall_repulsion, c.damping, c.artificial_stress,
             c.momentum_options, c.xsph, s.dem.damping_dissipated, s.dem.friction_dissipated, s.coupling_work_soil,
-            s.coupling_work_bodies, c.stress_work_momentum, c.stress_work_constitutive, c.gravity_work, s.energy,
+            s.coupling_work_bodies, s.coupling_dissipated, c.stress_work_momentum, c.stress_work_constitutive, c.gravity_work, s.energy,
             s.dissipated, s.external_work, s.residual};
   }
 
@@ -262,12 +267,12 @@ DemContactChannels dem_contact_channels(Dem& dem) {
   }
 }
 
-/// Kinetic (translation + rotation) and potential energy of a system's free bodies, from the
-/// public body state (host copy of the bodies: they are few).
-template <class Exec, class Bodies>
+/// Kinetic (translation + rotation) and potential energy of free bodies, from the public body
+/// state (a host copy, e.g. RigidBodySystem::bodies_host(): bodies are few).
+template <class Bodies>
 BodyEnergy body_energy(const Bodies& bodies, const Eigen::Vector3d& g) {
   BodyEnergy e;
-  for (const auto& b : Exec::to_host(bodies)) {
+  for (const auto& b : bodies) {
     if (b.fixed) continue;
     const double m = double(b.mass);
     e.kinetic += 0.5 * (m * double(b.v.squaredNorm()) + double(b.l.dot(b.omega)));
@@ -311,7 +316,6 @@ class EnergyProbe {
     if constexpr (coupled) sim_.enable_energy(true);
     const auto& prm = soil.params();
     for (int d = 0; d < 3; ++d) g_[d] = d < Dim ? double(prm.gravity[d]) : 0.0;
-    if (Dim == 2) g_ = Eigen::Vector3d(g_[0], g_[1], 0);
     const auto x = Exec::to_host(soil.x());
     const auto k = Exec::to_host(soil.kind());
     std::vector<P> walls;
@@ -322,7 +326,7 @@ class EnergyProbe {
       else walls.push_back(p);
     }
     if constexpr (coupled)
-      for (const auto& b : Exec::to_host(sim_.dem().bodies()))
+      for (const auto& b : sim_.dem().bodies_host())
         if (!b.fixed) top_ = std::max(top_, double(b.x[2]));
     walls_ = WallColumns<Dim>(walls, double(soil.dx()));
     sample();
@@ -334,8 +338,9 @@ class EnergyProbe {
     double vmax = double(soil.max_speed());
     if constexpr (coupled) {
       auto& dem = sim_.dem();
-      const BodyEnergy be = body_energy<Exec>(dem.bodies(), g_);
-      for (const auto& b : Exec::to_host(dem.bodies()))
+      const auto& bodies = dem.bodies_host();
+      const BodyEnergy be = body_energy(bodies, g_);
+      for (const auto& b : bodies)
         if (!b.fixed) vmax = std::max(vmax, double(b.v.norm()));
       ledger_.record(t, soil.energy_state(), soil.energy_channels(), be, dem_contact_channels(dem),
                      sim_.coupling_work_on_bodies());
@@ -363,7 +368,7 @@ class EnergyProbe {
     for (std::size_t i = 0; i < x.size(); ++i)
       if (k[i] == soil::kSoil && walls_.leaked(x[i].template cast<double>())) ++n;
     if constexpr (coupled)
-      for (const auto& b : Exec::to_host(sim_.dem().bodies()))
+      for (const auto& b : sim_.dem().bodies_host())
         if (!b.fixed && walls_.leaked(P(b.x.template cast<double>()))) ++n;
     return n;
   }

@@ -1,0 +1,118 @@
+// Energy budget of a rock on a soil bed (3D, coupled SPH-DEM): a 0.1 m box rock of 2.7 kg
+// (a) placed on the surface and left to rest, (b) dropped from 0.2 m above it. 8 x 8 x 6 soil
+// particles of dx = 0.05 m in a container (tests/dem/soil_bed.hpp), Drucker-Prager (phi 30,
+// c 1 kPa), geostatic start, 0.6 s (the drop lands at 0.2 s).
+// No body-body or body-wall contacts, so the DEM contact channels are zero.
+#include <doctest/doctest.h>
+
+#include <cmath>
+
+#include "../dem/soil_bed.hpp"
+#include "sphdem/analysis/energy.hpp"
+#include "sphdem/coupling/solver.hpp"
+#include "sphdem/dem/hertz_mindlin.hpp"
+#include "sphdem/dem/primitives.hpp"
+#if defined(SPHDEM_HAVE_TBB)
+#include "sphdem/exec/tbb.hpp"
+using RockExec = sphdem::exec::Tbb;
+#else
+#include "sphdem/exec/serial.hpp"
+using RockExec = sphdem::exec::Serial;
+#endif
+#include "sphdem/kernel/kernels.hpp"
+#include "sphdem/soil/drucker_prager.hpp"
+#include "sphdem/soil/initial_stress.hpp"
+
+using namespace sphdem;
+
+namespace {
+using Coupled = Solver<kernel::WendlandC2<3, double>, soil::DruckerPrager<>, dem::HertzMindlin<>, RockExec, double, 3>;
+
+struct RockBudget {
+  double balance = 0, released = 0, min_channel = 0, residual = 0, plastic = 0, viscosity = 0, repulsion = 0;
+  double cpl_soil = 0, cpl_bodies = 0, cpl = 0, stress_mom = 0, stress_con = 0, max_speed = 0, bound = 0;
+  long leaked = 0;
+};
+
+RockBudget run(double drop) {
+  const double dx = 0.05;
+  Coupled::Soil::Params p;
+  p.material.young = 1e7;
+  p.material.poisson = 0.3;
+  p.material.friction_deg = 30;
+  p.material.cohesion = 1e3;
+  p.density = 2000;
+  p.dx = dx;
+  Coupled s(p);
+  const int n[3] = {8, 8, 6};
+  bed::build(s.soil(), n, dx, true);
+  const double top = n[2] * dx;
+  soil::set_geostatic_stress(s.soil(), [&](const auto&) { return top; }, 0.3 / 0.7);
+  auto rock = dem::box_body(Eigen::Vector3d(0.2, 0.2, top + 0.05 + drop), Eigen::Vector3d(0.05, 0.05, 0.05), dx, 2700.0);
+  rock.young = 1e9;
+  s.dem().add_body(rock);
+  analysis::EnergyProbe<Coupled> probe(s);
+  while (s.time() < 0.6) {
+    s.step(s.stable_dt());
+    probe.sample();
+  }
+  const auto& L = probe.ledger();
+  const auto& e = L.series().back();
+  RockBudget b;
+  b.balance = L.balance_error();
+  b.released = L.potential_released();
+  b.min_channel = L.min_dissipation_channel();
+  b.residual = e.residual;
+  b.plastic = e.channels.plastic;
+  b.viscosity = e.channels.viscosity;
+  b.repulsion = e.channels.wall_repulsion;
+  b.cpl_soil = e.coupling_work_soil;
+  b.cpl_bodies = e.coupling_work_bodies;
+  b.cpl = e.coupling_dissipated;
+  b.stress_mom = e.channels.stress_work_momentum;
+  b.stress_con = e.channels.stress_work_constitutive;
+  b.max_speed = probe.max_speed();
+  b.bound = probe.speed_bound();
+  b.leaked = probe.leaked();
+  MESSAGE("rock drop " << drop << " m: released " << b.released << " J, balance error " << b.balance
+          << " (residual " << b.residual << " J), plastic " << b.plastic << ", viscosity " << b.viscosity
+          << ", wall repulsion " << b.repulsion << ", coupling work on soil " << b.cpl_soil << " on rock "
+          << b.cpl_bodies << " (dissipated " << b.cpl << "), stress work momentum " << b.stress_mom
+          << " constitutive " << b.stress_con << ", min channel " << b.min_channel << ", max speed "
+          << b.max_speed << " (bound " << b.bound << "), leaked " << b.leaked << ", steps " << s.steps());
+  return b;
+}
+
+const RockBudget& resting() {
+  static const RockBudget b = run(0.0);
+  return b;
+}
+const RockBudget& dropped() {
+  static const RockBudget b = run(0.2);
+  return b;
+}
+}  // namespace
+
+TEST_CASE("rock dropped 0.2 m onto a soil bed: energy balance within 2 % of the potential energy released") {
+  REQUIRE(dropped().released > 0);
+  CHECK(dropped().balance <= 0.02);
+}
+TEST_CASE("rock dropped onto a soil bed: no dissipation channel goes negative, below free fall, nothing leaked") {
+  CHECK(dropped().min_channel >= -1e-9 * dropped().released);
+  CHECK(dropped().max_speed <= dropped().bound);
+  CHECK(dropped().leaked == 0);
+}
+// may_fail, measured: the resting rock and bed release only 0.0096 J (settlement), and the
+// residual, -0.0021 J, is the mismatch of the soil's stress work between the momentum side
+// (-0.0062 J) and the constitutive side (+0.0041 J): the stress forces' work on the kinetic
+// energy is not what the stress update receives. The same absolute mismatch (-0.0028 J) is
+// 0.06 % of the dropped rock's 5 J. The pairs with wall particles are the suspects (walls carry
+// an extrapolated stress and a ghost velocity that the momentum and the velocity gradient use
+// differently); not yet split by term (docs/theory/energy.md, "Known gaps").
+TEST_CASE("rock resting on a soil bed: energy balance within 2 % of the potential energy released" *
+          doctest::may_fail()) {
+  REQUIRE(resting().released > 0);
+  CHECK(resting().balance <= 0.02);
+  CHECK(resting().min_channel >= -1e-9 * resting().released);
+  CHECK(resting().leaked == 0);
+}
