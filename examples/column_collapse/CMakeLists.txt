@@ -8,7 +8,7 @@ if(COMMAND sphdem_add_smoke_test)
   sphdem_add_smoke_test(NAME column_collapse DRIVER column_collapse
     ARGS --set resolution.dx=0.01 --set time.end=0.05 --set time.frames=2
     KEYS runout_m deposit_front_m final_height_m particles steps simulated_s wall_s backend scalar
-    FILES summary.json time_series.csv profile.csv soil.pvd walls.pvd)
+    FILES summary.json energy.csv time_series.csv profile.csv soil.pvd walls.pvd)
   sphdem_add_smoke_test(NAME column_collapse_regularised DRIVER column_collapse
     ARGS --set resolution.dx=0.01 --set time.end=0.05 --set time.frames=1
          --set material.softening=regularised --set material.friction_residual_deg=15 --set material.eta_phi=20

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "../common/energy_summary.hpp"
 #include "sphdem/exec/tbb.hpp"
 #include "sphdem/io/csv.hpp"
 #include "sphdem/io/driver.hpp"
@@ -212,7 +213,8 @@ std::vector<double> series_row(S& s, const Inputs& in, const Points& x0) {
 
 /// The time loop: rows every t_end / 200, frames every t_end / frames; returns its wall time.
 template <class S, class F, class Points>
-double time_loop(S& s, const Inputs& in, F& frames, sphdem::io::CsvWriter& csv, const Points& x0) {
+double time_loop(S& s, const Inputs& in, F& frames, sphdem::io::CsvWriter& csv, const Points& x0,
+                 energy_report::Watch<S>& energy) {
   constexpr int Dim = S::dim;
   sphdem::io::Progress progress(in.t_end, "column_collapse");
   frames.write();
@@ -221,6 +223,7 @@ double time_loop(S& s, const Inputs& in, F& frames, sphdem::io::CsvWriter& csv, 
   const auto t_wall0 = std::chrono::steady_clock::now();
   while (double(s.time()) < in.t_end * (1 - 1e-9)) {
     s.step(s.stable_dt());
+    energy.sample();
     if (double(s.time()) >= next_row) {
       csv.row(series_row<S, Dim>(s, in, x0));
       next_row += in.t_end / 200;
@@ -291,9 +294,11 @@ int simulate(const Inputs& in, sphdem::io::Scene& scene, std::chrono::steady_clo
   Frames<S, Model, Dim> frames(out, s, x0);
   io::CsvWriter csv(scene.path("time_series.csv"),
                     {"t", "runout_m", "height_m", "kinetic_J", "vmax_m_s", "dt_s", "failure_angle_deg"});
-  const double run_s = time_loop(s, in, frames, csv, x0);
+  energy_report::Watch<S> energy(s, scene.path("energy.csv"), in.t_end);
+  const double run_s = time_loop(s, in, frames, csv, x0, energy);
   io::Summary sum(scene);
   report<Kernel>(sum, scene.path("profile.csv"), s, in, x0, run_s, t_start);
+  energy_report::write_keys(sum, energy.finish());
   sum.write();
   io::run_plot_script(std::string(SPHDEM_EXAMPLE_DIR) + "/plot_profile.py", scene.out_dir(), {out});
   return 0;

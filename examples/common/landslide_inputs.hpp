@@ -6,6 +6,7 @@
 #include <string>
 
 #include "backend.hpp"
+#include "energy_summary.hpp"
 #include "landslide_types.hpp"
 #include "sphdem/io/scene.hpp"
 #include "sphdem/io/summary.hpp"
@@ -92,6 +93,7 @@ inline void write_run_keys(io::Summary& summary, const RunStats& r) {
   summary["scalar"] = "double";
   summary["wall_s"] = r.loop_wall_s;
   summary["particle_steps_per_s"] = r.loop_wall_s > 0 ? static_cast<double>(r.particles) * r.steps / r.loop_wall_s : 0.0;
+  energy_report::write_keys(summary, r.energy);
 }
 
 }  // namespace landslide

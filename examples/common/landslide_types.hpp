@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "energy_report.hpp"
 #include "sphdem/coupling/solver.hpp"
 #include "sphdem/dem/hertz_mindlin.hpp"
 #include "sphdem/kernel/kernels.hpp"
@@ -64,6 +65,7 @@ struct RunStats {
   double dem_substep_s = 0, simulated_s = 0;
   double loop_wall_s = 0;  ///< wall time of the time loop (settling left out)
   std::string backend;
+  energy_report::Numbers energy;  ///< the time loop's energy budget
 };
 
 }  // namespace landslide

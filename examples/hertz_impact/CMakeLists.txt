@@ -8,5 +8,5 @@ if(COMMAND sphdem_add_smoke_test)
   sphdem_add_smoke_test(NAME hertz_impact DRIVER hertz_impact
     ARGS --set contact.damping=kuwabara_kono --set impact.speed=2.0
     KEYS contact_time_s max_overlap_m max_force_n restitution particles steps simulated_s wall_s
-    FILES summary.json contact.csv)
+    FILES summary.json energy.csv contact.csv)
 endif()

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <string>
 
+#include "../common/energy_summary.hpp"
 #include "sphdem/dem/hertz_mindlin.hpp"
 #include "sphdem/dem/primitives.hpp"
 #include "sphdem/dem/rigid_body_system.hpp"
@@ -42,11 +43,12 @@ struct Observed {
 
 template <class Law>
 Observed simulate(const sphdem::dem::BodySpec& spec, const sphdem::dem::ContactSettings& cs, double v0, double dt,
-                  sphdem::io::CsvWriter& csv) {
+                  sphdem::io::CsvWriter& csv, const std::string& energy_csv, energy_report::Numbers& energy) {
   using namespace sphdem;
   dem::RigidBodySystem<Law, exec::Serial, double> sys(cs);
   sys.add_body(spec);
   sys.add_wall(dem::PlanarWall<double>::make(Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitZ()));
+  energy_report::BodyWatch<decltype(sys)> watch(sys, Eigen::Vector3d::Zero(), 0.0, energy_csv);
   const double r = spec.particle_radius;
   Observed o;
   o.dt = dt;
@@ -55,6 +57,7 @@ Observed simulate(const sphdem::dem::BodySpec& spec, const sphdem::dem::ContactS
   const long max_steps = 1000000;
   while (t_out < 0 && o.steps < max_steps) {
     sys.step(dt);
+    watch.sample();
     ++o.steps;
     const auto b = sys.bodies_host()[0];
     const double d = r - b.x.z(), t = sys.time();
@@ -73,6 +76,7 @@ Observed simulate(const sphdem::dem::BodySpec& spec, const sphdem::dem::ContactS
   if (t_out < 0) throw std::runtime_error("the sphere did not leave the wall within " + std::to_string(max_steps) + " steps");
   o.contact_time = t_out - t_in;
   o.t = sys.time();
+  energy = watch.finish();
   return o;
 }
 
@@ -138,17 +142,19 @@ int run(int argc, char** argv) {
   io::Summary sum(scene);
   io::CsvWriter csv(scene.path("contact.csv"), {"t_s", "overlap_m", "force_n", "vz_m_s"});
   Observed o;
+  energy_report::Numbers energy;
   double coefficient = 0;
   if (damping == "tsuji") {
     using Law = dem::HertzMindlin<dem::damping::Tsuji>;
     coefficient = Law::make_params<double>(cs).coefficient;
-    o = simulate<Law>(spec, cs, v0, dt, csv);
+    o = simulate<Law>(spec, cs, v0, dt, csv, scene.path("energy.csv"), energy);
   } else {
     using Law = dem::HertzMindlin<dem::damping::KuwabaraKono>;
     coefficient = Law::make_params<double>(cs).coefficient;
-    o = simulate<Law>(spec, cs, v0, dt, csv);
+    o = simulate<Law>(spec, cs, v0, dt, csv, scene.path("energy.csv"), energy);
   }
   report(sum, o, h, spec.mass, coefficient);
+  energy_report::write_keys(sum, energy);
   sum.write();
   std::printf("hertz_impact (%s): t_c %.5g s (elastic Hertz %.5g), delta_max %.5g m (%.5g), F_max %.5g N (%.5g), e %.5f\n",
               damping.c_str(), o.contact_time, tc, o.max_overlap, dmax, o.max_force, fmax, o.restitution);

@@ -10,5 +10,5 @@ if(COMMAND sphdem_add_smoke_test)
   sphdem_add_smoke_test(NAME rock_impact DRIVER rock_impact
     ARGS --set resolution.dx=0.1 --set rocks.count=1 --set rocks.radius=0.1 --set soil.height=0.3 --set time.end=0.05 --set time.frames=2
     KEYS peak_impact_force_n peak_impact_time_s particles steps simulated_s wall_s
-    FILES summary.json impact_force.csv soil.pvd dem_particles.pvd bodies.pvd boundary.pvd)
+    FILES summary.json energy.csv impact_force.csv soil.pvd dem_particles.pvd bodies.pvd boundary.pvd)
 endif()

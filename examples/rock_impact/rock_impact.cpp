@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "../common/energy_summary.hpp"
 #include "sphdem/analysis/impact_recorder.hpp"
 #include "sphdem/coupling/solver.hpp"
 #include "sphdem/dem/hertz_mindlin.hpp"
@@ -359,7 +360,7 @@ class Frames {
 /// into impact_force.csv. Returns (DEM steps, peak soil speed).
 template <class S, class Recorder>
 std::pair<long, double> time_loop(S& s, const Inputs& in, Frames<S>& frames, Recorder& recorder,
-                                  sphdem::io::CsvWriter& force_csv) {
+                                  sphdem::io::CsvWriter& force_csv, energy_report::Watch<S>& energy) {
   sphdem::io::Progress progress(in.t_end, "rock_impact");
   const double frame_dt = in.t_end / std::max(1, in.frames);
   double next_frame = 0, vmax_soil = 0;
@@ -376,6 +377,7 @@ std::pair<long, double> time_loop(S& s, const Inputs& in, Frames<S>& frames, Rec
       recorder.sample(d.time());
       recorder.for_each_new(force_rows, [&](const std::vector<double>& h) { force_csv.row(h); });
     });
+    energy.sample();
     const auto v = Exec::to_host(s.soil().v());
     for (const auto& vi : v) vmax_soil = std::max(vmax_soil, vi.norm());
     if (!std::isfinite(vmax_soil)) throw std::runtime_error("soil velocity is not finite at t = " + std::to_string(s.time()));
@@ -449,8 +451,10 @@ int simulate(const Inputs& in, sphdem::io::Scene& scene) {
   io::CsvWriter force_csv(scene.path("impact_force.csv"), {"t", "body", "fx", "fy", "fz", "f"});
   io::Summary sum(scene);
   const V3 house0 = s.dem().bodies_host()[house_id].x.template cast<double>();
-  const auto [dem_steps, vmax_soil] = time_loop(s, in, frames, recorder, force_csv);
+  energy_report::Watch<Coupled> energy(s, scene.path("energy.csv"), in.t_end);
+  const auto [dem_steps, vmax_soil] = time_loop(s, in, frames, recorder, force_csv, energy);
   report(sum, s, recorder, house_id, house0, rocks.center.size(), dem_steps, vmax_soil);
+  energy_report::write_keys(sum, energy.finish());
   sum.write();
   io::run_plot_script(std::string(SPHDEM_EXAMPLE_DIR) + "/plot_impact_force.py", scene.out_dir(), {out});
   return 0;

@@ -109,12 +109,17 @@ Result simulate(const Model& m, const RunSettings& s, const Checkpoint& checkpoi
   io::ParticleFrames<S> out(s.out_dir);
   out.write(sim, 0.0);
   Observers<S> obs(sim, m, s, z_floor, bodies0[m.house_id].x.template cast<double>());
+  energy_report::Watch<S> energy(sim, (std::filesystem::path(s.out_dir) / "energy.csv").string(), s.t_end);
   double wall = 0;
   const long steps = run_loop(
-      sim, out, "slope_house", s.t_end, s.frames, [&](double t, long step) { return obs.on_step(t, step); }, checkpoint,
+      sim, out, "slope_house", s.t_end, s.frames, [&](double t, long step) {
+        energy.sample();
+        return obs.on_step(t, step);
+      }, checkpoint,
       wall);
   Result r = obs.finish();
   r.stats = run_stats(sim, steps, settle_steps, s.t_end, wall);
+  r.stats.energy = energy.finish();
   return r;
 }
 

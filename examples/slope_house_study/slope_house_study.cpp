@@ -195,6 +195,10 @@ class PeakTables {
   void collect(const fs::path& dir, double c, int s, ContentRuns& r) {
     std::ifstream in(dir / "summary.json");
     const auto j = nlohmann::json::parse(in);
+    // Each run's energy budget (slope_house writes it under "energy").
+    const auto e = j.value("energy", nlohmann::json::object());
+    for (const char* k : {"energy_balance_error", "max_speed_mps", "speed_bound_mps", "leaked_particles"})
+      energy_[dir.filename().string()][k] = e.value(k, nlohmann::json(nullptr));
     const double peak = j.value("peak_impact_force_n", 0.0);
     r.values.push_back(peak);
     raw_.row({c, double(s), peak, j.value("peak_impact_time_s", 0.0), j.value("rock_content_achieved", 0.0)});
@@ -209,10 +213,12 @@ class PeakTables {
     table_.flush();
   }
   void close() { table_.close(); }
+  const nlohmann::json& energy() const { return energy_; }
 
  private:
   sphdem::io::CsvWriter raw_;
   std::ofstream table_;
+  nlohmann::json energy_ = nlohmann::json::object();
 };
 
 int run(int argc, char** argv) {
@@ -248,6 +254,7 @@ int run(int argc, char** argv) {
   }
   tables.close();
   summary["per_content"] = per_content;
+  summary["energy_per_run"] = tables.energy();
   summary["runs"] = done;
   summary["failed_runs"] = failed;
   summary["missing_runs"] = missing;

@@ -11,7 +11,7 @@ if(TARGET sphdem::io AND TARGET sphdem::tbb)
            --set rocks.content=0.05 --set slide.thickness=90
       KEYS runout_m max_speed_mps gate_house_peak_impact_force_n gate_house_peak_over_weight
            camp_peak_impact_force_n mixing_plant_peak_impact_force_n particles steps simulated_s wall_s
-      FILES summary.json soil.pvd dem.pvd impact_force.csv time_series.csv deposit.csv)
+      FILES summary.json energy.csv soil.pvd dem.pvd impact_force.csv time_series.csv deposit.csv)
   endif()
 endif()
 # The same driver on exec::Cuda, built where nvcc is found; runs on the GPU machine.

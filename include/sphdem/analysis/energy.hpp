@@ -89,6 +89,7 @@ class EnergyLedger {
     if (!started_) {
       e0_ = s.energy;
       v0_ = soil.potential + bodies.potential;
+      k0_ = soil.kinetic + bodies.kinetic;
       started_ = true;
     }
     s.residual = s.energy + s.dissipated - e0_ - s.external_work;
@@ -117,10 +118,13 @@ class EnergyLedger {
   double potential_released() const { return released_; }
   /// Largest |E + D - E(0) - W_ext| so far [J].
   double max_residual() const { return max_residual_; }
-  /// max |E + D - E(0) - W_ext| / (largest potential energy released); NaN until some
-  /// potential energy has been released (a scene that falls nowhere has no scale).
+  /// The energy the balance is measured against: the largest potential energy released, or
+  /// the initial kinetic energy where that is larger (a body thrown at a wall without gravity).
+  double energy_scale() const { return std::max(released_, k0_); }
+  /// max |E + D - E(0) - W_ext| / energy_scale(); NaN while the scale is 0.
   double balance_error() const {
-    return released_ > 0 ? max_residual_ / released_ : std::numeric_limits<double>::quiet_NaN();
+    const double s = energy_scale();
+    return s > 0 ? max_residual_ / s : std::numeric_limits<double>::quiet_NaN();
   }
   /// The most negative value any dissipation channel took (>= 0 when none went negative).
   double min_dissipation_channel() const { return min_channel_; }
@@ -164,7 +168,7 @@ class EnergyLedger {
   bool started_ = false, last_kept_ = true;
   soil::SoilEnergyChannels ch0_;
   DemContactChannels dem0_;
-  double cb0_ = 0, w0_ = 0, e0_ = 0, v0_ = 0;
+  double cb0_ = 0, w0_ = 0, e0_ = 0, v0_ = 0, k0_ = 0;
   double max_residual_ = 0, released_ = 0, min_channel_ = 0;
   std::vector<EnergySample> series_;
   EnergySample last_;
@@ -329,12 +333,13 @@ class EnergyProbe {
       for (const auto& b : sim_.dem().bodies_host())
         if (!b.fixed) top_ = std::max(top_, double(b.x[2]));
     walls_ = WallColumns<Dim>(walls, double(soil.dx()));
+    t0_ = double(soil.time());
     sample();
   }
 
   void sample() {
     auto& soil = detail::soil_of(sim_);
-    const double t = double(soil.time());
+    const double t = double(soil.time()) - t0_;
     double vmax = double(soil.max_speed());
     if constexpr (coupled) {
       auto& dem = sim_.dem();
@@ -377,7 +382,7 @@ class EnergyProbe {
   Sim& sim_;
   EnergyLedger ledger_;
   Eigen::Vector3d g_ = Eigen::Vector3d::Zero();
-  double top_ = 0, max_speed_ = 0;
+  double top_ = 0, max_speed_ = 0, t0_ = 0;
   WallColumns<Dim> walls_;
 };
 
