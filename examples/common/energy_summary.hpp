@@ -34,7 +34,10 @@ inline void write_keys(sphdem::io::Summary& sum, const Numbers& n) {
                       {"contact_damping_j", n.last.dem.damping_dissipated},
                       {"contact_friction_j", n.last.dem.friction_dissipated},
                       {"stress_work_momentum_j", c.stress_work_momentum},
-                      {"stress_work_constitutive_j", c.stress_work_constitutive}};
+                      {"stress_work_constitutive_j", c.stress_work_constitutive},
+                      {"stress_work_momentum_walls_j", c.stress_work_momentum_walls},
+                      {"stress_work_constitutive_walls_j", c.stress_work_constitutive_walls},
+                      {"gravity_work_j", c.gravity_work}};
   sum["energy"] = e;
   for (const char* k : {"energy_balance_error", "max_speed_mps", "speed_bound_mps", "leaked_particles"})
     if (!sum.data().contains(k)) sum[k] = e[k];

@@ -65,7 +65,9 @@ CollapseBudget run_collapse() {
   b.leaked = probe.leaked();
   MESSAGE("collapse dx 10 mm: released " << b.released << " J/m, balance error " << b.balance << ", plastic "
           << b.plastic << ", viscosity " << b.viscosity << ", wall repulsion " << b.repulsion
-          << ", stress work momentum " << b.stress_mom << " constitutive " << b.stress_con << ", min channel "
+          << ", stress work momentum " << b.stress_mom << " constitutive " << b.stress_con << " (wall pairs: "
+          << last.channels.stress_work_momentum_walls << ", " << last.channels.stress_work_constitutive_walls
+          << "), gravity work " << last.channels.gravity_work << ", min channel "
           << b.min_channel << ", residual " << last.residual << ", max speed " << b.max_speed << " (bound "
           << b.bound << "), leaked " << b.leaked << ", steps " << s.steps());
   return b;

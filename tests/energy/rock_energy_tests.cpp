@@ -78,7 +78,8 @@ RockBudget run(double drop) {
           << " (residual " << b.residual << " J), plastic " << b.plastic << ", viscosity " << b.viscosity
           << ", wall repulsion " << b.repulsion << ", coupling work on soil " << b.cpl_soil << " on rock "
           << b.cpl_bodies << " (dissipated " << b.cpl << "), stress work momentum " << b.stress_mom
-          << " constitutive " << b.stress_con << ", min channel " << b.min_channel << ", max speed "
+          << " constitutive " << b.stress_con << " (wall pairs: " << e.channels.stress_work_momentum_walls << ", "
+          << e.channels.stress_work_constitutive_walls << "), min channel " << b.min_channel << ", max speed "
           << b.max_speed << " (bound " << b.bound << "), leaked " << b.leaked << ", steps " << s.steps());
   return b;
 }
@@ -104,11 +105,13 @@ TEST_CASE("rock dropped onto a soil bed: no dissipation channel goes negative, b
 }
 // may_fail, measured: the resting rock and bed release only 0.0096 J (settlement), and the
 // residual, -0.0021 J, is the mismatch of the soil's stress work between the momentum side
-// (-0.0062 J) and the constitutive side (+0.0041 J): the stress forces' work on the kinetic
-// energy is not what the stress update receives. The same absolute mismatch (-0.0028 J) is
-// 0.06 % of the dropped rock's 5 J. The pairs with wall particles are the suspects (walls carry
-// an extrapolated stress and a ghost velocity that the momentum and the velocity gradient use
-// differently); not yet split by term (docs/theory/energy.md, "Known gaps").
+// (-0.0062 J) and the constitutive side (+0.0041 J). Split by pair type, the soil-soil pairs
+// match to 1e-6 J; the whole mismatch is in the pairs with wall particles: momentum +0.0021 J
+// against constitutive -0.0042 J. The walls' extrapolated stress (with its gravity correction)
+// and their ghost velocity enter the momentum and the velocity gradient differently, so the
+// fixed walls do work on the soil. The same wall mismatch (-0.0029 J) is 0.06 % of the
+// dropped rock's 5 J, so the budget itself closes; the wall treatment is what is not
+// energy-consistent (docs/theory/energy.md, "Known gaps").
 TEST_CASE("rock resting on a soil bed: energy balance within 2 % of the potential energy released" *
           doctest::may_fail()) {
   REQUIRE(resting().released > 0);

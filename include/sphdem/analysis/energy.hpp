@@ -136,7 +136,8 @@ class EnergyLedger {
             "contact_elastic_J", "plastic_J", "viscosity_J", "wall_repulsion_J", "damping_J",
             "artificial_stress_J", "momentum_options_J", "xsph_J", "contact_damping_J", "contact_friction_J",
             "coupling_work_soil_J", "coupling_work_bodies_J", "coupling_dissipated_J", "stress_work_momentum_J",
-            "stress_work_constitutive_J", "gravity_work_J", "energy_J", "dissipated_J", "external_work_J",
+            "stress_work_constitutive_J", "stress_work_momentum_walls_J", "stress_work_constitutive_walls_J",
+            "gravity_work_J", "energy_J", "dissipated_J", "external_work_J",
             "residual_J"};
   }
   static std::vector<double> csv_row(const EnergySample& s) {
@@ -144,7 +145,8 @@ class EnergyLedger {
     return {s.t, s.soil.kinetic, s.soil.potential, s.soil.elastic, s.bodies.kinetic, s.bodies.potential,
             s.dem.elastic, c.plastic, c.viscosity, c.wall_repulsion, c.damping, c.artificial_stress,
             c.momentum_options, c.xsph, s.dem.damping_dissipated, s.dem.friction_dissipated, s.coupling_work_soil,
-            s.coupling_work_bodies, s.coupling_dissipated, c.stress_work_momentum, c.stress_work_constitutive, c.gravity_work, s.energy,
+            s.coupling_work_bodies, s.coupling_dissipated, c.stress_work_momentum, c.stress_work_constitutive, c.stress_work_momentum_walls,
+            c.stress_work_constitutive_walls, c.gravity_work, s.energy,
             s.dissipated, s.external_work, s.residual};
   }
 
@@ -160,6 +162,8 @@ class EnergyLedger {
     a.external_work -= b.external_work;
     a.stress_work_momentum -= b.stress_work_momentum;
     a.stress_work_constitutive -= b.stress_work_constitutive;
+    a.stress_work_momentum_walls -= b.stress_work_momentum_walls;
+    a.stress_work_constitutive_walls -= b.stress_work_constitutive_walls;
     a.gravity_work -= b.gravity_work;
     return a;
   }

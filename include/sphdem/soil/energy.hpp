@@ -25,6 +25,10 @@ struct SoilEnergyChannels {
   /// whose stress work is consistent.
   double stress_work_momentum = 0;
   double stress_work_constitutive = 0;
+  /// The parts of the two above from the pairs with wall particles (the momentum from the
+  /// walls' extrapolated stress; the velocity gradient from their ghost velocities).
+  double stress_work_momentum_walls = 0;
+  double stress_work_constitutive_walls = 0;
   double gravity_work = 0;  ///< work of gravity on the kinetic energy (integrator check)
 
   /// Sum of the dissipation channels.
@@ -45,17 +49,19 @@ namespace detail {
 template <class Real, int Dim>
 struct MomentumSplit {
   Vec<Real, Dim> viscosity, repulsion, art_stress, options;
+  Vec<Real, Dim> wall_stress;  ///< the stress term of the pairs with wall particles
 };
 /// Per-particle work of the last stress update: stress power V sigma : D dt and the part of
 /// it not stored as elastic energy.
 template <class Real>
 struct StressWork {
   Real stress = 0, plastic = 0;
+  Real stress_walls = 0;  ///< the part of `stress` from the wall pairs of the velocity gradient
 };
 /// Sums of a step's momentum work, reduced over the soil particles.
 struct MomentumWorkSums {
   double gravity = 0, viscosity = 0, repulsion = 0, art_stress = 0, options = 0, damping = 0, external = 0,
-         stress = 0, xsph = 0;
+         stress = 0, xsph = 0, stress_walls = 0;
   SPHDEM_INLINE MomentumWorkSums operator+(const MomentumWorkSums& o) const {
     MomentumWorkSums r;
     r.gravity = gravity + o.gravity;
@@ -67,6 +73,7 @@ struct MomentumWorkSums {
     r.external = external + o.external;
     r.stress = stress + o.stress;
     r.xsph = xsph + o.xsph;
+    r.stress_walls = stress_walls + o.stress_walls;
     return r;
   }
 };

@@ -123,7 +123,7 @@ struct MomentumPass {
     Real mmax = 0;
     const bool track = split != nullptr;
     // The budget's copies: recomputed beside acc so acc's arithmetic is unchanged.
-    Point av = Point::Zero(), ar = Point::Zero(), aa = Point::Zero(), ao = Point::Zero();
+    Point av = Point::Zero(), ar = Point::Zero(), aa = Point::Zero(), ao = Point::Zero(), aw = Point::Zero();
     pairs.for_each(i, ri.x, [&](const auto& g) {
       const Record<Real, Dim>& rj = rec[g.j];
       const MomentumPair<Real, Dim> p{ri, rj, g, (ri.v - rj.v).dot(g.xij)};
@@ -145,11 +145,12 @@ struct MomentumPass {
         aa.noalias() += rj.m * (Ta * g.gw);
         WallRepulsion::accelerate(repulsion, p, rj.kind != kSoil, ar);
         (option::detail::add_momentum<Options>(p, ao), ...);
+        if (rj.kind != kSoil) StressMomentum::accelerate(p, StressMomentum::pair_tensor(p), aw);
       }
     });
     accel[i] = acc + g;
     mu_max[i] = mmax;
-    if (track) split[i] = MomentumSplit<Real, Dim>{av, ar, aa, ao};
+    if (track) split[i] = MomentumSplit<Real, Dim>{av, ar, aa, ao, aw};
   }
 };
 
@@ -213,6 +214,8 @@ struct StressPass {
     const Real rhoi = rec[i].rho;  // rho at t_n: neighbors read rec, not rho
     Tensor L = Tensor::Zero();
     Tensor M = Tensor::Zero();  // kernel-gradient moment (Correction)
+    Tensor Lw = Tensor::Zero();  // the wall pairs' part of L (energy budget)
+    const bool track = work != nullptr;
     Real drho = 0;
     Point xs = Point::Zero();
     pairs.for_each(i, xi, [&](const auto& g) {
@@ -222,6 +225,7 @@ struct StressPass {
       // Continuity with the wall's own (zero) velocity; the gradient with the ghost velocity.
       Continuity::add(drho, rj.m, soil_j ? vij : vi, g.gw);
       VelocityGradient::add(L, rj.vol, vij, g.gw);
+      if (track && !soil_j) VelocityGradient::add(Lw, rj.vol, vij, g.gw);
       if constexpr (Correction) GradientCorrection::add_moment(M, rj.vol, g.xij, g.gw);
       if constexpr (Diffusion)
         if (soil_j) DensityDiffusion::add(diffusion, drho, rhoi, rj.rho, g.fw, rj.vol);
@@ -231,27 +235,30 @@ struct StressPass {
     term(i, xi, vi, L, drho);
     if constexpr (Xsph) xsph[i] = xsph_eps * xs;
     rho[i] = rhoi + dt * drho;
+    if constexpr (Correction) GradientCorrection::correct(Lw, M);
     if constexpr (Correction) GradientCorrection::correct(L, M);
     PointState<Real> st{stress[i], Real(0), rho0 / rho[i], dx};
     if constexpr (Model::needs_plastic_strain) st.kappa = kappa[i];
     const Stress<Real> L3 = embed3<Real, Dim>(L);
     Model::update(material, st, L3, dt);
     if constexpr (Model::needs_plastic_strain) kappa[i] = st.kappa;
-    if (work) work[i] = stress_work(stress[i], st.stress, L3, rec[i].vol, rec[i].m / rho[i]);
+    if (track) work[i] = stress_work(stress[i], st.stress, L3, embed3<Real, Dim>(Lw), rec[i].vol, rec[i].m / rho[i]);
     stress[i] = st.stress;
   }
 
   /// Stress power over the step with the mid-step stress and volume (exact for the elastic
   /// part of a Hooke update, docs/theory/energy.md) and its part not stored elastically.
   SPHDEM_INLINE StressWork<Real> stress_work(const Stress<Real>& s0, const Stress<Real>& s1, const Stress<Real>& L3,
-                                             Real vol0, Real vol1) const {
+                                             const Stress<Real>& Lw, Real vol0, Real vol1) const {
     const Stress<Real> D = Real(0.5) * (L3 + L3.transpose());
+    const Stress<Real> Dw = Real(0.5) * (Lw + Lw.transpose());
     const Real p = Real(0.25) * (vol0 + vol1) * (s0 + s1).cwiseProduct(D).sum() * dt;
     const Real e0 = vol0 * elastic_energy_density<Model, Real>(material, s0);
     const Real e1 = vol1 * elastic_energy_density<Model, Real>(material, s1);
     StressWork<Real> w;
     w.stress = p;
     w.plastic = p - (e1 - e0);
+    w.stress_walls = Real(0.25) * (vol0 + vol1) * (s0 + s1).cwiseProduct(Dw).sum() * dt;
     return w;
   }
 };
@@ -302,6 +309,7 @@ MomentumWorkSums momentum_work(Index n, const int* kind, const Real* mass, const
     const Point as = accel_internal[i] - g - sp.viscosity - sp.repulsion - sp.art_stress - sp.options;
     s.stress = mdt * double(as.dot(vm));
     s.xsph = xsph ? mdt * double(g.dot(xsph[i])) : 0.0;
+    s.stress_walls = mdt * double(sp.wall_stress.dot(vm));
     return s;
   }, exec::Plus{});
 }
@@ -314,6 +322,7 @@ Sum3 stress_work_sums(Index n, const int* kind, const StressWork<Real>* w) {
     if (kind[i] != kSoil) return s;
     s.a = double(w[i].stress);
     s.b = double(w[i].plastic);
+    s.c = double(w[i].stress_walls);
     return s;
   }, exec::Plus{});
 }

@@ -281,19 +281,22 @@ class SoilSolver {
     energy_.external_work += w.external;
     energy_.stress_work_momentum += w.stress;
     energy_.xsph += w.xsph;
+    energy_.stress_work_momentum_walls += w.stress_walls;
   }
   /// The constitutive update's stress work and its dissipated part.
   void add_stress_work() {
     const auto w = detail::stress_work_sums<Exec, Real>(size(), Exec::ptr(kind_), Exec::ptr(work_));
     energy_.stress_work_constitutive += w.a;
     energy_.plastic += w.b;
+    energy_.stress_work_constitutive_walls += w.c;
   }
   void resize_energy(std::size_t n) {
     split_.resize(n);
     work_.resize(n);
     accel_internal_.resize(n);
     if (n == 0) return;
-    Exec::fill(split_, detail::MomentumSplit<Real, Dim>{Point::Zero(), Point::Zero(), Point::Zero(), Point::Zero()});
+    const Point z = Point::Zero();
+    Exec::fill(split_, detail::MomentumSplit<Real, Dim>{z, z, z, z, z});
     Exec::fill(work_, detail::StressWork<Real>{});
     Exec::fill(accel_internal_, Point(Point::Zero()));
   }
