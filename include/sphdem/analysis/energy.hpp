@@ -339,6 +339,7 @@ class EnergyProbe {
     walls_ = WallColumns<Dim>(walls, double(soil.dx()));
     t0_ = double(soil.time());
     sample();
+    v0_ = max_speed_;
   }
 
   void sample() {
@@ -363,10 +364,12 @@ class EnergyProbe {
   EnergyLedger& ledger() { return ledger_; }
   /// Fastest soil particle or body centre over the samples [m/s].
   double max_speed() const { return max_speed_; }
-  /// sqrt(2 g dz), dz from the highest initial soil particle or body centre to the lowest ground.
+  /// sqrt(v0^2 + 2 g dz): dz from the highest initial soil particle or body centre to the lowest
+  /// ground, v0 the fastest initial speed (0 for a scene released from rest).
   double speed_bound() const {
-    return walls_.empty() ? std::numeric_limits<double>::quiet_NaN()
-                          : analysis::speed_bound(g_.norm(), top_, walls_.lowest_ground());
+    if (walls_.empty()) return std::numeric_limits<double>::quiet_NaN();
+    const double vf = analysis::speed_bound(g_.norm(), top_, walls_.lowest_ground());
+    return std::sqrt(v0_ * v0_ + vf * vf);
   }
   /// Soil particles and free bodies (centres) that are now inside, under or beyond the walls.
   long leaked() const {
@@ -386,7 +389,7 @@ class EnergyProbe {
   Sim& sim_;
   EnergyLedger ledger_;
   Eigen::Vector3d g_ = Eigen::Vector3d::Zero();
-  double top_ = 0, max_speed_ = 0, t0_ = 0;
+  double top_ = 0, max_speed_ = 0, t0_ = 0, v0_ = 0;
   WallColumns<Dim> walls_;
 };
 
