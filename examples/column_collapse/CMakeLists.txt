@@ -9,7 +9,7 @@ if(COMMAND sphdem_add_smoke_test)
   sphdem_add_smoke_test(NAME column_collapse DRIVER column_collapse
     ARGS --set resolution.dx=0.01 --set time.end=0.05 --set time.frames=2
     KEYS runout_m deposit_front_m final_height_m particles steps simulated_s wall_s backend scalar
-    FILES summary.json time_series.csv profile.csv soil.pvd walls.pvd)
+    FILES summary.json energy.csv time_series.csv profile.csv soil.pvd walls.pvd)
   sphdem_add_smoke_test(NAME column_collapse_bui2008 DRIVER column_collapse
     ARGS --scene ${CMAKE_CURRENT_SOURCE_DIR}/bui2008_a05.toml --set resolution.dx=0.01 --set time.end=0.05 --set time.frames=1
     KEYS final_height_m front_2cm_m front_1cm_m surface_error_pd max_surface_deviation_m toe_m final_max_speed_mps experiment material_set

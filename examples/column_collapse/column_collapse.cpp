@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "../common/energy_summary.hpp"
 #include "sphdem/analysis/column_observables.hpp"
 #include "sphdem/exec/tbb.hpp"
 #include "sphdem/io/checkpoint.hpp"
@@ -236,7 +237,7 @@ std::vector<double> series_row(S& s, const Inputs& in, const Points& x0) {
 /// returns its wall time.
 template <class S, class F, class Points>
 double time_loop(S& s, const Inputs& in, F& frames, sphdem::io::CsvWriter& csv, const Points& x0,
-                 sphdem::io::RunCheckpoint& ck) {
+                 sphdem::io::RunCheckpoint& ck, energy_report::Watch<S>& energy) {
   constexpr int Dim = S::dim;
   sphdem::io::Progress progress(in.t_end, "column_collapse");
   const double frame_dt = in.t_end / std::max(1, in.frames);
@@ -246,12 +247,14 @@ double time_loop(S& s, const Inputs& in, F& frames, sphdem::io::CsvWriter& csv, 
     frames.checkpoint(ar);
     ar.value("loop.next_frame", next_frame);
     ar.value("loop.next_row", next_row);
+    energy.probe().checkpoint(ar);
   };
   if (ck.restarting()) ck.restore(state);
   else frames.write();
   const auto t_wall0 = std::chrono::steady_clock::now();
   while (double(s.time()) < in.t_end * (1 - 1e-9)) {
     s.step(s.stable_dt());
+    energy.sample();
     if (double(s.time()) >= next_row) {
       csv.row(series_row<S, Dim>(s, in, x0));
       next_row += in.t_end / 200;
@@ -397,9 +400,11 @@ int simulate(const Inputs& in, sphdem::io::Scene& scene, std::chrono::steady_clo
   const auto csv = ck.csv("time_series", scene.path("time_series.csv"),
                           {"t", "runout_m", "height_m", "kinetic_J", "vmax_m_s", "dt_s", "failure_angle_deg",
                            "failure_foot_m"});
-  const double run_s = time_loop(s, in, frames, *csv, x0, ck);
+  energy_report::Watch<S> energy(s, scene.path("energy.csv"), in.t_end);
+  const double run_s = time_loop(s, in, frames, *csv, x0, ck, energy);
   io::Summary sum(scene);
   report<Kernel>(sum, scene.path("profile.csv"), s, in, x0, run_s, t_start);
+  energy_report::write_keys(sum, energy.finish());
   sum.write();
   ck.finished();
   io::run_plot_script(std::string(SPHDEM_EXAMPLE_DIR) + "/plot_profile.py", scene.out_dir(), {out});
