@@ -34,12 +34,11 @@ inline SoilParams soil_params(const io::Scene& s, const SoilDefaults& d, double 
   return p;
 }
 
-inline dem::ContactSettings contact_settings(const io::Scene& s) {
-  dem::ContactSettings c;
-  c.restitution = s.get<double>("contact.restitution", 0.5);
-  c.friction = s.get<double>("contact.friction", 0.35);
-  c.validate();
-  return c;
+/// The contact law's Params from contact.restitution and contact.friction.
+inline Contact::Params<Real> contact_settings(const io::Scene& s) {
+  const double restitution = s.get<double>("contact.restitution", 0.5);
+  const double friction = s.get<double>("contact.friction", 0.35);
+  return Contact::make_params<Real>(restitution, Contact::friction_type::make_params<Real>(friction));
 }
 
 inline CouplingChoice coupling_settings(const io::Scene& s, bool soil_gradient_default) {

@@ -49,7 +49,7 @@ struct CouplingChoice {
 /// The run settings every study shares.
 struct RunSettings {
   SoilParams soil;
-  dem::ContactSettings contact;
+  Contact::Params<Real> contact = Contact::make_params<Real>();
   CouplingChoice coupling;
   double t_end = 0, t_settle = 0, settle_xi = 0;
   int frames = 1;

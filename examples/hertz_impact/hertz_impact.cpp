@@ -41,10 +41,12 @@ struct Observed {
 };
 
 template <class Law>
-Observed simulate(const sphdem::dem::BodySpec& spec, const sphdem::dem::ContactSettings& cs, double v0, double dt,
+Observed simulate(const sphdem::dem::BodySpec& spec, double restitution, double reference_speed, double v0, double dt,
                   sphdem::io::CsvWriter& csv) {
   using namespace sphdem;
-  dem::RigidBodySystem<Law, exec::Serial, double> sys(cs);
+  using Friction = typename Law::friction_type;
+  dem::RigidBodySystem<Law, exec::Serial, double> sys(
+      Law::template make_params<double>(restitution, Friction::template make_params<double>(0.0), reference_speed));
   sys.add_body(spec);
   sys.add_wall(dem::PlanarWall<double>::make(Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitZ()));
   const double r = spec.particle_radius;
@@ -114,10 +116,8 @@ int run(int argc, char** argv) {
   const double young = scene.get<double>("sphere.young", 50e9);
   const double poisson = scene.get<double>("sphere.poisson", 0.25);
   const double v0 = scene.get<double>("impact.speed", 1.0);
-  dem::ContactSettings cs;
-  cs.restitution = scene.get<double>("contact.restitution", 0.5);
-  cs.reference_speed = scene.get<double>("contact.reference_speed", 1.0);
-  cs.friction = 0.0;
+  const double restitution = scene.get<double>("contact.restitution", 0.5);
+  const double reference_speed = scene.get<double>("contact.reference_speed", 1.0);
   const std::string damping = scene.get<std::string>("contact.damping", "tsuji");
   const double spc = scene.get<double>("time.steps_per_contact", 50.0);
   scene.reject_unknown();
@@ -141,12 +141,12 @@ int run(int argc, char** argv) {
   double coefficient = 0;
   if (damping == "tsuji") {
     using Law = dem::HertzMindlin<dem::damping::Tsuji>;
-    coefficient = Law::make_params<double>(cs).coefficient;
-    o = simulate<Law>(spec, cs, v0, dt, csv);
+    coefficient = Law::make_params<double>(restitution, {}, reference_speed).damping.coefficient;
+    o = simulate<Law>(spec, restitution, reference_speed, v0, dt, csv);
   } else {
     using Law = dem::HertzMindlin<dem::damping::KuwabaraKono>;
-    coefficient = Law::make_params<double>(cs).coefficient;
-    o = simulate<Law>(spec, cs, v0, dt, csv);
+    coefficient = Law::make_params<double>(restitution, {}, reference_speed).damping.coefficient;
+    o = simulate<Law>(spec, restitution, reference_speed, v0, dt, csv);
   }
   report(sum, o, h, spec.mass, coefficient);
   sum.write();

@@ -426,10 +426,8 @@ int simulate(const Inputs& in, sphdem::io::Scene& scene) {
   sp.material.cohesion = in.coh;
   sp.density = in.rho;
   sp.dx = in.dx;
-  dem::ContactSettings cs;
-  cs.restitution = in.restitution;
-  cs.friction = in.friction;
-  Coupled s(sp, cs);
+  using Friction = typename Contact::friction_type;
+  Coupled s(sp, Contact::template make_params<Real>(in.restitution, Friction::template make_params<Real>(in.friction)));
   const Ramp ramp(in);
   const Rocks rocks = place_rocks(in, ramp);
   s.soil().add_soil(soil_points(in, ramp, rocks));

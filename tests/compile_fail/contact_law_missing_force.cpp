@@ -13,7 +13,7 @@ struct SpringOnly {
     Real k = 0;
   };
   template <class Real>
-  static Params<Real> make_params(const sphdem::dem::ContactSettings&) { return {Real(1e6)}; }
+  static Params<Real> make_params() { return {Real(1e6)}; }
   template <class Real>
   SPHDEM_INLINE static sphdem::Vec<Real, 3> force(const Params<Real>& p, const sphdem::dem::ContactInput<Real>& c) {
     return c.normal * (p.k * c.overlap);

@@ -14,7 +14,7 @@ struct TableLaw {
     std::vector<Real> table;
   };
   template <class Real>
-  static Params<Real> make_params(const sphdem::dem::ContactSettings&) { return {}; }
+  static Params<Real> make_params() { return {}; }
   template <class Real>
   static sphdem::Vec<Real, 3> force(const Params<Real>&, const sphdem::dem::ContactInput<Real>& c, sphdem::Vec<Real, 3>&) {
     return c.normal;

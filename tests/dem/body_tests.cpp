@@ -24,10 +24,8 @@ struct Slide {
 /// [t_fit0, t_end] (least squares).
 template <class Friction>
 Slide incline(double theta_deg, double mu, double t_end, double t_fit0) {
-  dem::ContactSettings cs;
-  cs.restitution = 0.3;
-  cs.friction = mu;
-  dem::RigidBodySystem<dem::HertzMindlin<dem::damping::Tsuji, Friction>, exec::Serial, double> sys(cs);
+  using Law = dem::HertzMindlin<dem::damping::Tsuji, Friction>;
+  dem::RigidBodySystem<Law, exec::Serial, double> sys(Law::template make_params<double>(0.3, Friction::template make_params<double>(mu)));
   const double sp = 0.05;
   auto spec = dem::box_body(Eigen::Vector3d(0, 0, 0.05), Eigen::Vector3d(0.1, 0.1, 0.05), sp, 2650.0);
   spec.young = 1e8;  // soft, for a cheap time step; friction does not depend on stiffness

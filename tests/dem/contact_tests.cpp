@@ -40,9 +40,9 @@ TEST_CASE("Hertz sphere on sphere: R* = R/2, m* = m/2, E* = E/(2(1-nu^2)) within
 
 TEST_CASE("Tsuji delta^1/4 damping: rebound e within 1 % of the target at two speeds") {
   // alpha(e) of Antypov & Elliott (2011), quoted in benchmarks.md A.
-  CHECK(dem::damping::Tsuji::coefficient(0.5, 1) == doctest::Approx(0.482).epsilon(2e-3));
-  CHECK(dem::damping::Tsuji::coefficient(0.9, 1) == doctest::Approx(0.0749).epsilon(2e-3));
-  CHECK(dem::damping::Tsuji::coefficient(0.3, 1) == doctest::Approx(0.800).epsilon(2e-3));
+  CHECK(dem::damping::Tsuji::coefficient(0.5) == doctest::Approx(0.482).epsilon(2e-3));
+  CHECK(dem::damping::Tsuji::coefficient(0.9) == doctest::Approx(0.0749).epsilon(2e-3));
+  CHECK(dem::damping::Tsuji::coefficient(0.3) == doctest::Approx(0.800).epsilon(2e-3));
   const hertz::Material granite;
   for (double e : {0.1, 0.5, 0.9})
     for (double v0 : {0.5, 5.0}) {
@@ -72,15 +72,13 @@ TEST_CASE("Kuwabara-Kono delta^1/2 damping: e hits the target at the reference s
 TEST_CASE("linear spring-dashpot: e is exact for its damping ratio; t_c = pi sqrt(m/k)") {
   using Lsd = dem::LinearSpringDashpot<>;
   const hertz::Material granite;
-  dem::ContactSettings cs;
-  cs.stiffness = 1e7;
+  const double stiffness = 1e7;
   for (double e : {0.2, 0.7}) {
     // A linear contact loses contact before the dashpot force returns to zero; e is defined
     // at separation delta = 0 as the linear ODE solution gives it.
-    cs.restitution = e;
     const double m = 4.0 / 3.0 * M_PI * std::pow(granite.radius, 3) * granite.density;
-    const double tc = Lsd::contact_time(cs.stiffness, m);
-    const auto r = hertz::sphere_wall<Lsd, exec::Serial>(granite, 1.0, e, 50.0, cs);
+    const double tc = Lsd::contact_time(stiffness, m);
+    const auto r = hertz::sphere_wall<Lsd, exec::Serial>(granite, 1.0, e, 50.0, stiffness);
     const double zeta = dem::linear_damping_ratio(e);
     const double tc_damped = tc / std::sqrt(1 - zeta * zeta);
     MESSAGE("lsd e " << e << " -> " << r.restitution << ", t_c " << r.contact_time << " vs " << tc_damped);
@@ -90,13 +88,13 @@ TEST_CASE("linear spring-dashpot: e is exact for its damping ratio; t_c = pi sqr
 }
 
 TEST_CASE("contact settings reject bad input naming the key") {
-  dem::ContactSettings cs;
-  cs.restitution = 1.5;
-  CHECK_THROWS_WITH_AS(Tsuji::make_params<double>(cs), doctest::Contains("contact.restitution"), std::invalid_argument);
-  cs.restitution = 0.5;
-  cs.friction = -1;
-  CHECK_THROWS_WITH_AS(Tsuji::make_params<double>(cs), doctest::Contains("contact.friction"), std::invalid_argument);
-  dem::ContactSettings lsd;
-  CHECK_THROWS_WITH_AS(dem::LinearSpringDashpot<>::make_params<double>(lsd), doctest::Contains("contact.stiffness"),
+  CHECK_THROWS_WITH_AS(Tsuji::make_params<double>(1.5), doctest::Contains("contact.restitution"), std::invalid_argument);
+  CHECK_THROWS_WITH_AS(dem::friction::Tanh::make_params<double>(-1.0), doctest::Contains("contact.friction"),
+                       std::invalid_argument);
+  CHECK_THROWS_WITH_AS(dem::friction::Tanh::make_params<double>(0.3, 0.0), doctest::Contains("contact.tanh_scale"),
+                       std::invalid_argument);
+  CHECK_THROWS_WITH_AS(Kk::make_params<double>(0.5, {}, -1.0), doctest::Contains("contact.reference_speed"),
+                       std::invalid_argument);
+  CHECK_THROWS_WITH_AS(dem::LinearSpringDashpot<>::make_params<double>(0.0), doctest::Contains("contact.stiffness"),
                        std::invalid_argument);
 }

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "sphdem/dem/hertz_mindlin.hpp"
+#include "sphdem/dem/linear_spring_dashpot.hpp"
 #include "sphdem/dem/primitives.hpp"
 #include "sphdem/dem/rigid_body_system.hpp"
 
@@ -26,6 +27,22 @@ inline void analytic(double e_star, double r_star, double m_star, double v0, Res
   r.force_ref = 4.0 / 3.0 * e_star * std::sqrt(r_star) * std::pow(r.overlap_ref, 1.5);
 }
 
+/// Frictionless Params of restitution e for each law (the linear law also takes k_n).
+template <class D, class F>
+typename sphdem::dem::HertzMindlin<D, F>::template Params<double> frictionless(sphdem::dem::HertzMindlin<D, F>*, double e,
+                                                                               double /*stiffness*/) {
+  return sphdem::dem::HertzMindlin<D, F>::template make_params<double>(e, F::template make_params<double>(0.0));
+}
+template <class F>
+typename sphdem::dem::LinearSpringDashpot<F>::template Params<double> frictionless(sphdem::dem::LinearSpringDashpot<F>*,
+                                                                                   double e, double stiffness) {
+  return sphdem::dem::LinearSpringDashpot<F>::template make_params<double>(stiffness, e, F::template make_params<double>(0.0));
+}
+template <class Contact>
+auto frictionless(double e, double stiffness = 0) {
+  return frictionless(static_cast<Contact*>(nullptr), e, stiffness);
+}
+
 /// Linear interpolation of the time where overlap crosses zero between two steps.
 inline double crossing(double t0, double d0, double t1, double d1) { return t0 + (t1 - t0) * d0 / (d0 - d1); }
 
@@ -33,11 +50,9 @@ inline double crossing(double t0, double d0, double t1, double d1) { return t0 +
 /// dt = tc_ref / steps_per_contact.
 template <class Contact, class Exec>
 Result sphere_wall(const Material& m, double v0, double restitution, double steps_per_contact = 50,
-                   sphdem::dem::ContactSettings cs = {}) {
+                   double stiffness = 0) {
   using namespace sphdem;
-  cs.restitution = restitution;
-  cs.friction = 0.0;
-  dem::RigidBodySystem<Contact, Exec, double> sys(cs);
+  dem::RigidBodySystem<Contact, Exec, double> sys(frictionless<Contact>(restitution, stiffness));
   auto spec = dem::single_sphere(Eigen::Vector3d(0, 0, m.radius + 1e-6), m.radius, m.density);
   spec.young = m.young;
   spec.poisson = m.poisson;
@@ -72,10 +87,7 @@ Result sphere_wall(const Material& m, double v0, double restitution, double step
 template <class Contact, class Exec>
 Result sphere_sphere(const Material& m, double v0, double restitution, double steps_per_contact = 50) {
   using namespace sphdem;
-  dem::ContactSettings cs;
-  cs.restitution = restitution;
-  cs.friction = 0.0;
-  dem::RigidBodySystem<Contact, Exec, double> sys(cs);
+  dem::RigidBodySystem<Contact, Exec, double> sys(frictionless<Contact>(restitution));
   const double gap = 1e-6;
   auto a = dem::single_sphere(Eigen::Vector3d(-m.radius - gap, 0, 0), m.radius, m.density, "a");
   auto b = dem::single_sphere(Eigen::Vector3d(m.radius + gap, 0, 0), m.radius, m.density, "b");

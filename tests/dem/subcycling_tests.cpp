@@ -33,10 +33,7 @@ Run drop(bool global, double dem_dt, double t_end) {
   p.material.poisson = 0.3;
   p.density = 2000;
   p.dx = dx;
-  dem::ContactSettings cs;
-  cs.restitution = 0.5;
-  cs.friction = 0.35;
-  Coupled s(p, cs);
+  Coupled s(p, Coupled::ContactParams(dem::HertzMindlin<>::make_params<double>(0.5, dem::friction::Tanh::make_params<double>(0.35))));
   const int n[3] = {8, 8, 4};
   bed::build(s.soil(), n, dx, true);
   const double top = n[2] * dx;

@@ -41,9 +41,7 @@ TEST_CASE("50 m/s sphere on a rigid wall: Hertz contact time and peak force with
 }
 
 TEST_CASE("50 m/s spinning box rock on a rigid wall: kinetic energy never above its start, no particle behind the wall") {
-  dem::ContactSettings cs;
-  cs.restitution = 0.5;
-  Rigid sys(cs);
+  Rigid sys(Hm::make_params<double>(0.5));
   auto rock = dem::box_body(Eigen::Vector3d(0, 0, 0.2), Eigen::Vector3d(0.1, 0.075, 0.05), 0.05, 2700.0,
                             Eigen::AngleAxisd(0.3, Eigen::Vector3d(1, 1, 0).normalized()).toRotationMatrix(), "rock");
   rock.velocity = Eigen::Vector3d(5, 0, -50);
@@ -134,9 +132,8 @@ TEST_CASE("50 m/s rock into a soil bed on a DEM floor: energy bounded, no soil b
 
 TEST_CASE("two rocks overlapping at start are refused naming both; a touch within the tolerance runs energy-bounded") {
   const hertz::Material granite;
-  dem::ContactSettings cs;
-  cs.restitution = 1.0;  // undamped: the release speed is the elastic energy's
-  cs.friction = 0;
+  // Undamped: the release speed is the elastic energy's.
+  const Hm::Params<double> cs = Hm::make_params<double>(1.0, dem::friction::Tanh::make_params<double>(0.0));
   {
     Rigid sys(cs);
     sys.add_body(dem::single_sphere(Eigen::Vector3d(0, 0, 0), granite.radius, granite.density, "left"));

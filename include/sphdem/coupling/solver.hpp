@@ -41,7 +41,12 @@ class Solver {
   using exec_type = Exec;
   static constexpr int dim = Dim;
 
-  explicit Solver(const typename Soil::Params& soil_params, const dem::ContactSettings& contact = {})
+  using ContactParams = typename Contact::template Params<Real>;
+
+  /// The contact law's default parameters (`Contact::make_params<Real>()`).
+  explicit Solver(const typename Soil::Params& soil_params)
+      : Solver(soil_params, Contact::template make_params<Real>()) {}
+  Solver(const typename Soil::Params& soil_params, const ContactParams& contact)
       : soil_(soil_params), dem_(make_dem(contact)) {
     if constexpr (has_dem) {
       Eigen::Vector3d g;
@@ -110,7 +115,7 @@ class Solver {
   }
 
  private:
-  static Dem make_dem(const dem::ContactSettings& c) {
+  static Dem make_dem(const ContactParams& c) {
     if constexpr (has_dem) return Dem(c);
     else {
       (void)c;

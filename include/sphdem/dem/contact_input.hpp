@@ -1,9 +1,7 @@
 #pragma once
 /// \file
-/// \brief What a contact law sees for one particle pair, and the user's contact settings.
+/// \brief What a contact law sees for one particle pair (each law carries its own Params).
 #include <cmath>
-#include <stdexcept>
-#include <string>
 
 #include "sphdem/core/macros.hpp"
 #include "sphdem/core/types.hpp"
@@ -24,26 +22,6 @@ struct ContactInput {
   Real r_star = 0;               ///< r_i r_j / (r_i + r_j); r_i for a wall
   Real m_star = 0;               ///< reduced mass of the two bodies; the body mass against a fixed one
   Real dt = 0;                   ///< time step, for the tangential spring increment
-};
-
-/// \brief User-facing contact settings (SI), turned into a law's Params by `make_params`.
-struct ContactSettings {
-  double restitution = 0.5;      ///< normal coefficient of restitution, in (0, 1]
-  double friction = 0.35;        ///< Coulomb friction coefficient mu_f (>= 0)
-  double tanh_scale = 8.0;       ///< s/m; tanh(8 |xi_t|) of Canelas et al. (2016)
-  double reference_speed = 1.0;  ///< m/s; Kuwabara-Kono damping is calibrated to hit `restitution` here
-  double stiffness = 0.0;        ///< N/m; linear spring-dashpot only (> 0 there)
-  double tangential_ratio = 2.0 / 7.0;  ///< k_t / k_n for the linear spring-dashpot
-
-  void validate() const {
-    if (!(restitution > 0.0 && restitution <= 1.0))
-      throw std::invalid_argument("contact.restitution must be in (0, 1], got " + std::to_string(restitution));
-    if (!(friction >= 0.0) || !std::isfinite(friction))
-      throw std::invalid_argument("contact.friction must be >= 0, got " + std::to_string(friction));
-    if (!(tanh_scale > 0.0)) throw std::invalid_argument("contact.tanh_scale must be > 0, got " + std::to_string(tanh_scale));
-    if (!(reference_speed > 0.0))
-      throw std::invalid_argument("contact.reference_speed must be > 0, got " + std::to_string(reference_speed));
-  }
 };
 
 /// E* of two materials; a non-finite or zero-compliance side (a rigid wall) contributes nothing.

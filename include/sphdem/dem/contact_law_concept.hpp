@@ -7,14 +7,17 @@
 /// \code
 ///   struct MyContact {
 ///     static constexpr bool enabled = true;                            // false: no DEM at all (NoContact)
-///     template <class Real> struct Params { ... };                     // trivially copyable
-///     template <class Real> static Params<Real> make_params(const dem::ContactSettings&);  // host; throws naming the key
+///     template <class Real> struct Params { ... };                     // the law's own; trivially copyable
+///     template <class Real> static Params<Real> make_params(...);     // host factory, arguments the law's own
 ///     template <class Real>
 ///     SPHDEM_INLINE static Vec<Real, 3> force(const Params<Real>&, const dem::ContactInput<Real>&,
 ///                                             Vec<Real, 3>& tangential_spring);            // on i, from j
 ///   };
 /// \endcode
 /// A law with `enabled == false` needs nothing else: the coupled solver then holds no DEM.
+/// RigidBodySystem and sphdem::Solver take the law's Params; `make_params` is not part of the
+/// contract (its arguments are the law's own), but when it can be called without arguments the
+/// systems' default constructors use it.
 #include <type_traits>
 #include <utility>
 
@@ -33,8 +36,6 @@ using enabled_constant_t = std::bool_constant<C::enabled>;
 template <class C, class Real>
 using params_t = typename C::template Params<Real>;
 template <class C, class Real>
-using make_params_t = decltype(C::template make_params<Real>(std::declval<const ContactSettings&>()));
-template <class C, class Real>
 using force_t = decltype(C::force(std::declval<const params_t<C, Real>&>(), std::declval<const ContactInput<Real>&>(),
                                   std::declval<Vec<Real, 3>&>()));
 
@@ -43,7 +44,7 @@ constexpr bool enabled_constant() {
   return sphdem::detail::is_detected_v<enabled_constant_t, C> &&
          sphdem::detail::is_detected_convertible_v<bool, enabled_t, C>;
 }
-/// Only an enabled law needs Params, make_params and force.
+/// Only an enabled law needs Params and force.
 template <class C>
 constexpr bool needs_law() {
   if constexpr (enabled_constant<C>()) return enabled_constant_t<C>::value;
@@ -60,12 +61,6 @@ constexpr bool params_trivial() {
   else return true;
 }
 template <class C, class Real>
-constexpr bool make_params_ok() {
-  if constexpr (needs_law<C>() && sphdem::detail::is_detected_v<params_t, C, Real>)
-    return sphdem::detail::is_detected_convertible_v<params_t<C, Real>, make_params_t, C, Real>;
-  else return true;
-}
-template <class C, class Real>
 constexpr bool force_ok() {
   if constexpr (needs_law<C>() && sphdem::detail::is_detected_v<params_t, C, Real>)
     return sphdem::detail::is_detected_convertible_v<Vec<Real, 3>, force_t, C, Real>;
@@ -76,7 +71,7 @@ constexpr bool force_ok() {
 /// True when C satisfies the contact-law contract (no errors).
 template <class C, class Real>
 inline constexpr bool is_contact_law_v = detail::enabled_constant<C>() && detail::params_ok<C, Real>() &&
-                                         detail::params_trivial<C, Real>() && detail::make_params_ok<C, Real>() &&
+                                         detail::params_trivial<C, Real>() &&
                                          detail::force_ok<C, Real>();
 
 /// \brief Instantiating `ContactLawCheck<C, Real>::value` reports, one `static_assert` per
@@ -86,13 +81,10 @@ struct ContactLawCheck {
   static_assert(detail::enabled_constant<C>(),
                 "sphdem contact law: provide `static constexpr bool enabled` (true for a law; dem::NoContact has false)");
   static_assert(detail::params_ok<C, Real>(),
-                "sphdem contact law: provide `template <class Real> struct Params` (the law's parameters, captured by "
-                "value into device loops)");
+                "sphdem contact law: provide `template <class Real> struct Params` (the law's own parameters, "
+                "passed to RigidBodySystem and captured by value into device loops)");
   static_assert(detail::params_trivial<C, Real>(),
                 "sphdem contact law: `Params<Real>` must be trivially copyable (it is copied by value into device loops)");
-  static_assert(detail::make_params_ok<C, Real>(),
-                "sphdem contact law: provide `template <class Real> static Params<Real> make_params(const "
-                "dem::ContactSettings&)` (host; throws naming the bad key)");
   static_assert(detail::force_ok<C, Real>(),
                 "sphdem contact law: provide `template <class Real> SPHDEM_INLINE static Vec<Real, 3> force(const "
                 "Params<Real>&, const dem::ContactInput<Real>&, Vec<Real, 3>& tangential_spring)` returning the force on i");

@@ -43,22 +43,35 @@ inline double dimensionless_restitution(double beta, double p) {
 
 namespace damping {
 
+inline void check_restitution(double e) {
+  if (!(e > 0.0 && e <= 1.0)) throw std::invalid_argument("contact.restitution must be in (0, 1], got " + std::to_string(e));
+}
+
 /// \brief delta^(1/4) damping (Tsuji et al. 1992): restitution independent of impact speed.
 /// gamma = alpha sqrt(m* k_H), alpha from e after Antypov & Elliott (2011, EPL 94:50004).
 struct Tsuji {
   static constexpr double exponent = 0.25;
+  template <class Real>
+  struct Params {
+    Real coefficient = 0;  ///< alpha, dimensionless
+  };
   /// alpha = sqrt(5) (-ln e) / sqrt(pi^2 + ln^2 e).
-  static double coefficient(double e, double /*reference_speed*/) {
+  static double coefficient(double e) {
     if (e >= 1.0) return 0.0;
     const double l = std::log(e);
     return std::sqrt(5.0) * (-l) / std::sqrt(M_PI * M_PI + l * l);
   }
-  /// The damping force magnitude factor multiplying sqrt(m* k_H) delta'.
+  /// Host; the reference speed does not enter this form. Throws naming the scene key.
   template <class Real>
-  SPHDEM_INLINE static Real factor(Real coefficient, Real overlap, Real /*inv_ref_overlap_quarter*/) {
-    return coefficient * sqrt(sqrt(overlap));
+  static Params<Real> make_params(double restitution, double /*reference_speed*/ = 1.0) {
+    check_restitution(restitution);
+    return {static_cast<Real>(coefficient(restitution))};
   }
-  static constexpr bool speed_dependent = false;
+  /// The damping force magnitude factor multiplying sqrt(m* k_H) delta' for one pair.
+  template <class Real>
+  SPHDEM_INLINE static Real factor(const Params<Real>& p, Real overlap, Real /*m_star*/, Real /*k_hertz*/) {
+    return p.coefficient * sqrt(sqrt(overlap));
+  }
 };
 
 /// \brief delta^(1/2) damping (Kuwabara & Kono 1987; the law as Canelas et al. 2017 write it).
@@ -68,7 +81,12 @@ struct Tsuji {
 /// dimensionless oscillator) so that e equals the target at that speed.
 struct KuwabaraKono {
   static constexpr double exponent = 0.5;
-  static double coefficient(double e, double /*reference_speed*/) {
+  template <class Real>
+  struct Params {
+    Real coefficient = 0;      ///< beta, dimensionless
+    Real reference_speed = 1;  ///< m/s; e equals the target at this impact speed
+  };
+  static double coefficient(double e) {
     if (e >= 1.0) return 0.0;
     double lo = 0.0, hi = 1.0;
     while (detail::dimensionless_restitution(hi, exponent) > e) hi *= 2.0;
@@ -78,12 +96,20 @@ struct KuwabaraKono {
     }
     return 0.5 * (lo + hi);
   }
-  /// `inv_ref_quarter` = delta_ref^(-1/4) of this pair.
   template <class Real>
-  SPHDEM_INLINE static Real factor(Real coefficient, Real overlap, Real inv_ref_quarter) {
-    return coefficient * sqrt(overlap) * inv_ref_quarter;
+  static Params<Real> make_params(double restitution, double reference_speed = 1.0) {
+    check_restitution(restitution);
+    if (!(reference_speed > 0.0))
+      throw std::invalid_argument("contact.reference_speed must be > 0, got " + std::to_string(reference_speed));
+    return {static_cast<Real>(coefficient(restitution)), static_cast<Real>(reference_speed)};
   }
-  static constexpr bool speed_dependent = true;
+  /// beta sqrt(delta) delta_ref^(-1/4), delta_ref = (5 m* v_ref^2 / (4 k_H))^(2/5) of this pair.
+  template <class Real>
+  SPHDEM_INLINE static Real factor(const Params<Real>& p, Real overlap, Real m_star, Real k_hertz) {
+    const Real inv_ref_quarter =
+        pow(Real(5) * m_star * p.reference_speed * p.reference_speed / (Real(4) * k_hertz), Real(-0.1));
+    return p.coefficient * sqrt(overlap) * inv_ref_quarter;
+  }
 };
 
 }  // namespace damping

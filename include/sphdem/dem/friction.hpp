@@ -2,6 +2,8 @@
 /// \file
 /// \brief Tangential force: a history spring plus dashpot, capped by a Coulomb law.
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 #include "sphdem/core/macros.hpp"
 #include "sphdem/core/types.hpp"
@@ -9,17 +11,46 @@
 namespace sphdem::dem {
 namespace friction {
 
+namespace detail {
+inline void check_mu(double mu) {
+  if (!(mu >= 0.0) || !std::isfinite(mu)) throw std::invalid_argument("contact.friction must be >= 0, got " + std::to_string(mu));
+}
+}  // namespace detail
+
 /// \brief Canelas et al. (2016, 2017) / method.md: cap mu |F_n| tanh(s |xi_t|). Smooth, but no
 /// static friction: a loaded contact at rest carries no tangential force, so bodies creep.
 struct Tanh {
   template <class Real>
-  SPHDEM_INLINE static Real cap(Real mu, Real fn_abs, Real vt_abs, Real scale) { return mu * fn_abs * tanh(scale * vt_abs); }
+  struct Params {
+    Real mu = Real(0.35);   ///< Coulomb coefficient mu_f
+    Real tanh_scale = 8;    ///< s/m; tanh(8 |xi_t|) of Canelas et al. (2016)
+  };
+  /// Host; throws naming the scene key.
+  template <class Real>
+  static Params<Real> make_params(double mu = 0.35, double tanh_scale = 8.0) {
+    detail::check_mu(mu);
+    if (!(tanh_scale > 0.0)) throw std::invalid_argument("contact.tanh_scale must be > 0, got " + std::to_string(tanh_scale));
+    return {static_cast<Real>(mu), static_cast<Real>(tanh_scale)};
+  }
+  template <class Real>
+  SPHDEM_INLINE static Real cap(const Params<Real>& p, Real fn_abs, Real vt_abs) {
+    return p.mu * fn_abs * tanh(p.tanh_scale * vt_abs);
+  }
 };
 
 /// \brief Cundall-Strack Coulomb: cap mu |F_n|. The spring holds a body at rest (sticking).
 struct Coulomb {
   template <class Real>
-  SPHDEM_INLINE static Real cap(Real mu, Real fn_abs, Real /*vt_abs*/, Real /*scale*/) { return mu * fn_abs; }
+  struct Params {
+    Real mu = Real(0.35);
+  };
+  template <class Real>
+  static Params<Real> make_params(double mu = 0.35) {
+    detail::check_mu(mu);
+    return {static_cast<Real>(mu)};
+  }
+  template <class Real>
+  SPHDEM_INLINE static Real cap(const Params<Real>& p, Real fn_abs, Real /*vt_abs*/) { return p.mu * fn_abs; }
 };
 
 }  // namespace friction
@@ -29,7 +60,8 @@ struct Coulomb {
 /// the cap when the trial force exceeds it (then the contact slides).
 template <class Friction, class Real>
 SPHDEM_INLINE Vec<Real, 3> tangential_force(const Vec<Real, 3>& n, const Vec<Real, 3>& v_rel, Real dt, Real kt, Real gt,
-                                           Real mu, Real fn_abs, Real scale, Vec<Real, 3>& spring) {
+                                           const typename Friction::template Params<Real>& fp, Real fn_abs,
+                                           Vec<Real, 3>& spring) {
   const Vec<Real, 3> vt = v_rel - n * n.dot(v_rel);
   const Real s_old = spring.norm();
   Vec<Real, 3> s = spring - n * n.dot(spring);
@@ -38,7 +70,7 @@ SPHDEM_INLINE Vec<Real, 3> tangential_force(const Vec<Real, 3>& n, const Vec<Rea
   s += vt * dt;
   Vec<Real, 3> ft = -(kt * s + gt * vt);
   const Real ft_abs = ft.norm();
-  const Real cap = Friction::cap(mu, fn_abs, vt.norm(), scale);
+  const Real cap = Friction::cap(fp, fn_abs, vt.norm());
   if (ft_abs > cap) {
     ft *= ft_abs > Real(0) ? cap / ft_abs : Real(0);
     // Sliding: the spring is shortened so that it alone carries the capped force.

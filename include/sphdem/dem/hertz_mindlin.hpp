@@ -28,25 +28,27 @@ struct HertzMindlin {
   using damping_type = Damping;
   using friction_type = Friction;
 
-  /// \brief Trivially copyable parameters captured into device loops.
+  /// \brief Trivially copyable parameters captured into device loops: the damping law's, the
+  /// friction law's, and the tangential dashpot ratio.
   template <class Real>
   struct Params {
-    Real coefficient = 0;      ///< alpha (Tsuji) or beta (Kuwabara-Kono), dimensionless
-    Real zeta = 0;             ///< tangential dashpot damping ratio
-    Real mu = 0;
-    Real tanh_scale = 8;
-    Real reference_speed = 1;
+    typename Damping::template Params<Real> damping;
+    typename Friction::template Params<Real> friction;
+    Real zeta = 0;  ///< tangential dashpot damping ratio
   };
 
+  /// Host: restitution e in (0, 1] (normal damping from the Damping law, tangential dashpot
+  /// ratio from the linear oscillator), the friction law's parameters, the reference impact
+  /// speed (Kuwabara-Kono only). Throws naming the scene key.
   template <class Real>
-  static Params<Real> make_params(const ContactSettings& s) {
-    s.validate();
+  static Params<Real> make_params(double restitution = 0.5,
+                                  const typename Friction::template Params<Real>& friction =
+                                      Friction::template make_params<Real>(),
+                                  double reference_speed = 1.0) {
     Params<Real> p;
-    p.coefficient = static_cast<Real>(Damping::coefficient(s.restitution, s.reference_speed));
-    p.zeta = static_cast<Real>(linear_damping_ratio(s.restitution));
-    p.mu = static_cast<Real>(s.friction);
-    p.tanh_scale = static_cast<Real>(s.tanh_scale);
-    p.reference_speed = static_cast<Real>(s.reference_speed);
+    p.damping = Damping::template make_params<Real>(restitution, reference_speed);
+    p.friction = friction;
+    p.zeta = static_cast<Real>(linear_damping_ratio(restitution));
     return p;
   }
 
@@ -56,16 +58,11 @@ struct HertzMindlin {
     const Real d = c.overlap;
     const Real kh = Real(4) / Real(3) * c.e_star * sqrt(c.r_star);
     const Real xi_n = c.v_rel.dot(c.normal);
-    Real inv_ref_quarter = 1;
-    if constexpr (Damping::speed_dependent) {
-      // delta_ref^(-1/4), delta_ref = (5 m* v_ref^2 / (4 k_H))^(2/5)
-      inv_ref_quarter = pow(Real(5) * c.m_star * p.reference_speed * p.reference_speed / (Real(4) * kh), Real(-0.1));
-    }
-    const Real fn = kh * d * sqrt(d) - Damping::factor(p.coefficient, d, inv_ref_quarter) * sqrt(c.m_star * kh) * xi_n;
+    const Real fn = kh * d * sqrt(d) - Damping::factor(p.damping, d, c.m_star, kh) * sqrt(c.m_star * kh) * xi_n;
     const Real kt = Real(8) * c.g_star * sqrt(c.r_star * d);
     const Real gt = Real(2) * p.zeta * sqrt(c.m_star * kt);
-    const Vec<Real, 3> ft = tangential_force<Friction>(c.normal, c.v_rel, c.dt, kt, gt, p.mu, fn < 0 ? -fn : fn,
-                                                       p.tanh_scale, spring);
+    const Vec<Real, 3> ft =
+        tangential_force<Friction>(c.normal, c.v_rel, c.dt, kt, gt, p.friction, fn < 0 ? -fn : fn, spring);
     return c.normal * fn + ft;
   }
 

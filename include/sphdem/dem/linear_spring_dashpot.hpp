@@ -2,8 +2,11 @@
 /// \file
 /// \brief Linear spring-dashpot contact (Cundall & Strack 1979), for comparison with Hertz.
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 #include "sphdem/dem/contact_input.hpp"
+#include "sphdem/dem/damping.hpp"
 #include "sphdem/dem/friction.hpp"
 #include "sphdem/dem/hertz_mindlin.hpp"
 
@@ -21,22 +24,27 @@ struct LinearSpringDashpot {
     Real kn = 0;
     Real kt = 0;
     Real zeta = 0;
-    Real mu = 0;
-    Real tanh_scale = 8;
+    typename Friction::template Params<Real> friction;
   };
 
+  /// Host: normal stiffness k_n (N/m, > 0), restitution e in (0, 1], the friction law's
+  /// parameters, k_t / k_n. Throws naming the scene key.
   template <class Real>
-  static Params<Real> make_params(const ContactSettings& s) {
-    s.validate();
-    if (!(s.stiffness > 0.0))
+  static Params<Real> make_params(double stiffness, double restitution = 0.5,
+                                  const typename Friction::template Params<Real>& friction =
+                                      Friction::template make_params<Real>(),
+                                  double tangential_ratio = 2.0 / 7.0) {
+    damping::check_restitution(restitution);
+    if (!(stiffness > 0.0))
       throw std::invalid_argument("contact.stiffness must be > 0 N/m for the linear spring-dashpot, got " +
-                                  std::to_string(s.stiffness));
+                                  std::to_string(stiffness));
+    if (!(tangential_ratio >= 0.0) || !std::isfinite(tangential_ratio))
+      throw std::invalid_argument("contact.tangential_ratio must be >= 0, got " + std::to_string(tangential_ratio));
     Params<Real> p;
-    p.kn = static_cast<Real>(s.stiffness);
-    p.kt = static_cast<Real>(s.stiffness * s.tangential_ratio);
-    p.zeta = static_cast<Real>(linear_damping_ratio(s.restitution));
-    p.mu = static_cast<Real>(s.friction);
-    p.tanh_scale = static_cast<Real>(s.tanh_scale);
+    p.kn = static_cast<Real>(stiffness);
+    p.kt = static_cast<Real>(stiffness * tangential_ratio);
+    p.zeta = static_cast<Real>(linear_damping_ratio(restitution));
+    p.friction = friction;
     return p;
   }
 
@@ -45,8 +53,8 @@ struct LinearSpringDashpot {
     const Real xi_n = c.v_rel.dot(c.normal);
     const Real fn = p.kn * c.overlap - Real(2) * p.zeta * sqrt(c.m_star * p.kn) * xi_n;
     const Real gt = Real(2) * p.zeta * sqrt(c.m_star * p.kt);
-    const Vec<Real, 3> ft = tangential_force<Friction>(c.normal, c.v_rel, c.dt, p.kt, gt, p.mu, fn < 0 ? -fn : fn,
-                                                       p.tanh_scale, spring);
+    const Vec<Real, 3> ft =
+        tangential_force<Friction>(c.normal, c.v_rel, c.dt, p.kt, gt, p.friction, fn < 0 ? -fn : fn, spring);
     return c.normal * fn + ft;
   }
 

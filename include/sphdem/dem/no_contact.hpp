@@ -12,7 +12,7 @@ struct NoContact {
   template <class Real>
   struct Params {};
   template <class Real>
-  static Params<Real> make_params(const ContactSettings&) { return {}; }
+  static Params<Real> make_params() { return {}; }
 };
 
 }  // namespace sphdem::dem

@@ -69,8 +69,10 @@ class RigidBodySystem {
   template <class T>
   using vector = typename Exec::template vector<T>;
 
-  explicit RigidBodySystem(const ContactSettings& settings = {})
-      : settings_(settings), params_(Contact::template make_params<Real>(settings)) {}
+  /// The contact law's parameters (e.g. `HertzMindlin<>::make_params<Real>(restitution, ...)`).
+  explicit RigidBodySystem(const Params& params) : params_(params) {}
+  /// The law's default parameters (`Contact::make_params<Real>()`, where the law has them).
+  RigidBodySystem() : RigidBodySystem(Contact::template make_params<Real>()) {}
 
   // ---- building ---------------------------------------------------------------------------
 
@@ -451,7 +453,6 @@ class RigidBodySystem {
   long steps() const { return steps_; }
   Real max_radius() const { return max_radius_; }
   const Params& params() const { return params_; }
-  const ContactSettings& settings() const { return settings_; }
   const std::string& name(Index b) const { return names_.at(b); }
 
   const vector<V3>& x() const { return x_; }
@@ -584,7 +585,6 @@ class RigidBodySystem {
     update_particles(false);
   }
 
-  ContactSettings settings_;
   Params params_;
   V3 gravity_ = V3::Zero();
   Real max_radius_ = 0;
