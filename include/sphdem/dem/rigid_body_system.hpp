@@ -15,6 +15,7 @@
 #include "sphdem/core/types.hpp"
 #include "sphdem/dem/body.hpp"
 #include "sphdem/dem/contact_law_concept.hpp"
+#include "sphdem/dem/contact_sweep.hpp"
 #include "sphdem/dem/contact_input.hpp"
 #include "sphdem/dem/quaternion.hpp"
 #include "sphdem/dem/wall.hpp"
@@ -23,9 +24,6 @@
 #include "sphdem/neighbor/cell_grid.hpp"
 
 namespace sphdem::dem {
-
-/// Tangential-history slots per DEM particle (contacts a particle can carry at once).
-inline constexpr int kContactSlots = 12;
 
 namespace detail {
 /// Exec::segment_chunk where the backend has it, else 0 (one thread per body).
@@ -263,112 +261,40 @@ class RigidBodySystem {
   /// Contact forces and torques (about the body's com) on every particle of a body whose
   /// load is summed (free, building, record_load); tangential springs carried over from the
   /// previous sweep. Candidates: the free bodies' grid, and for a free body's particle also
-  /// the fixed bodies' grid.
+  /// the fixed bodies' grid and the walls (ContactSweep).
   void compute_contacts(Real dt) {
     const Index n = static_cast<Index>(active_ids_.size());
     if (n == 0) return;
     refresh_moving_grid();
-    const auto gm = moving_grid_.view();
-    const auto gs = static_grid_.view();
-    const Index* mid = Exec::ptr(moving_ids_);
-    const Index* sid = Exec::ptr(static_ids_);
-    const Index* act = Exec::ptr(active_ids_);
-    const Body* pb = Exec::ptr(bodies_);
-    const Wall* pw = Exec::ptr(walls_);
-    const int nw = static_cast<int>(walls_.size());
-    const Index* body_of = Exec::ptr(body_of_);
-    const V3* px = Exec::ptr(x_);
-    const Real* prad = Exec::ptr(radius_);
-    V3* pf = Exec::ptr(force_);
-    V3* pt = Exec::ptr(torque_);
-    const Index* old_id = Exec::ptr(slot_id_[cur_]);
-    const V3* old_s = Exec::ptr(slot_spring_[cur_]);
-    Index* new_id = Exec::ptr(slot_id_[1 - cur_]);
-    V3* new_s = Exec::ptr(slot_spring_[1 - cur_]);
-    Index* overflow = Exec::ptr(overflow_);
-    const Params prm = params_;
-    Exec::for_each(n, SPHDEM_LAMBDA(int ia) {
-      const Index i = act[ia];
-      const Index bi = body_of[i];
-      const Body& a = pb[bi];
-      V3 f = V3::Zero(), t = V3::Zero();
-      int used = 0;
-      for (int s = 0; s < kContactSlots; ++s) new_id[i * kContactSlots + s] = -1;
-      const V3 xi = px[i];
-      const Real ri = prad[i];
-      // One contact with partner `pid` (>= 0 particle, <= -2 wall) through the law.
-      auto apply = [&](Index pid, const V3& nrm, Real overlap, const V3& xc, const V3& vrel, Real e_star, Real g_star,
-                       Real r_star, Real m_star) {
-        V3 spring = V3::Zero();
-        for (int s = 0; s < kContactSlots; ++s)
-          if (old_id[i * kContactSlots + s] == pid) {
-            spring = old_s[i * kContactSlots + s];
-            break;
-          }
-        ContactInput<Real> c;
-        c.overlap = overlap;
-        c.normal = nrm;
-        c.v_rel = vrel;
-        c.e_star = e_star;
-        c.g_star = g_star;
-        c.r_star = r_star;
-        c.m_star = m_star;
-        c.dt = dt;
-        const V3 fc = Contact::force(prm, c, spring);
-        if (used < kContactSlots) {
-          new_id[i * kContactSlots + used] = pid;
-          new_s[i * kContactSlots + used] = spring;
-          ++used;
-        } else {
-          overflow[i] = 1;
-        }
-        f += fc;
-        t += (xc - a.x).cross(fc);
-      };
-      auto visit = [&](Index j) {
-        const Index bj = body_of[j];
-        if (bj == bi) return;
-        const Body& b = pb[bj];
-        if (a.fixed && b.fixed) return;
-        const V3 d = xi - px[j];
-        const Real rs = ri + prad[j];
-        const Real d2 = d.squaredNorm();
-        if (d2 >= rs * rs || d2 == Real(0)) return;
-        const Real dist = sqrt(d2);
-        const V3 nrm = d / dist;
-        const Real overlap = rs - dist;
-        const V3 xc = xi - nrm * (ri - overlap / 2);
-        const V3 vrel = (a.v_sweep + a.omega_sweep.cross(V3(xc - a.x))) - (b.v_sweep + b.omega_sweep.cross(V3(xc - b.x)));
-        const Real inv_m = a.inv_mass + b.inv_mass;
-        apply(j, nrm, overlap, xc, vrel, effective_young(a.young, a.poisson, b.young, b.poisson),
-              effective_shear(a.young, a.poisson, b.young, b.poisson), ri * prad[j] / rs,
-              inv_m > Real(0) ? Real(1) / inv_m : Real(0));
-      };
-      gm.for_each_candidate(xi, [&](Index m) { visit(mid[m]); });
-      if (!a.fixed) {
-        gs.for_each_candidate(xi, [&](Index m) { visit(sid[m]); });
-        for (int w = 0; w < nw; ++w) {
-          const Wall& wl = pw[w];
-          const V3 o(wl.origin[0], wl.origin[1], wl.origin[2]);
-          const V3 nrm(wl.normal[0], wl.normal[1], wl.normal[2]);
-          const V3 rel = xi - o;
-          const Real dist = rel.dot(nrm);
-          const Real overlap = ri - dist;
-          if (!(overlap > Real(0)) || dist < -ri) continue;
-          const V3 uu(wl.u[0], wl.u[1], wl.u[2]);
-          const V3 ww(wl.w[0], wl.w[1], wl.w[2]);
-          const Real pu = rel.dot(uu), pw2 = rel.dot(ww);
-          if (pu > wl.half_u || pu < -wl.half_u || pw2 > wl.half_w || pw2 < -wl.half_w) continue;
-          const V3 xc = xi - nrm * (ri - overlap / 2);
-          const V3 vrel = a.v_sweep + a.omega_sweep.cross(V3(xc - a.x));
-          apply(Index(-2 - w), nrm, overlap, xc, vrel, effective_young(a.young, a.poisson, wl.young, wl.poisson),
-                effective_shear(a.young, a.poisson, wl.young, wl.poisson), ri, a.mass);
-        }
-      }
-      pf[i] = f;
-      pt[i] = t;
-    });
+    const ContactSweep<Contact, Real> sweep = make_sweep(dt);
+    Exec::for_each(n, SPHDEM_LAMBDA(int ia) { sweep.run(ia); });
     cur_ = 1 - cur_;
+  }
+
+  /// The sweep's view of the arrays: springs read from slot set cur_, written to the other.
+  ContactSweep<Contact, Real> make_sweep(Real dt) {
+    ContactSweep<Contact, Real> w;
+    w.moving = moving_grid_.view();
+    w.fixed = static_grid_.view();
+    w.moving_ids = Exec::ptr(moving_ids_);
+    w.static_ids = Exec::ptr(static_ids_);
+    w.active = Exec::ptr(active_ids_);
+    w.bodies = Exec::ptr(bodies_);
+    w.walls = Exec::ptr(walls_);
+    w.n_walls = static_cast<int>(walls_.size());
+    w.body_of = Exec::ptr(body_of_);
+    w.x = Exec::ptr(x_);
+    w.radius = Exec::ptr(radius_);
+    w.force = Exec::ptr(force_);
+    w.torque = Exec::ptr(torque_);
+    w.old_id = Exec::ptr(slot_id_[cur_]);
+    w.old_spring = Exec::ptr(slot_spring_[cur_]);
+    w.new_id = Exec::ptr(slot_id_[1 - cur_]);
+    w.new_spring = Exec::ptr(slot_spring_[1 - cur_]);
+    w.overflow = Exec::ptr(overflow_);
+    w.params = params_;
+    w.dt = dt;
+    return w;
   }
 
   /// Per-chunk partial sums (f, t) of the particles [lo, hi) of each chunk of a summed body,
@@ -390,15 +316,10 @@ class RigidBodySystem {
     });
   }
 
-  /// Body contact force and torque = sums over the body's particles (bodies whose load is
-  /// summed; others keep zero).
-  void reduce_contacts() {
-    const V3* pf = Exec::ptr(force_);
-    const V3* pt = Exec::ptr(torque_);
-    sum_chunks(SPHDEM_LAMBDA(Index k, const Body&, V3& f, V3& t) {
-      f += pf[k];
-      t += pt[k];
-    });
+  /// Body sums of the chunk partial sums (bodies whose load is summed; others keep theirs):
+  /// `store(body, f, t)`.
+  template <class Store>
+  void sum_bodies(Store store) {
     Body* pb = Exec::ptr(bodies_);
     const Index* bc = Exec::ptr(body_chunk_);
     const V3* cf = Exec::ptr(chunk_f_);
@@ -410,8 +331,22 @@ class RigidBodySystem {
         f += cf[c];
         t += ct[c];
       }
-      pb[b].f_contact = f;
-      pb[b].t_contact = t;
+      store(pb[b], f, t);
+    });
+  }
+
+  /// Body contact force and torque = sums over the body's particles (bodies whose load is
+  /// summed; others keep zero).
+  void reduce_contacts() {
+    const V3* pf = Exec::ptr(force_);
+    const V3* pt = Exec::ptr(torque_);
+    sum_chunks(SPHDEM_LAMBDA(Index k, const Body&, V3& f, V3& t) {
+      f += pf[k];
+      t += pt[k];
+    });
+    sum_bodies(SPHDEM_LAMBDA(Body & s, const V3& f, const V3& t) {
+      s.f_contact = f;
+      s.t_contact = t;
     });
   }
 
@@ -423,19 +358,9 @@ class RigidBodySystem {
       f += pe[k];
       t += (px[k] - s.x).cross(pe[k]);
     });
-    Body* pb = Exec::ptr(bodies_);
-    const Index* bc = Exec::ptr(body_chunk_);
-    const V3* cf = Exec::ptr(chunk_f_);
-    const V3* ct = Exec::ptr(chunk_t_);
-    Exec::for_each(bodies_.size(), SPHDEM_LAMBDA(int b) {
-      if (bc[b] == bc[b + 1]) return;
-      V3 f = V3::Zero(), t = V3::Zero();
-      for (Index c = bc[b]; c < bc[b + 1]; ++c) {
-        f += cf[c];
-        t += ct[c];
-      }
-      pb[b].f_ext = f;
-      pb[b].t_ext = t;
+    sum_bodies(SPHDEM_LAMBDA(Body & s, const V3& f, const V3& t) {
+      s.f_ext = f;
+      s.t_ext = t;
     });
   }
 
@@ -521,7 +446,22 @@ class RigidBodySystem {
     if (!dirty_ && !bodies_.empty()) h_bodies_ = Exec::to_host(bodies_);
   }
   void upload() {
-    // Keep the device state of bodies that already moved.
+    const std::vector<Body> merged = merged_bodies();
+    h_bodies_ = merged;
+    Exec::from_host(bodies_, merged);
+    Exec::from_host(walls_, h_walls_);
+    upload_particles();
+    build_index_lists(merged);
+    dirty_ = false;
+    primed_ = false;
+    static_stale_ = true;
+    moving_built_ = false;
+    update_particles(false);
+  }
+
+  /// Host bodies with the device state of bodies that already moved; loads zeroed where they
+  /// are not summed.
+  std::vector<Body> merged_bodies() const {
     std::vector<Body> merged = h_bodies_;
     if (!bodies_.empty()) {
       const auto dev = Exec::to_host(bodies_);
@@ -531,9 +471,12 @@ class RigidBodySystem {
       s.record_load = (!s.fixed || s.building || s.record_load) ? 1 : 0;
       if (!s.record_load) s.f_contact = s.t_contact = s.f_ext = s.t_ext = V3::Zero();  // read zero load
     }
-    h_bodies_ = merged;
-    Exec::from_host(bodies_, merged);
-    Exec::from_host(walls_, h_walls_);
+    return merged;
+  }
+
+  /// Per-particle arrays: geometry from the host lists, state zeroed, external forces and
+  /// springs (cleared) sized to the particles.
+  void upload_particles() {
     Exec::from_host(body_of_, h_body_of_);
     Exec::from_host(offset_, h_offset_);
     Exec::from_host(radius_, h_radius_);
@@ -552,7 +495,11 @@ class RigidBodySystem {
       Exec::from_host(slot_id_[c], std::vector<Index>(n * kContactSlots, -1));
       Exec::from_host(slot_spring_[c], std::vector<V3>(n * kContactSlots, V3::Zero()));
     }
-    // Index lists and chunks; set_bodies_host comes back here when fixed or record_load change.
+  }
+
+  /// Index lists (free / fixed / summed particles) and the segmented-sum chunks;
+  /// set_bodies_host comes back here when fixed or record_load change.
+  void build_index_lists(const std::vector<Body>& merged) {
     std::vector<Index> moving, fixed, active, lo, hi, cbody, bchunk{0};
     const int chunk = detail::SegmentChunk<Exec>::value;
     for (std::size_t b = 0; b < merged.size(); ++b) {
@@ -578,11 +525,6 @@ class RigidBodySystem {
     Exec::from_host(body_chunk_, bchunk);
     Exec::from_host(chunk_f_, std::vector<V3>(lo.size(), V3::Zero()));
     Exec::from_host(chunk_t_, std::vector<V3>(lo.size(), V3::Zero()));
-    dirty_ = false;
-    primed_ = false;
-    static_stale_ = true;
-    moving_built_ = false;
-    update_particles(false);
   }
 
   Params params_;

@@ -92,33 +92,47 @@ inline vtkSmartPointer<vtkPolyData> to_polydata(const TriangleMesh& m) {
   return pd;
 }
 
-/// Reads the vertices (x, y, z) and faces (vertex_indices) of a PLY file, ASCII or binary, every
-/// other element and property skipped. Our own, not vtkPLYReader: that one crashes (SEGV, fuzz
-/// findings) on a face index past the vertex count and on a misspelt header line.
-inline TriangleMesh read_ply_soup(const std::filesystem::path& path) {
-  std::ifstream f(path, std::ios::binary);
-  const std::string name = "mesh '" + path.string() + "': PLY ";
-  if (!f) throw std::runtime_error("mesh '" + path.string() + "': cannot open");
-  const auto bytes = static_cast<long long>(std::filesystem::file_size(path));
-  struct Prop {
-    int size = 0, count_size = 0;  // count_size > 0: a list
-    std::string type, count_type;
-    std::string name;
-  };
-  struct Element {
-    std::string name;
-    long long count = 0;
-    std::vector<Prop> props;
-  };
-  auto type_size = [&](const std::string& t) {
-    if (t == "char" || t == "uchar" || t == "int8" || t == "uint8") return 1;
-    if (t == "short" || t == "ushort" || t == "int16" || t == "uint16") return 2;
-    if (t == "int" || t == "uint" || t == "int32" || t == "uint32" || t == "float" || t == "float32") return 4;
-    if (t == "double" || t == "float64") return 8;
-    throw std::runtime_error(name + "header: unknown property type '" + t + "'");
-  };
-  std::string line, format;
+namespace ply {
+struct Prop {
+  int size = 0, count_size = 0;  // count_size > 0: a list
+  std::string type, count_type;
+  std::string name;
+};
+struct Element {
+  std::string name;
+  long long count = 0;
+  std::vector<Prop> props;
+};
+struct Header {
+  std::string format;
   std::vector<Element> elements;
+};
+
+inline int type_size(const std::string& t, const std::string& name) {
+  if (t == "char" || t == "uchar" || t == "int8" || t == "uint8") return 1;
+  if (t == "short" || t == "ushort" || t == "int16" || t == "uint16") return 2;
+  if (t == "int" || t == "uint" || t == "int32" || t == "uint32" || t == "float" || t == "float32") return 4;
+  if (t == "double" || t == "float64") return 8;
+  throw std::runtime_error(name + "header: unknown property type '" + t + "'");
+}
+
+/// One `property` line (after the word): scalar or list.
+inline Prop read_property(std::istringstream& in, const std::string& name) {
+  Prop pr;
+  in >> pr.type;
+  if (pr.type == "list") {
+    in >> pr.count_type >> pr.type;
+    pr.count_size = type_size(pr.count_type, name);
+  }
+  pr.size = type_size(pr.type, name);
+  in >> pr.name;
+  return pr;
+}
+
+/// The header up to end_header; `bytes` bounds the element counts.
+inline Header read_header(std::istream& f, const std::string& name, long long bytes) {
+  Header h;
+  std::string line;
   if (!std::getline(f, line) || line.rfind("ply", 0) != 0) throw std::runtime_error(name + "file does not start with 'ply'");
   for (;;) {
     if (!std::getline(f, line)) throw std::runtime_error(name + "header has no end_header");
@@ -128,36 +142,31 @@ inline TriangleMesh read_ply_soup(const std::filesystem::path& path) {
     in >> word;
     if (word == "end_header") break;
     if (word == "format") {
-      in >> format;
+      in >> h.format;
     } else if (word == "element") {
       Element e;
       in >> e.name >> e.count;
       if (!in || e.count < 0 || e.count > bytes)
         throw std::runtime_error(name + "header: element '" + e.name + "' count is missing or more than the file holds");
-      elements.push_back(e);
+      h.elements.push_back(e);
     } else if (word == "comment" || word == "obj_info" || word.empty()) {
     } else if (word != "property") {
       throw std::runtime_error(name + "header: unknown line '" + line.substr(0, 40) + "'");
     } else {
-      if (elements.empty()) throw std::runtime_error(name + "header: property before any element");
-      Prop pr;
-      in >> pr.type;
-      if (pr.type == "list") {
-        in >> pr.count_type >> pr.type;
-        pr.count_size = type_size(pr.count_type);
-      }
-      pr.size = type_size(pr.type);
-      in >> pr.name;
-      elements.back().props.push_back(pr);
+      if (h.elements.empty()) throw std::runtime_error(name + "header: property before any element");
+      h.elements.back().props.push_back(read_property(in, name));
     }
   }
-  const bool ascii = format == "ascii", big = format == "binary_big_endian";
-  if (!ascii && !big && format != "binary_little_endian") throw std::runtime_error(name + "unknown format '" + format + "'");
-  long long nv = 0;
-  for (const auto& e : elements)
-    if (e.name == "vertex") nv = e.count;
-  // One value of a property: a whole number for list counts and indices.
-  auto value = [&](const std::string& t, int size) -> double {
+  return h;
+}
+
+/// Reads one value of a property (ASCII or binary of either byte order) as a double.
+struct ValueReader {
+  std::istream& f;
+  const std::string& name;
+  bool ascii = false, big = false;
+
+  double operator()(const std::string& t, int size) const {
     if (ascii) {
       double v;
       if (!(f >> v)) throw std::runtime_error(name + "data ends early or holds a non-number");
@@ -178,33 +187,64 @@ inline TriangleMesh read_ply_soup(const std::filesystem::path& path) {
     if (t == "uint" || t == "uint32") return as(std::uint32_t{});
     if (t == "float" || t == "float32") return as(float{});
     return as(double{});
-  };
-  TriangleMesh m;
-  for (const auto& e : elements)
-    for (long long i = 0; i < e.count; ++i) {
-      Eigen::Vector3d p = Eigen::Vector3d::Zero();
-      for (const auto& pr : e.props) {
-        if (!pr.count_size) {
-          const double v = value(pr.type, pr.size);
-          if (e.name == "vertex" && (pr.name == "x" || pr.name == "y" || pr.name == "z")) p[pr.name[0] - 'x'] = v;
-          continue;
-        }
-        const double n = value(pr.count_type, pr.count_size);
-        if (!(n >= 0 && n <= 1024)) throw std::runtime_error(name + "list of " + std::to_string(n) + " entries");
-        const bool index = e.name == "face" && (pr.name == "vertex_indices" || pr.name == "vertex_index");
-        std::vector<int> face;
-        for (int k = 0; k < static_cast<int>(n); ++k) {
-          const double v = value(pr.type, pr.size);
-          if (index && !(v >= 0 && v < static_cast<double>(nv)))
-            throw std::runtime_error(name + "face " + std::to_string(i) + " refers to vertex " + std::to_string(v) +
-                                     ", outside the " + std::to_string(nv) + " vertices");
-          if (index) face.push_back(static_cast<int>(v));  // other lists may hold any value: not cast
-        }
-        if (index)
-          for (std::size_t j = 1; j + 1 < face.size(); ++j) m.triangles.push_back({face[0], face[j], face[j + 1]});
+  }
+};
+
+/// One list property of item i of element e: a face's vertex indices are checked against the
+/// nv vertices and fanned into triangles; other lists may hold any value (not cast).
+inline void read_list(const ValueReader& value, const Element& e, const Prop& pr, long long i, long long nv,
+                      TriangleMesh& m) {
+  const std::string& name = value.name;
+  const double n = value(pr.count_type, pr.count_size);
+  if (!(n >= 0 && n <= 1024)) throw std::runtime_error(name + "list of " + std::to_string(n) + " entries");
+  const bool index = e.name == "face" && (pr.name == "vertex_indices" || pr.name == "vertex_index");
+  std::vector<int> face;
+  for (int k = 0; k < static_cast<int>(n); ++k) {
+    const double v = value(pr.type, pr.size);
+    if (index && !(v >= 0 && v < static_cast<double>(nv)))
+      throw std::runtime_error(name + "face " + std::to_string(i) + " refers to vertex " + std::to_string(v) +
+                               ", outside the " + std::to_string(nv) + " vertices");
+    if (index) face.push_back(static_cast<int>(v));
+  }
+  if (index)
+    for (std::size_t j = 1; j + 1 < face.size(); ++j) m.triangles.push_back({face[0], face[j], face[j + 1]});
+}
+
+/// Every item of element e: vertex x, y, z kept, faces through read_list, the rest skipped.
+inline void read_element(const ValueReader& value, const Element& e, long long nv, TriangleMesh& m) {
+  for (long long i = 0; i < e.count; ++i) {
+    Eigen::Vector3d p = Eigen::Vector3d::Zero();
+    for (const auto& pr : e.props) {
+      if (pr.count_size) {
+        read_list(value, e, pr, i, nv, m);
+        continue;
       }
-      if (e.name == "vertex") m.vertices.push_back(p);
+      const double v = value(pr.type, pr.size);
+      if (e.name == "vertex" && (pr.name == "x" || pr.name == "y" || pr.name == "z")) p[pr.name[0] - 'x'] = v;
     }
+    if (e.name == "vertex") m.vertices.push_back(p);
+  }
+}
+}  // namespace ply
+
+/// Reads the vertices (x, y, z) and faces (vertex_indices) of a PLY file, ASCII or binary, every
+/// other element and property skipped. Our own, not vtkPLYReader: that one crashes (SEGV, fuzz
+/// findings) on a face index past the vertex count and on a misspelt header line.
+inline TriangleMesh read_ply_soup(const std::filesystem::path& path) {
+  std::ifstream f(path, std::ios::binary);
+  const std::string name = "mesh '" + path.string() + "': PLY ";
+  if (!f) throw std::runtime_error("mesh '" + path.string() + "': cannot open");
+  const auto bytes = static_cast<long long>(std::filesystem::file_size(path));
+  const ply::Header h = ply::read_header(f, name, bytes);
+  const bool ascii = h.format == "ascii", big = h.format == "binary_big_endian";
+  if (!ascii && !big && h.format != "binary_little_endian")
+    throw std::runtime_error(name + "unknown format '" + h.format + "'");
+  long long nv = 0;
+  for (const auto& e : h.elements)
+    if (e.name == "vertex") nv = e.count;
+  const ply::ValueReader value{f, name, ascii, big};
+  TriangleMesh m;
+  for (const auto& e : h.elements) ply::read_element(value, e, nv, m);
   if (m.triangles.empty()) throw std::runtime_error(name + "no faces");
   return m;
 }

@@ -110,62 +110,73 @@ inline std::array<int, 2> find_self_intersection(const TriangleMesh& m) {
   return {-1, -1};
 }
 
-/// Checks and repairs a soup into a closed, manifold, outward-oriented solid; `name` (the file)
-/// appears in every error.
-inline MeshReport prepare_solid(const TriangleMesh& soup, const std::string& name,
-                                const MeshReadOptions& opt = {}) {
-  auto fail = [&name](const std::string& what) {
-    throw std::runtime_error("mesh '" + name + "': " + what);
-  };
-  if (soup.triangles.empty()) fail("no triangles");
+namespace detail {
+[[noreturn]] inline void mesh_fail(const std::string& name, const std::string& what) {
+  throw std::runtime_error("mesh '" + name + "': " + what);
+}
+
+/// The soup with its indices and coordinates checked, scaled by unit_scale, and its extent in
+/// the plausible range.
+inline TriangleMesh checked_scaled(const TriangleMesh& soup, const std::string& name, const MeshReadOptions& opt) {
+  if (soup.triangles.empty()) mesh_fail(name, "no triangles");
   // A face that names a vertex the file does not have (OBJ "f 1 2 0" reaches us as index -1).
   const auto nv = static_cast<long long>(soup.vertices.size());
   for (std::size_t t = 0; t < soup.triangles.size(); ++t)
     for (int k : soup.triangles[t])
       if (k < 0 || k >= nv)
-        fail("face " + std::to_string(t) + " refers to vertex " + std::to_string(k) + ", outside the " +
-             std::to_string(nv) + " vertices (0-based)");
-  if (!(opt.unit_scale > 0)) fail("unit_scale must be > 0");
-  MeshReport r;
-  r.input_triangles = static_cast<int>(soup.triangles.size());
+        mesh_fail(name, "face " + std::to_string(t) + " refers to vertex " + std::to_string(k) + ", outside the " +
+                            std::to_string(nv) + " vertices (0-based)");
+  if (!(opt.unit_scale > 0)) mesh_fail(name, "unit_scale must be > 0");
   TriangleMesh scaled = soup;
   if (opt.unit_scale != 1.0)
     for (auto& v : scaled.vertices) v *= opt.unit_scale;
   for (const auto& v : scaled.vertices)
-    if (!v.allFinite()) fail("non-finite vertex coordinate");
+    if (!v.allFinite()) mesh_fail(name, "non-finite vertex coordinate");
   const double extent = bounding_box(scaled).extent().maxCoeff();
   if (extent < opt.min_extent || extent > opt.max_extent) {
     std::ostringstream s;
     s << "largest extent " << extent << " m is outside the plausible range [" << opt.min_extent << ", "
       << opt.max_extent << "] m: wrong units? (set unit_scale, e.g. 0.001 for millimetres)";
-    fail(s.str());
+    mesh_fail(name, s.str());
   }
+  return scaled;
+}
+
+/// Welds into r.mesh and refuses a surface that is not manifold or not closed.
+inline void weld_closed(const TriangleMesh& scaled, const std::string& name, const MeshReadOptions& opt, MeshReport& r) {
   r.mesh = weld(scaled, opt.weld_tol, &r.dropped_degenerate);
   if (r.dropped_degenerate > 0)
     r.notes.push_back(std::to_string(r.dropped_degenerate) + " degenerate triangle(s) dropped");
   r.topology = check_topology(r.mesh);
   if (r.topology.nonmanifold_edges > 0)
-    fail("not manifold: " + std::to_string(r.topology.nonmanifold_edges) +
-         " edge(s) shared by more than two triangles");
+    mesh_fail(name, "not manifold: " + std::to_string(r.topology.nonmanifold_edges) +
+                        " edge(s) shared by more than two triangles");
   if (r.topology.boundary_edges > 0)
-    fail("not closed: " + std::to_string(r.topology.boundary_edges) +
-         " boundary edge(s) (holes); a solid needs a watertight surface");
+    mesh_fail(name, "not closed: " + std::to_string(r.topology.boundary_edges) +
+                        " boundary edge(s) (holes); a solid needs a watertight surface");
+}
+
+/// Outer shell only (when asked) and the self-intersection check.
+inline void shells_and_crossings(const std::string& name, const MeshReadOptions& opt, MeshReport& r) {
   if (opt.outer_shell_only) {
     const double v_all = std::abs(signed_volume(r.mesh));
     r.dropped_shells = keep_largest_shell(r.mesh);
     if (r.dropped_shells > 0) {
       std::ostringstream s;
-      s << r.dropped_shells << " inner/loose shell(s) dropped (outer shell only), |volume| before "
-        << v_all;
+      s << r.dropped_shells << " inner/loose shell(s) dropped (outer shell only), |volume| before " << v_all;
       r.notes.push_back(s.str());
     }
   }
   if (const auto hit = find_self_intersection(r.mesh); hit[0] >= 0) {
     const std::string what = "self-intersecting: triangles " + std::to_string(hit[0]) + " and " +
                              std::to_string(hit[1]) + " cross each other";
-    if (!opt.allow_self_intersection) fail(what);
+    if (!opt.allow_self_intersection) mesh_fail(name, what);
     r.notes.push_back(what + " (accepted: allow_self_intersection)");
   }
+}
+
+/// Outward winding, then the enclosed volume (must be positive).
+inline void orient_and_measure(const std::string& name, MeshReport& r) {
   r.flipped = orient_outward(r.mesh);
   if (r.flipped > 0) {
     const bool all = r.flipped == static_cast<int>(r.mesh.triangles.size());
@@ -174,10 +185,22 @@ inline MeshReport prepare_solid(const TriangleMesh& soup, const std::string& nam
   }
   r.topology = check_topology(r.mesh);
   r.volume = signed_volume(r.mesh);
-  if (!(r.volume > 0)) fail("encloses no volume");
+  if (!(r.volume > 0)) mesh_fail(name, "encloses no volume");
   if (r.topology.components > 1)
     r.notes.push_back(std::to_string(r.topology.components) +
                       " separate shells (nested ones count as cavities, volumes summed with sign)");
+}
+}  // namespace detail
+
+/// Checks and repairs a soup into a closed, manifold, outward-oriented solid; `name` (the file)
+/// appears in every error.
+inline MeshReport prepare_solid(const TriangleMesh& soup, const std::string& name, const MeshReadOptions& opt = {}) {
+  const TriangleMesh scaled = detail::checked_scaled(soup, name, opt);
+  MeshReport r;
+  r.input_triangles = static_cast<int>(soup.triangles.size());
+  detail::weld_closed(scaled, name, opt, r);
+  detail::shells_and_crossings(name, opt, r);
+  detail::orient_and_measure(name, r);
   if (opt.recentre) recentre(r.mesh);
   return r;
 }
