@@ -1,6 +1,6 @@
 # Fast unit tests (also run under ASan/UBSan in CI): contact laws, builders, backends.
 sphdem_add_test(NAME sphdem_dem_tests
-  SOURCES main.cpp contact_tests.cpp backend_tests.cpp mesh_body_tests.cpp
+  SOURCES main.cpp contact_tests.cpp backend_tests.cpp mesh_body_tests.cpp energy_tests.cpp
   LINK $<TARGET_NAME_IF_EXISTS:sphdem::tbb>
   LABELS unit)
 

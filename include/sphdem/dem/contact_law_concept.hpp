@@ -12,6 +12,10 @@
 ///     template <class Real>
 ///     SPHDEM_INLINE static Vec<Real, 3> force(const Params<Real>&, const dem::ContactInput<Real>&,
 ///                                             Vec<Real, 3>& tangential_spring);            // on i, from j
+///     // optional: the same force, plus the power it removes and the energy it stores
+///     template <class Real>
+///     SPHDEM_INLINE static Vec<Real, 3> force_and_power(const Params<Real>&, const dem::ContactInput<Real>&,
+///                                                       Vec<Real, 3>& tangential_spring, dem::ContactPower<Real>&);
 ///   };
 /// \endcode
 /// A law with `enabled == false` needs nothing else: the coupled solver then holds no DEM.
@@ -24,6 +28,7 @@
 #include "sphdem/core/detect.hpp"
 #include "sphdem/core/types.hpp"
 #include "sphdem/dem/contact_input.hpp"
+#include "sphdem/dem/energy.hpp"
 
 namespace sphdem::dem {
 
@@ -38,6 +43,11 @@ using params_t = typename C::template Params<Real>;
 template <class C, class Real>
 using force_t = decltype(C::force(std::declval<const params_t<C, Real>&>(), std::declval<const ContactInput<Real>&>(),
                                   std::declval<Vec<Real, 3>&>()));
+
+template <class C, class Real>
+using force_and_power_t =
+    decltype(C::force_and_power(std::declval<const params_t<C, Real>&>(), std::declval<const ContactInput<Real>&>(),
+                                std::declval<Vec<Real, 3>&>(), std::declval<ContactPower<Real>&>()));
 
 template <class C>
 constexpr bool enabled_constant() {
@@ -67,6 +77,12 @@ constexpr bool force_ok() {
   else return true;
 }
 }  // namespace detail
+
+/// True when the law reports its power and stored energy (`force_and_power`); RigidBodySystem
+/// then accounts them in contact_energy(), else that stays zero.
+template <class C, class Real>
+inline constexpr bool reports_power_v =
+    sphdem::detail::is_detected_convertible_v<Vec<Real, 3>, detail::force_and_power_t, C, Real>;
 
 /// True when C satisfies the contact-law contract (no errors).
 template <class C, class Real>

@@ -7,6 +7,8 @@
 #include "sphdem/core/types.hpp"
 #include "sphdem/dem/body.hpp"
 #include "sphdem/dem/contact_input.hpp"
+#include "sphdem/dem/contact_law_concept.hpp"
+#include "sphdem/dem/energy.hpp"
 #include "sphdem/dem/wall.hpp"
 #include "sphdem/neighbor/cell_grid.hpp"
 
@@ -16,7 +18,9 @@ namespace sphdem::dem {
 inline constexpr int kContactSlots = 12;
 
 /// \brief Trivially copyable view of everything the sweep reads and writes, captured by value
-/// into the device loop; `run(ia)` computes the force and torque on active particle ia.
+/// into the device loop; `run(ia)` computes the force and torque on active particle ia, and
+/// its contacts' energy (energy.hpp): a contact seen from both sides (both particles swept)
+/// counts half on each.
 template <class Contact, class Real>
 struct ContactSweep {
   using V3 = Vec<Real, 3>;
@@ -28,6 +32,7 @@ struct ContactSweep {
   struct Sum {
     V3 f = V3::Zero(), t = V3::Zero();
     int used = 0;
+    ContactPower<Real> power;
   };
 
   neighbor::CellGridView<Real, 3> moving, fixed;  ///< free / fixed bodies' grids
@@ -47,12 +52,17 @@ struct ContactSweep {
   Index* new_id = nullptr;
   V3* new_spring = nullptr;
   Index* overflow = nullptr;
+  Real* damping_power = nullptr;  ///< per particle: damping power of the last sweep (W)
+  Real* damping_sum = nullptr;    ///< per particle: damping energy so far (J)
+  Real* friction_sum = nullptr;   ///< per particle: friction energy so far (J)
+  Real* elastic = nullptr;        ///< per particle: energy in its contacts' springs now (J)
   Params params;
   Real dt = 0;
 
   /// One contact of particle i (body a) with partner `pid` (>= 0 particle, <= -2 wall).
+  /// `share`: this side's share of the contact's energy (1/2 when the partner is swept too).
   SPHDEM_INLINE void apply(Index i, const Body& a, Sum& sum, Index pid, const V3& nrm, Real overlap, const V3& xc,
-                           const V3& vrel, Real e_star, Real g_star, Real r_star, Real m_star) const {
+                           const V3& vrel, Real e_star, Real g_star, Real r_star, Real m_star, Real share) const {
     V3 spring = V3::Zero();
     for (int s = 0; s < kContactSlots; ++s)
       if (old_id[i * kContactSlots + s] == pid) {
@@ -68,7 +78,13 @@ struct ContactSweep {
     c.r_star = r_star;
     c.m_star = m_star;
     c.dt = dt;
-    const V3 fc = Contact::force(params, c, spring);
+    ContactPower<Real> pw;
+    V3 fc;
+    if constexpr (reports_power_v<Contact, Real>) fc = Contact::force_and_power(params, c, spring, pw);
+    else fc = Contact::force(params, c, spring);
+    sum.power.damping += share * pw.damping;
+    sum.power.friction += share * pw.friction;
+    sum.power.elastic += share * pw.elastic;
     if (sum.used < kContactSlots) {
       new_id[i * kContactSlots + sum.used] = pid;
       new_spring[i * kContactSlots + sum.used] = spring;
@@ -100,7 +116,7 @@ struct ContactSweep {
     const Real inv_m = a.inv_mass + b.inv_mass;
     apply(i, a, sum, j, nrm, overlap, xc, vrel, effective_young(a.young, a.poisson, b.young, b.poisson),
           effective_shear(a.young, a.poisson, b.young, b.poisson), ri * radius[j] / rs,
-          inv_m > Real(0) ? Real(1) / inv_m : Real(0));
+          inv_m > Real(0) ? Real(1) / inv_m : Real(0), b.record_load ? Real(0.5) : Real(1));
   }
 
   /// Particle i of free body a against every planar wall it overlaps within the wall's extent.
@@ -122,7 +138,7 @@ struct ContactSweep {
       const V3 xc = xi - nrm * (ri - overlap / 2);
       const V3 vrel = a.v_sweep + a.omega_sweep.cross(V3(xc - a.x));
       apply(i, a, sum, Index(-2 - w), nrm, overlap, xc, vrel, effective_young(a.young, a.poisson, wl.young, wl.poisson),
-            effective_shear(a.young, a.poisson, wl.young, wl.poisson), ri, a.mass);
+            effective_shear(a.young, a.poisson, wl.young, wl.poisson), ri, a.mass, Real(1));
     }
   }
 
@@ -141,6 +157,12 @@ struct ContactSweep {
     }
     force[i] = sum.f;
     torque[i] = sum.t;
+    // Damping: trapezoid between this sweep and the last (the kick averages both ends'
+    // forces); friction: the slip of this step.
+    damping_sum[i] += dt / 2 * (damping_power[i] + sum.power.damping);
+    damping_power[i] = sum.power.damping;
+    friction_sum[i] += dt * sum.power.friction;
+    elastic[i] = sum.power.elastic;
   }
 };
 

@@ -7,6 +7,7 @@
 
 #include "sphdem/core/macros.hpp"
 #include "sphdem/core/types.hpp"
+#include "sphdem/dem/energy.hpp"
 
 namespace sphdem::dem {
 namespace friction {
@@ -57,11 +58,13 @@ struct Coulomb {
 
 /// Tangential force on i with spring `spring` (tangential displacement, updated in place):
 /// the spring is rotated onto the current tangent plane, grows by v_t dt, and is shortened to
-/// the cap when the trial force exceeds it (then the contact slides).
+/// the cap when the trial force exceeds it (then the contact slides). `pw` gains the dashpot
+/// power g_t |v_t|^2 while sticking, the friction power while sliding (-F_t . v_t less the
+/// spring's energy gain over the step) and the spring energy k_t |s|^2 / 2.
 template <class Friction, class Real>
 SPHDEM_INLINE Vec<Real, 3> tangential_force(const Vec<Real, 3>& n, const Vec<Real, 3>& v_rel, Real dt, Real kt, Real gt,
                                            const typename Friction::template Params<Real>& fp, Real fn_abs,
-                                           Vec<Real, 3>& spring) {
+                                           Vec<Real, 3>& spring, ContactPower<Real>& pw) {
   const Vec<Real, 3> vt = v_rel - n * n.dot(v_rel);
   const Real s_old = spring.norm();
   Vec<Real, 3> s = spring - n * n.dot(spring);
@@ -75,7 +78,16 @@ SPHDEM_INLINE Vec<Real, 3> tangential_force(const Vec<Real, 3>& n, const Vec<Rea
     ft *= ft_abs > Real(0) ? cap / ft_abs : Real(0);
     // Sliding: the spring is shortened so that it alone carries the capped force.
     if (kt > Real(0)) s = -ft / kt; else s.setZero();
+    // Work the capped force takes from the relative motion, less the spring's gain (at this
+    // k_t). Counted where positive: a spring stretched past its trial length to carry the
+    // dashpot's share of the cap gains more than the force took (docs/theory/dem.md).
+    const Real e_old = kt * s_old * s_old / 2, e_new = kt * s.squaredNorm() / 2;
+    const Real p = dt > Real(0) ? -ft.dot(vt) - (e_new - e_old) / dt : Real(0);
+    if (p > Real(0)) pw.friction += p;
+  } else {
+    pw.damping += gt * vt.squaredNorm();
   }
+  pw.elastic += kt * s.squaredNorm() / 2;
   spring = s;
   return ft;
 }

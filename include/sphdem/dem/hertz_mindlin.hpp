@@ -55,14 +55,26 @@ struct HertzMindlin {
   /// Force on i. `spring` is this contact's tangential history (updated).
   template <class Real>
   SPHDEM_INLINE static Vec<Real, 3> force(const Params<Real>& p, const ContactInput<Real>& c, Vec<Real, 3>& spring) {
+    ContactPower<Real> unused;
+    return force_and_power(p, c, spring, unused);
+  }
+
+  /// The force, and in `pw` the dashpot and friction power and the stored energy:
+  /// normal gamma xi_n^2 and (2/5) k_H delta^(5/2) (the integral of F_n d(delta)).
+  template <class Real>
+  SPHDEM_INLINE static Vec<Real, 3> force_and_power(const Params<Real>& p, const ContactInput<Real>& c,
+                                                    Vec<Real, 3>& spring, ContactPower<Real>& pw) {
     const Real d = c.overlap;
     const Real kh = Real(4) / Real(3) * c.e_star * sqrt(c.r_star);
     const Real xi_n = c.v_rel.dot(c.normal);
-    const Real fn = kh * d * sqrt(d) - Damping::factor(p.damping, d, c.m_star, kh) * sqrt(c.m_star * kh) * xi_n;
+    const Real gamma = Damping::factor(p.damping, d, c.m_star, kh) * sqrt(c.m_star * kh);
+    const Real fn = kh * d * sqrt(d) - gamma * xi_n;
     const Real kt = Real(8) * c.g_star * sqrt(c.r_star * d);
     const Real gt = Real(2) * p.zeta * sqrt(c.m_star * kt);
     const Vec<Real, 3> ft =
-        tangential_force<Friction>(c.normal, c.v_rel, c.dt, kt, gt, p.friction, fn < 0 ? -fn : fn, spring);
+        tangential_force<Friction>(c.normal, c.v_rel, c.dt, kt, gt, p.friction, fn < 0 ? -fn : fn, spring, pw);
+    pw.damping += gamma * xi_n * xi_n;
+    pw.elastic += Real(2) / Real(5) * kh * d * d * sqrt(d);
     return c.normal * fn + ft;
   }
 

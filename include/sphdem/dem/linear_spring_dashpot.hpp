@@ -50,11 +50,23 @@ struct LinearSpringDashpot {
 
   template <class Real>
   SPHDEM_INLINE static Vec<Real, 3> force(const Params<Real>& p, const ContactInput<Real>& c, Vec<Real, 3>& spring) {
+    ContactPower<Real> unused;
+    return force_and_power(p, c, spring, unused);
+  }
+
+  /// The force, and in `pw` the power of the dashpots and friction and k_n delta^2 / 2 plus the
+  /// tangential spring's energy.
+  template <class Real>
+  SPHDEM_INLINE static Vec<Real, 3> force_and_power(const Params<Real>& p, const ContactInput<Real>& c,
+                                                    Vec<Real, 3>& spring, ContactPower<Real>& pw) {
     const Real xi_n = c.v_rel.dot(c.normal);
-    const Real fn = p.kn * c.overlap - Real(2) * p.zeta * sqrt(c.m_star * p.kn) * xi_n;
+    const Real gamma = Real(2) * p.zeta * sqrt(c.m_star * p.kn);
+    const Real fn = p.kn * c.overlap - gamma * xi_n;
     const Real gt = Real(2) * p.zeta * sqrt(c.m_star * p.kt);
     const Vec<Real, 3> ft =
-        tangential_force<Friction>(c.normal, c.v_rel, c.dt, p.kt, gt, p.friction, fn < 0 ? -fn : fn, spring);
+        tangential_force<Friction>(c.normal, c.v_rel, c.dt, p.kt, gt, p.friction, fn < 0 ? -fn : fn, spring, pw);
+    pw.damping += gamma * xi_n * xi_n;
+    pw.elastic += p.kn * c.overlap * c.overlap / 2;
     return c.normal * fn + ft;
   }
 

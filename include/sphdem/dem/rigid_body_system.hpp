@@ -16,6 +16,7 @@
 #include "sphdem/dem/body.hpp"
 #include "sphdem/dem/contact_law_concept.hpp"
 #include "sphdem/dem/contact_sweep.hpp"
+#include "sphdem/dem/energy.hpp"
 #include "sphdem/dem/contact_input.hpp"
 #include "sphdem/dem/quaternion.hpp"
 #include "sphdem/dem/wall.hpp"
@@ -292,6 +293,10 @@ class RigidBodySystem {
     w.new_id = Exec::ptr(slot_id_[1 - cur_]);
     w.new_spring = Exec::ptr(slot_spring_[1 - cur_]);
     w.overflow = Exec::ptr(overflow_);
+    w.damping_power = Exec::ptr(damping_power_);
+    w.damping_sum = Exec::ptr(damping_sum_);
+    w.friction_sum = Exec::ptr(friction_sum_);
+    w.elastic = Exec::ptr(elastic_);
     w.params = params_;
     w.dt = dt;
     return w;
@@ -426,6 +431,53 @@ class RigidBodySystem {
     return Exec::reduce(overflow_.size(), 0, SPHDEM_LAMBDA(int i) { return static_cast<int>(p[i]); }, exec::Plus{});
   }
 
+  // ---- energy (energy.hpp) ----------------------------------------------------------------
+
+  /// Energy stored in the contacts now and dissipated by damping and friction since the start
+  /// (zero for a law without `force_and_power`). Reductions on the backend; no host loop.
+  ContactEnergy contact_energy() const {
+    ContactEnergy e;
+    e.elastic = sum_of(elastic_);
+    e.damping_dissipated = damping_before_ + sum_of(damping_sum_);
+    e.friction_dissipated = friction_before_ + sum_of(friction_sum_);
+    return e;
+  }
+  /// Kinetic energy of the free bodies: m |v|^2 / 2 + L . omega / 2 (omega from the inertia
+  /// tensor at the current orientation).
+  double body_kinetic_energy() const {
+    if (dirty_) {  // not on the device yet: the host copy (no device loop to run)
+      double e = 0;
+      for (const Body& b : merged_bodies()) e += body_kinetic(b);
+      return e;
+    }
+    const Body* pb = Exec::ptr(bodies_);
+    return Exec::reduce(bodies_.size(), 0.0, SPHDEM_LAMBDA(int b) { return body_kinetic(pb[b]); }, exec::Plus{});
+  }
+  /// Gravitational potential of the free bodies, -m g . x (zero at the origin).
+  double body_potential_energy(const Eigen::Vector3d& gravity) const {
+    const V3 g = gravity.cast<Real>();
+    if (dirty_) {
+      double e = 0;
+      for (const Body& b : merged_bodies()) e += body_potential(b, g);
+      return e;
+    }
+    const Body* pb = Exec::ptr(bodies_);
+    return Exec::reduce(bodies_.size(), 0.0, SPHDEM_LAMBDA(int b) { return body_potential(pb[b], g); }, exec::Plus{});
+  }
+  SPHDEM_HOST_DEVICE static double body_kinetic(const Body& s) {
+    if (s.fixed) return 0.0;
+    const V3 w = angular_velocity(s.q, s.inv_inertia_body, s.l);
+    return 0.5 * static_cast<double>(s.mass * s.v.squaredNorm() + s.l.dot(w));
+  }
+  SPHDEM_HOST_DEVICE static double body_potential(const Body& s, const V3& g) {
+    return s.fixed ? 0.0 : -static_cast<double>(s.mass * g.dot(s.x));
+  }
+  /// Sum of a per-particle array, in double.
+  double sum_of(const vector<Real>& a) const {
+    const Real* p = Exec::ptr(a);
+    return Exec::reduce(a.size(), 0.0, SPHDEM_LAMBDA(int i) { return static_cast<double>(p[i]); }, exec::Plus{});
+  }
+
   /// Total linear momentum of the free bodies.
   Eigen::Vector3d momentum() {
     Eigen::Vector3d p = Eigen::Vector3d::Zero();
@@ -433,13 +485,8 @@ class RigidBodySystem {
       if (!b.fixed) p += (b.v * b.mass).template cast<double>();
     return p;
   }
-  /// Translational + rotational kinetic energy of the free bodies.
-  double kinetic_energy() {
-    double e = 0;
-    for (const auto& b : bodies_host())
-      if (!b.fixed) e += 0.5 * static_cast<double>(b.mass * b.v.squaredNorm() + b.l.dot(b.omega));
-    return e;
-  }
+  /// Translational + rotational kinetic energy of the free bodies (body_kinetic_energy).
+  double kinetic_energy() const { return body_kinetic_energy(); }
 
  private:
   void pull_bodies() {
@@ -477,6 +524,9 @@ class RigidBodySystem {
   /// Per-particle arrays: geometry from the host lists, state zeroed, external forces and
   /// springs (cleared) sized to the particles.
   void upload_particles() {
+    // The dissipation so far survives the re-upload (the springs and their energy do not).
+    damping_before_ += sum_of(damping_sum_);
+    friction_before_ += sum_of(friction_sum_);
     Exec::from_host(body_of_, h_body_of_);
     Exec::from_host(offset_, h_offset_);
     Exec::from_host(radius_, h_radius_);
@@ -491,6 +541,8 @@ class RigidBodySystem {
     Exec::from_host(torque_, zero);
     Exec::from_host(ext_, ext_keep);
     Exec::from_host(overflow_, std::vector<Index>(n, 0));
+    const std::vector<Real> none(n, Real(0));
+    for (vector<Real>* e : {&damping_power_, &damping_sum_, &friction_sum_, &elastic_}) Exec::from_host(*e, none);
     for (int c = 0; c < 2; ++c) {
       Exec::from_host(slot_id_[c], std::vector<Index>(n * kContactSlots, -1));
       Exec::from_host(slot_spring_[c], std::vector<V3>(n * kContactSlots, V3::Zero()));
@@ -548,6 +600,8 @@ class RigidBodySystem {
   vector<V3> offset_, x_, v_, force_, torque_, ext_;
   vector<Real> radius_, volume_;
   vector<Index> overflow_;
+  vector<Real> damping_power_, damping_sum_, friction_sum_, elastic_;  // per particle (ContactSweep)
+  double damping_before_ = 0, friction_before_ = 0;  // dissipated before the last upload
   vector<Index> slot_id_[2];
   vector<V3> slot_spring_[2];
   // Contact grids and the index lists that drive the loops (built in upload()).
