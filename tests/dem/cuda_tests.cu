@@ -2,6 +2,7 @@
 #include <doctest/doctest.h>
 
 #include "coupled_suite.hpp"
+#include "energy_suite.hpp"
 #include "hertz_suite.hpp"
 #include "sphdem/exec/cuda.hpp"
 #include "sphdem/exec/serial.hpp"
@@ -49,4 +50,17 @@ TEST_CASE("cuda: coupled with soil_gradient equals serial and conserves momentum
   MESSAGE("soil_gradient: cuda rock vx " << c.rock_vx << ", serial " << h.rock_vx << ", cuda drift " << c.drift);
   CHECK(std::abs(c.rock_vx - h.rock_vx) <= 1e-9 * std::abs(h.rock_vx));
   CHECK(c.drift < 1e-12 * c.rock_momentum * 150);
+}
+
+TEST_CASE("cuda: contact energy accounting equals serial (two-wall bounce, sliding sphere)") {
+  const auto p = Law::make_params<double>(0.5, dem::friction::Tanh::make_params<double>(0.35));
+  const auto c = energy::two_walls<Law, exec::Cuda>(p, 0.3);
+  const auto h = energy::two_walls<Law, exec::Serial>(p, 0.3);
+  MESSAGE("cuda energy: damping " << c.damping << " (serial " << h.damping << "), friction " << c.friction << " ("
+                                  << h.friction << "), balance " << c.worst);
+  CHECK(c.monotone);
+  CHECK(c.damping == doctest::Approx(h.damping).epsilon(1e-9));
+  CHECK(c.friction == doctest::Approx(h.friction).epsilon(1e-9));
+  const auto s = energy::sliding_sphere<exec::Cuda>(0.3, 1.0, 0.3);
+  CHECK(std::abs(s.friction - s.analytic) / s.analytic < 0.03);
 }

@@ -1,7 +1,9 @@
 // The device code path (Thrust on TBB, compiled by g++): Hertz impacts and a clump pile.
 #include <doctest/doctest.h>
 
+#include "energy_suite.hpp"
 #include "hertz_suite.hpp"
+#include "sphdem/exec/serial.hpp"
 #include "sphdem/exec/thrust.hpp"
 
 using namespace sphdem;
@@ -18,4 +20,14 @@ TEST_CASE("thrust: Hertz sphere-wall and sphere-sphere within 1 %, Tsuji e withi
   CHECK(hertz::rel(s.max_force, s.force_ref) < 0.01);
   const auto e = hertz::sphere_wall<Law, exec::Thrust>(granite, 2.0, 0.5);
   CHECK(hertz::rel(e.restitution, 0.5) < 0.01);
+}
+
+TEST_CASE("thrust: contact energy accounting equals serial (two-wall bounce)") {
+  const auto p = Law::make_params<double>(0.5, dem::friction::Tanh::make_params<double>(0.35));
+  const auto t = energy::two_walls<Law, exec::Thrust>(p, 0.3);
+  const auto h = energy::two_walls<Law, exec::Serial>(p, 0.3);
+  CHECK(t.monotone);
+  CHECK(t.damping == doctest::Approx(h.damping).epsilon(1e-9));
+  CHECK(t.friction == doctest::Approx(h.friction).epsilon(1e-9));
+  CHECK(t.worst == doctest::Approx(h.worst).epsilon(1e-6));
 }

@@ -12,6 +12,8 @@
 /// (the velocity-Verlet kick averages the two ends' forces), friction by the slip of the
 /// step. Every term is >= 0, so neither accumulated channel ever decreases.
 #include "sphdem/core/macros.hpp"
+#include "sphdem/core/types.hpp"
+#include "sphdem/dem/contact_input.hpp"
 
 namespace sphdem::dem {
 
@@ -26,6 +28,17 @@ struct ContactPower {
   Real damping = 0;   ///< W removed by the dashpots (>= 0)
   Real friction = 0;  ///< W removed by sliding at the friction cap (>= 0)
   Real elastic = 0;   ///< J held in the springs (>= 0)
+};
+
+/// \brief `force` of a law that writes `force_and_power` (the power left unread): derive
+/// `struct MyLaw : ForceFromPower<MyLaw>`.
+template <class Law>
+struct ForceFromPower {
+  template <class Params, class Real>  // Params: Law::Params<Real> (Law is incomplete here)
+  SPHDEM_INLINE static Vec<Real, 3> force(const Params& p, const ContactInput<Real>& c, Vec<Real, 3>& spring) {
+    ContactPower<Real> unused;
+    return Law::force_and_power(p, c, spring, unused);
+  }
 };
 
 }  // namespace sphdem::dem

@@ -5,6 +5,7 @@
 
 #include "sphdem/dem/contact_input.hpp"
 #include "sphdem/dem/damping.hpp"
+#include "sphdem/dem/energy.hpp"
 #include "sphdem/dem/friction.hpp"
 
 namespace sphdem::dem {
@@ -23,7 +24,7 @@ inline double linear_damping_ratio(double e) {
 /// \tparam Damping damping::Tsuji (delta^1/4, default: e independent of speed) or damping::KuwabaraKono.
 /// \tparam Friction friction::Tanh (method.md) or friction::Coulomb (static friction).
 template <class Damping = damping::Tsuji, class Friction = friction::Tanh>
-struct HertzMindlin {
+struct HertzMindlin : ForceFromPower<HertzMindlin<Damping, Friction>> {
   static constexpr bool enabled = true;
   using damping_type = Damping;
   using friction_type = Friction;
@@ -52,14 +53,8 @@ struct HertzMindlin {
     return p;
   }
 
-  /// Force on i. `spring` is this contact's tangential history (updated).
-  template <class Real>
-  SPHDEM_INLINE static Vec<Real, 3> force(const Params<Real>& p, const ContactInput<Real>& c, Vec<Real, 3>& spring) {
-    ContactPower<Real> unused;
-    return force_and_power(p, c, spring, unused);
-  }
-
-  /// The force, and in `pw` the dashpot and friction power and the stored energy:
+  /// The force on i (`force` from ForceFromPower), `spring` this contact's tangential history
+  /// (updated), and in `pw` the dashpot and friction power and the stored energy:
   /// normal gamma xi_n^2 and (2/5) k_H delta^(5/2) (the integral of F_n d(delta)).
   template <class Real>
   SPHDEM_INLINE static Vec<Real, 3> force_and_power(const Params<Real>& p, const ContactInput<Real>& c,

@@ -15,7 +15,7 @@ namespace sphdem::dem {
 /// \brief F_n = k_n delta - 2 zeta sqrt(m* k_n) xi_n with zeta from e (exact for this law);
 /// tangential k_t = ratio k_n, same dashpot ratio, Coulomb cap by `Friction`.
 template <class Friction = friction::Tanh>
-struct LinearSpringDashpot {
+struct LinearSpringDashpot : ForceFromPower<LinearSpringDashpot<Friction>> {
   static constexpr bool enabled = true;
   using friction_type = Friction;
 
@@ -46,12 +46,6 @@ struct LinearSpringDashpot {
     p.zeta = static_cast<Real>(linear_damping_ratio(restitution));
     p.friction = friction;
     return p;
-  }
-
-  template <class Real>
-  SPHDEM_INLINE static Vec<Real, 3> force(const Params<Real>& p, const ContactInput<Real>& c, Vec<Real, 3>& spring) {
-    ContactPower<Real> unused;
-    return force_and_power(p, c, spring, unused);
   }
 
   /// The force, and in `pw` the power of the dashpots and friction and k_n delta^2 / 2 plus the

@@ -155,14 +155,21 @@ class RigidBodySystem {
 
   // The device loops below are public because extended lambdas may not live in private members.
 
-  /// First half kick with the stored forces, then the drift of position and orientation.
-  void kick_drift(Real dt) {
+  /// Half a kick of every body (half_kick), then `then(body, f, t)` on each free one.
+  template <class Then>
+  void half_kicks(Real dt, Then then) {
     Body* pb = Exec::ptr(bodies_);
     const V3 g = gravity_;
     Exec::for_each(bodies_.size(), SPHDEM_LAMBDA(int b) {
       Body& s = pb[b];
       V3 f, t;
-      if (!half_kick(s, g, dt, f, t)) return;
+      if (half_kick(s, g, dt, f, t)) then(s, f, t);
+    });
+  }
+
+  /// First half kick with the stored forces, then the drift of position and orientation.
+  void kick_drift(Real dt) {
+    half_kicks(dt, SPHDEM_LAMBDA(Body & s, const V3& f, const V3& t) {
       s.x += s.v * dt;
       // Orientation: exp(omega_mid dt) q, omega_mid at the half-rotated orientation (2nd order).
       const V3 w0 = angular_velocity(s.q, s.inv_inertia_body, s.l);
@@ -193,12 +200,7 @@ class RigidBodySystem {
 
   /// Second half kick with the new forces.
   void kick(Real dt) {
-    Body* pb = Exec::ptr(bodies_);
-    const V3 g = gravity_;
-    Exec::for_each(bodies_.size(), SPHDEM_LAMBDA(int b) {
-      Body& s = pb[b];
-      V3 f, t;
-      if (!half_kick(s, g, dt, f, t)) return;
+    half_kicks(dt, SPHDEM_LAMBDA(Body & s, const V3&, const V3&) {
       s.omega = angular_velocity(s.q, s.inv_inertia_body, s.l);
       s.v_sweep = s.v;
       s.omega_sweep = s.omega;
