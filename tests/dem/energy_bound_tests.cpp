@@ -40,10 +40,8 @@ TEST_CASE("a rock sliding up a ramp onto a crest gains no speed at the convex co
   // Ramp at 15 deg from the origin to C, then a flat crest: the slope_house toe seen mirrored.
   const double th = 15.0 * kPi / 180.0, L = 3.0;
   const Eigen::Vector2d A(0, 0), C(L * std::cos(th), L * std::sin(th)), D = C + Eigen::Vector2d(6, 0);
-  dem::ContactSettings cs;
-  cs.restitution = 0.5;
-  cs.friction = 0.35;
-  Dem dem(cs);
+  using Friction = Contact::friction_type;
+  Dem dem(Contact::make_params<double>(0.5, Friction::make_params<double>(0.35)));
   dem.set_gravity(Eigen::Vector3d(0, 0, -kG));
   const double r = 0.15;
   bool extended = false;
