@@ -7,10 +7,19 @@
 #include <filesystem>
 #include <string>
 
+#include "exit_codes.hpp"
 #include "sphdem/analysis/energy.hpp"
 #include "sphdem/io/csv.hpp"
 
 namespace energy_report {
+
+/// \brief The physical checks every landslide run must pass (docs/validation.md, issue 13):
+/// nothing outruns free fall, nothing passes a fixed wall, the energy budget closes.
+struct Gates {
+  bool enforce = true;              ///< checks.enforce: a failed check ends the driver with exit 3
+  double speed_factor = 1.05;       ///< checks.speed_factor: max speed <= factor x bound
+  double max_balance_error = 0.05;  ///< checks.max_balance_error: budget residual / energy scale
+};
 
 /// What summary.json gets from the budget.
 struct Numbers {

@@ -3,6 +3,7 @@
 // with its own meaning (slope_house's max_speed_mps) keeps it; every number is also under
 // "energy".
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 #include "energy_report.hpp"
@@ -41,6 +42,36 @@ inline void write_keys(sphdem::io::Summary& sum, const Numbers& n) {
   sum["energy"] = e;
   for (const char* k : {"energy_balance_error", "max_speed_mps", "speed_bound_mps", "leaked_particles"})
     if (!sum.data().contains(k)) sum[k] = e[k];
+}
+
+/// Writes summary["gates"] (value, limit, pass for each check, "passed") and returns the broken
+/// checks in words, empty when the run passed. A NaN counts as broken.
+inline std::string write_gates(sphdem::io::Summary& sum, const Numbers& n, const Gates& g) {
+  std::string broken;
+  auto check = [&](const char* name, double value, double limit, bool pass, const char* words) {
+    sum["gates"][name] = {{"value", value}, {"limit", limit}, {"pass", pass}};
+    if (pass) return;
+    char line[200];
+    std::snprintf(line, sizeof line, "%s%s %.4g > %.4g", broken.empty() ? "" : "; ", words, value, limit);
+    broken += line;
+  };
+  const double vmax_limit = g.speed_factor * n.speed_bound_mps;
+  check("max_speed_mps", n.max_speed_mps, vmax_limit, n.max_speed_mps <= vmax_limit, "max speed [m/s]");
+  check("leaked_particles", double(n.leaked_particles), 0.0, n.leaked_particles == 0, "leaked particles");
+  check("energy_balance_error", n.balance_error, g.max_balance_error, n.balance_error <= g.max_balance_error,
+        "energy balance error");
+  sum["gates"]["passed"] = broken.empty();
+  sum["gates"]["enforced"] = g.enforce;
+  return broken;
+}
+
+/// After the summary is written: a broken check is reported on stderr, and with `enforce` the
+/// driver's exit status becomes kGateFailure.
+inline int gate_status(const char* driver, const std::string& broken, const Gates& g) {
+  if (broken.empty()) return 0;
+  std::fprintf(stderr, "%s: physical check %s: %s\n", driver, g.enforce ? "failed" : "failed (not enforced)",
+               broken.c_str());
+  return g.enforce ? kGateFailure : 0;
 }
 
 }  // namespace energy_report

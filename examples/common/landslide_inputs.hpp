@@ -68,6 +68,9 @@ inline RunSettings run_settings(const io::Scene& s, const SoilDefaults& d, doubl
   r.coupling = coupling_settings(s, soil_gradient_default);
   r.out_dir = s.out_dir();
   r.checkpoint = s.checkpoint();
+  r.gates.enforce = s.get<bool>("checks.enforce", r.gates.enforce);
+  r.gates.speed_factor = s.get<double>("checks.speed_factor", r.gates.speed_factor);
+  r.gates.max_balance_error = s.get<double>("checks.max_balance_error", r.gates.max_balance_error);
   return r;
 }
 
@@ -75,6 +78,8 @@ inline RunSettings run_settings(const io::Scene& s, const SoilDefaults& d, doubl
 inline void validate(const RunSettings& r) {
   if (!(r.t_end > 0)) throw std::invalid_argument("time.end must be > 0");
   if (r.frames < 1) throw std::invalid_argument("output.frames must be >= 1");
+  if (!(r.gates.speed_factor >= 1)) throw std::invalid_argument("checks.speed_factor must be >= 1");
+  if (!(r.gates.max_balance_error > 0)) throw std::invalid_argument("checks.max_balance_error must be > 0");
 }
 
 /// The keys every study's summary.json ends with: sizes, steps, backend, wall time and

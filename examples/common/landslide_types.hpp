@@ -58,6 +58,7 @@ struct RunSettings {
   double force_interval = 0;
   std::string out_dir;
   io::CheckpointSettings checkpoint;  ///< checkpoint.interval_s, --restart (io/checkpoint.hpp)
+  energy_report::Gates gates;         ///< checks.*: the physical checks of every run
 };
 
 /// Sizes, steps and backend of a run, for summary.json.

@@ -18,6 +18,7 @@
 #include <utility>
 #include <vector>
 
+#include "../common/exit_codes.hpp"
 #include "sphdem/io/checkpoint.hpp"
 #include "sphdem/io/csv.hpp"
 #include "sphdem/io/driver.hpp"
@@ -169,7 +170,9 @@ RunState run_one(const Settings& st, const fs::path& out, const std::string& nam
   cmd << (resume ? " >> " : " > ") << quote((out / "runs" / (name + ".log")).string()) << " 2>&1";
   fs::create_directories(out / "runs");
   const int rc = std::system(cmd.str().c_str());
-  if (rc == 0) return RunState::done;
+  // A run that broke a physical check has written all its outputs: it is collected, and its
+  // summary's "gates" say what broke (the study ends non-zero naming it).
+  if (rc == 0 || (WIFEXITED(rc) && WEXITSTATUS(rc) == energy_report::kGateFailure)) return RunState::done;
   // The run stopped on SIGINT/SIGTERM (its checkpoint written): so does the study.
   if (WIFEXITED(rc) && (WEXITSTATUS(rc) == 128 + SIGINT || WEXITSTATUS(rc) == 128 + SIGTERM))
     throw sphdem::io::Interrupted("run " + name + " stopped with its checkpoint; continue the study with --restart " +
@@ -221,6 +224,14 @@ class PeakTables {
     const auto j = nlohmann::json::parse(in);
     // Each run's energy budget (slope_house writes it under "energy").
     const auto e = j.value("energy", nlohmann::json::object());
+    const auto g = j.value("gates", nlohmann::json::object());
+    if (!g.value("passed", true)) {
+      std::string what;
+      for (const auto& [k, v] : g.items())
+        if (v.is_object() && !v.value("pass", true))
+          what += (what.empty() ? "" : ", ") + k + " " + v["value"].dump() + " (limit " + v["limit"].dump() + ")";
+      broken_.push_back(dir.filename().string() + ": " + what);
+    }
     for (const char* k : {"energy_balance_error", "max_speed_mps", "speed_bound_mps", "leaked_particles"})
       energy_[dir.filename().string()][k] = e.value(k, nlohmann::json(nullptr));
     const double peak = j.value("peak_impact_force_n", 0.0);
@@ -238,11 +249,14 @@ class PeakTables {
   }
   void close() { table_.close(); }
   const nlohmann::json& energy() const { return energy_; }
+  /// The runs that broke a physical check, each with what broke.
+  const std::vector<std::string>& broken() const { return broken_; }
 
  private:
   sphdem::io::CsvWriter raw_;
   std::ofstream table_;
   nlohmann::json energy_ = nlohmann::json::object();
+  std::vector<std::string> broken_;
 };
 
 int run(int argc, char** argv) {
@@ -289,10 +303,14 @@ int run(int argc, char** argv) {
   summary["runs"] = done;
   summary["failed_runs"] = failed;
   summary["missing_runs"] = missing;
+  summary["runs_breaking_physical_checks"] = tables.broken();
   summary.write();
   ck.finished();
   sphdem::io::run_plot_script(std::string(SPHDEM_EXAMPLE_DIR) + "/plot_study.py", scene.out_dir(), {out.string()});
-  return failed ? 1 : 0;
+  for (const auto& b : tables.broken()) std::fprintf(stderr, "slope_house_study: run %s\n", b.c_str());
+  if (!tables.broken().empty())
+    std::fprintf(stderr, "slope_house_study: %zu run(s) broke a physical check\n", tables.broken().size());
+  return failed ? 1 : (tables.broken().empty() ? 0 : energy_report::kGateFailure);
 }
 
 }  // namespace

@@ -319,6 +319,7 @@ int run(int argc, char** argv) {
     summary.write();  // partial results survive a killed run
   });
   report(summary, m, r);
+  const std::string broken = energy_report::write_gates(summary, r.stats.energy, in.run.gates);
   // + model building and settling
   summary["total_wall_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
   summary.write();
@@ -329,7 +330,7 @@ int run(int argc, char** argv) {
     std::printf(", %s peak %.3g N (%.3g x weight)", m.buildings[k].name.c_str(), r.buildings[k].peak_force,
                 r.buildings[k].peak_force / m.buildings[k].weight);
   std::printf("\n");
-  return 0;
+  return energy_report::gate_status("terrain_landslide", broken, in.run.gates);
 }
 
 }  // namespace

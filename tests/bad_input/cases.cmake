@@ -175,3 +175,9 @@ sphdem_bad_input(NAME checkpoint_other_build DRIVER column_collapse
   ARGS --restart @IN@/ck_other_build)
 sphdem_bad_input(NAME checkpoint_interval_negative DRIVER column_collapse
   EXPECT [[checkpoint\.interval_s must be >= 0, got -1]] ARGS --set checkpoint.interval_s=-1)
+
+# The physical checks' limits (issue 13): a factor below 1 would accept nothing physical.
+sphdem_bad_input(NAME slope_house_speed_factor_below_one DRIVER slope_house
+  EXPECT [[checks\.speed_factor must be >= 1]] ARGS --set checks.speed_factor=0.9)
+sphdem_bad_input(NAME terrain_balance_error_zero DRIVER terrain_landslide
+  EXPECT [[checks\.max_balance_error must be > 0]] ARGS --set checks.max_balance_error=0)

@@ -23,7 +23,7 @@
 #include "sphdem/neighbor/pair_sweep.hpp"
 #include "sphdem/soil/boundary.hpp"
 #include "sphdem/soil/constitutive_concept.hpp"
-#include "sphdem/soil/energy.hpp"
+#include "sphdem/soil/energy_budget.hpp"
 #include "sphdem/soil/options.hpp"
 #include "sphdem/soil/params.hpp"
 #include "sphdem/soil/passes.hpp"
@@ -186,10 +186,8 @@ class SoilSolver {
     ar.value(p + ".n_soil", n_soil_);
     ar.value(p + ".rebuild", rebuild_);
     ar.value(p + ".ghost_dirty", ghost_dirty_);
-    ar.value(p + ".energy_on", energy_on_);
-    ar.value(p + ".energy", energy_);
+    energy_.checkpoint(ar, p, x_.size());
     if constexpr (!Ar::saving) {
-      resize_energy(energy_on_ ? x_.size() : 0);  // work arrays: scratch of one step
       if (!rebuild_ && size() > 0) {
         const Real radius = support_ * (Real(1) + params_.skin);
         grid_.build(x_build_, radius);
@@ -199,14 +197,11 @@ class SoilSolver {
   }
   // ---- energy budget (docs/theory/energy.md) ----------------------------
   /// Starts (or stops) accumulating the energy channels; off by default, at no cost then.
-  void enable_energy(bool on = true) {
-    energy_on_ = on;
-    resize_energy(on ? x_.size() : 0);
-  }
-  bool energy_enabled() const { return energy_on_; }
+  void enable_energy(bool on = true) { energy_.enable(on, x_.size()); }
+  bool energy_enabled() const { return energy_.on(); }
   /// The channels accumulated since enable_energy() (plain doubles: a checkpoint may set them).
-  const SoilEnergyChannels& energy_channels() const { return energy_; }
-  SoilEnergyChannels& energy_channels() { return energy_; }
+  const SoilEnergyChannels& energy_channels() const { return energy_.channels(); }
+  SoilEnergyChannels& energy_channels() { return energy_.channels(); }
   /// Kinetic, potential and elastic energy of the soil now (device reductions).
   SoilEnergyState energy_state() const {
     const auto s = detail::energy_state<Exec, Constitutive, Real, Dim>(
@@ -252,16 +247,16 @@ class SoilSolver {
   void step(Real dt, AddExternal&& add_external, const GradientTerm& term) {
     check_dt(dt, "step");
     compute_rates();
-    if (energy_on_) accel_internal_ = accel_;
+    energy_.keep_internal(accel_);
     add_external(*this);
     update_stable_dt();
-    if (energy_on_) add_momentum_work(dt);
+    add_momentum_work(dt);
     kick_drift(dt);
     if (moved_beyond_skin()) rebuild_ = true;
     prepare_neighbors();
     wall_velocity();
     update_stress(dt, term);
-    if (energy_on_) add_stress_work();
+    energy_.add_stress_work(size(), Exec::ptr(kind_));
     time_ += dt;
     ++steps_;
   }
@@ -294,7 +289,7 @@ class SoilSolver {
         Exec::ptr(rec_), Exec::ptr(kind_), pR, Exec::ptr(accel_), Exec::ptr(mu_max_), g,
         Visc::make(params_.visc_alpha, params_.visc_beta, c_, h_),
         {params_.art_stress_eps, params_.art_stress_n, Real(1) / Kernel::value(params_.dx, h_)},
-        {params_.wall_repulsion, r0 * r0, c_}, energy_on_ ? Exec::ptr(split_) : nullptr});
+        {params_.wall_repulsion, r0 * r0, c_}, energy_.split()});
   }
 
   Point gravity() const {
@@ -307,40 +302,12 @@ class SoilSolver {
     return params_.damping * std::sqrt(modulus / (params_.density * h_ * h_));
   }
 
-  /// Each momentum term's work over the coming kick (the kick's mid velocity).
+  /// Each momentum term's work over the coming kick (when the budget is on).
   void add_momentum_work(Real dt) {
     const Point* pxs = nullptr;
     if constexpr (has_xsph) pxs = Exec::ptr(xsph_);
-    const auto w = detail::momentum_work<Exec, Real, Dim>(size(), Exec::ptr(kind_), Exec::ptr(mass_), Exec::ptr(v_),
-                                                          Exec::ptr(accel_), Exec::ptr(accel_internal_),
-                                                          Exec::ptr(split_), pxs, gravity(), dt, damping_rate());
-    energy_.gravity_work += w.gravity;
-    energy_.viscosity += w.viscosity;
-    energy_.wall_repulsion += w.repulsion;
-    energy_.artificial_stress += w.art_stress;
-    energy_.momentum_options += w.options;
-    energy_.damping += w.damping;
-    energy_.external_work += w.external;
-    energy_.stress_work_momentum += w.stress;
-    energy_.xsph += w.xsph;
-    energy_.stress_work_momentum_walls += w.stress_walls;
-  }
-  /// The constitutive update's stress work and its dissipated part.
-  void add_stress_work() {
-    const auto w = detail::stress_work_sums<Exec, Real>(size(), Exec::ptr(kind_), Exec::ptr(work_));
-    energy_.stress_work_constitutive += w.a;
-    energy_.plastic += w.b;
-    energy_.stress_work_constitutive_walls += w.c;
-  }
-  void resize_energy(std::size_t n) {
-    split_.resize(n);
-    work_.resize(n);
-    accel_internal_.resize(n);
-    if (n == 0) return;
-    const Point z = Point::Zero();
-    Exec::fill(split_, detail::MomentumSplit<Real, Dim>{z, z, z, z, z});
-    Exec::fill(work_, detail::StressWork<Real>{});
-    Exec::fill(accel_internal_, Point(Point::Zero()));
+    energy_.add_momentum_work(size(), Exec::ptr(kind_), Exec::ptr(mass_), Exec::ptr(v_), Exec::ptr(accel_), pxs,
+                              gravity(), dt, damping_rate());
   }
 
   /// Stable step of the state just evaluated (after add_external).
@@ -379,7 +346,7 @@ class SoilSolver {
     sweep(Pass{Exec::ptr(x_), Exec::ptr(v_), Exec::ptr(vg_), Exec::ptr(rec_), Exec::ptr(kind_), Exec::ptr(rho_),
                Exec::ptr(stress_), pkap, pxs, params_.material, term,
                {Real(2) * params_.diffusion_delta * h_ * c_}, params_.xsph_eps, params_.dx, params_.density, dt,
-               energy_on_ ? Exec::ptr(work_) : nullptr});
+               energy_.work()});
   }
 
   /// True once any particle has moved half the skin since the last neighbor build.
@@ -487,7 +454,7 @@ class SoilSolver {
     Exec::fill(accel_, Point(Point::Zero()));
     Exec::fill(vg_, Point(Point::Zero()));
     Exec::fill(mu_max_, Real(0));
-    if (energy_on_) resize_energy(n);
+    energy_.follow_size(n);
     rebuild_ = true;
     ghost_dirty_ = true;
   }
@@ -511,12 +478,7 @@ class SoilSolver {
   std::conditional_t<has_xsph, vector<Point>, detail::Empty> xsph_;
   std::conditional_t<has_artificial_stress, vector<Tensor>, detail::Empty> art_;
   Grid grid_;
-  // Energy budget: the channels (plain doubles) and the work arrays (sized only when on).
-  bool energy_on_ = false;
-  SoilEnergyChannels energy_;
-  vector<detail::MomentumSplit<Real, Dim>> split_;
-  vector<detail::StressWork<Real>> work_;
-  vector<Point> accel_internal_;
+  detail::EnergyBudget<Exec, Real, Dim> energy_;
 };
 
 }  // namespace sphdem::soil
