@@ -128,17 +128,22 @@ struct Ramp {
 
 /// Rocks: scanned stones (scaled to the equivalent radius, randomly rotated) or spheres (no
 /// meshes), placed at random without overlap inside the soil block; `bound` is each rock's
-/// bounding radius about its centroid.
+/// bounding radius about its centroid, `body` its DEM body.
 struct Rocks {
   std::vector<sphdem::geometry::TriangleMesh> mesh;
   std::vector<double> bound;
   std::vector<V3> center;
-  /// Is p inside a rock or within dx / 2 of one?
-  bool near(const V3& p, double dx) const {
+  std::vector<sphdem::dem::BodySpec> body;
+  /// Is p inside a rock, within dx / 2 of one, or closer than the coupling's rest distance d0
+  /// to one of its DEM particles? A soil particle closer than d0 starts with the interface
+  /// spring compressed, energy that is in no budget and throws the soil off (issue 13).
+  bool near(const V3& p, double dx, double d0) const {
     for (std::size_t r = 0; r < center.size(); ++r) {
-      if ((p - center[r]).norm() > bound[r] + 0.5 * dx) continue;
+      if ((p - center[r]).norm() > bound[r] + std::max(0.5 * dx, d0)) continue;
       if (mesh.empty()) return true;
       if (sphdem::geometry::contains(mesh[r], p) || sphdem::geometry::distance_to_surface(mesh[r], p) < 0.5 * dx) return true;
+      for (const auto& q : body[r].particles)
+        if ((p - q).squaredNorm() < d0 * d0) return true;
     }
     return false;
   }
@@ -185,11 +190,20 @@ Rocks place_rocks(const Inputs& in, const Ramp& ramp) {
     throw std::invalid_argument("rocks.count = " + std::to_string(in.rocks) + " rocks of radius " +
                                 std::to_string(in.rock_r) + " m do not fit in the soil block");
   for (std::size_t r = 0; r < k.mesh.size(); ++r) sphdem::geometry::translate(k.mesh[r], c[r]);
+  for (std::size_t r = 0; r < c.size(); ++r) {
+    const std::string name = "rock" + std::to_string(r);
+    auto b = k.mesh.empty() ? sphdem::dem::sphere_body(c[r], in.rock_r, dx, in.rock_rho, name)
+                            : sphdem::dem::mesh_body(k.mesh[r], in.rock_rho, dx, sphdem::dem::MeshFill::solid, name);
+    b.young = in.rock_e;
+    b.poisson = in.rock_nu;
+    k.body.push_back(std::move(b));
+  }
   return k;
 }
 
-/// Soil particles on the ramp-frame lattice, minus those inside rocks.
-std::vector<V3> soil_points(const Inputs& in, const Ramp& ramp, const Rocks& rocks) {
+/// Soil particles on the ramp-frame lattice, minus those inside rocks or closer than the
+/// coupling's rest distance d0 to a rock's DEM particle.
+std::vector<V3> soil_points(const Inputs& in, const Ramp& ramp, const Rocks& rocks, double d0) {
   const double dx = in.dx;
   std::vector<V3> pts;
   const int na = static_cast<int>(std::lround(in.soil_len / dx)), nb = static_cast<int>(std::lround(in.width / dx));
@@ -198,7 +212,7 @@ std::vector<V3> soil_points(const Inputs& in, const Ramp& ramp, const Rocks& roc
     for (int j = 0; j < nb; ++j)
       for (int i = 0; i < na; ++i) {
         const V3 p = ramp.point(in.soil_start + (i + 0.5) * dx, (j + 0.5) * dx, (k + 0.5) * dx);
-        if (!rocks.near(p, dx)) pts.push_back(p);
+        if (!rocks.near(p, dx, d0)) pts.push_back(p);
       }
   return pts;
 }
@@ -267,12 +281,7 @@ int add_bodies(S& s, const Inputs& in, const Ramp& ramp, const Rocks& rocks) {
   dem.add_wall(dem::PlanarWall<Real>::make(V3(0, 0, 0), V3(0, 1, 0)));
   dem.add_wall(dem::PlanarWall<Real>::make(V3(0, in.width, 0), V3(0, -1, 0)));
   double min_share = 1e300;
-  for (std::size_t r = 0; r < rocks.center.size(); ++r) {
-    auto b = rocks.mesh.empty()
-                 ? dem::sphere_body(rocks.center[r], in.rock_r, dx, in.rock_rho, "rock" + std::to_string(r))
-                 : dem::mesh_body(rocks.mesh[r], in.rock_rho, dx, dem::MeshFill::solid, "rock" + std::to_string(r));
-    b.young = in.rock_e;
-    b.poisson = in.rock_nu;
+  for (const auto& b : rocks.body) {
     min_share = std::min(min_share, b.mass / b.particles.size());
     dem.add_body(b);
   }
@@ -456,7 +465,9 @@ int simulate(const Inputs& in, sphdem::io::Scene& scene) {
   Coupled s(sp, Contact::template make_params<Real>(in.restitution, Friction::template make_params<Real>(in.friction)));
   const Ramp ramp(in);
   const Rocks rocks = place_rocks(in, ramp);
-  s.soil().add_soil(soil_points(in, ramp, rocks));
+  s.coupling().params().interface_stiffness = in.interface_stiffness;
+  s.coupling().params().soil_gradient = in.soil_gradient;
+  s.soil().add_soil(soil_points(in, ramp, rocks, s.coupling().params().rest_distance(in.dx)));
   const Walls w = soil_walls(in, ramp);
   s.soil().add_wall(w.ramp, soil::kNoSlipWall, ramp.nrm);
   s.soil().add_wall(w.floor, soil::kNoSlipWall, V3(0, 0, 1));
@@ -464,8 +475,6 @@ int simulate(const Inputs& in, sphdem::io::Scene& scene) {
   s.soil().add_wall(w.side_hi, soil::kFreeSlipWall, V3(0, -1, 0));
   ramp_stress(s, in, ramp);
   const int house_id = add_bodies(s, in, ramp, rocks);
-  s.coupling().params().interface_stiffness = in.interface_stiffness;
-  s.coupling().params().soil_gradient = in.soil_gradient;
 
   const std::string out = scene.out_dir();
   Frames<Coupled> frames(out, s, w);

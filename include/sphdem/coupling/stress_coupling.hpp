@@ -42,6 +42,9 @@ struct StressCouplingParams {
   /// false: particles of fixed non-building bodies (e.g. a terrain the rocks stand on, whose
   /// soil side is already SPH boundary particles) neither feel nor exert soil forces.
   bool couple_fixed = true;
+  /// The spring's rest distance d0 for soil spacing dx. A soil particle placed closer than d0
+  /// to a DEM particle starts with stored spring energy that no budget counts (issue 13).
+  Real rest_distance(Real dx) const { return interface_distance > Real(0) ? interface_distance : dx; }
 };
 
 namespace detail {
@@ -218,7 +221,7 @@ class StressCoupling {
     if (params_.soil_gradient) term_ = {true, dem_pairs, Exec::ptr(dem.v()), Exec::ptr(dem.volume()), rho0};
     sigma_.resize(nd);
     // Interface spring: soil particle (diameter dx) against DEM particle, k = E_soil dx.
-    const Real d0 = params_.interface_distance > Real(0) ? params_.interface_distance : soil.dx();
+    const Real d0 = params_.rest_distance(soil.dx());
     const Real kp = params_.interface_stiffness >= Real(0)
                         ? params_.interface_stiffness
                         : Real(Soil::constitutive_type::reference_modulus(soil.params().material)) * soil.dx();
