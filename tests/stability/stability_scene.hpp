@@ -20,8 +20,9 @@ constexpr double kG = 9.81;
 template <class Model = soil::DruckerPrager<>, class Real = double, class Exec = exec::Serial>
 using Column2 = soil::SoilSolver<kernel::WendlandC2<2, Real>, Model, Exec, Real, 2>;
 
-/// The column_collapse driver's default material (Bui et al. 2008 a = 0.5 set of Feng et al.
-/// 2021): rho 2040, E 5.84 MPa, nu 0.3, phi 21.9 deg, c 0, psi 0.
+/// The column_collapse driver's default material (the set of SPHinXsys's column-collapse
+/// test, not Bui's experiment: docs/validation.md): rho 2040, E 5.84 MPa, nu 0.3, phi 21.9 deg,
+/// c 0, psi 0.
 template <class S>
 typename S::Params default_sand(double dx) {
   typename S::Params p;
