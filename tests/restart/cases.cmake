@@ -59,5 +59,5 @@ sphdem_restart_test(NAME rock_impact_sigterm DRIVER rock_impact MAX_DELAY 2
 sphdem_restart_test(NAME terrain_landslide DRIVER terrain_landslide MAX_DELAY 3
   OPTS --env SPHDEM_THREADS=2 --file impact_force.csv --file time_series.csv --file soil_force.csv --file deposit.csv
        --file buildings.csv --file soil.pvd --file dem.pvd --file soil_0013.vtu
-  ARGS --set resolution.dx=20 --set time.end=0.3 --set time.settle=0.05 --set rocks.content=0.05 --set slide.thickness=90
+  ARGS --set resolution.dx=20 --set time.end=8 --set time.settle=0.05 --set rocks.content=0.05 --set slide.thickness=90
        --set checks.enforce=false)
