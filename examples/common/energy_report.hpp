@@ -5,8 +5,6 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <initializer_list>
-#include <utility>
 #include <string>
 
 #include "exit_codes.hpp"
@@ -105,7 +103,9 @@ class BodyWatch {
   template <class Ar>
   void checkpoint(Ar& ar, const std::string& p = "energy") {
     ledger_.checkpoint(ar, p + ".ledger");
-    for (auto [name, v] : {std::pair{".t0", &t0_}, {".bound", &bound_}, {".vmax", &vmax_}}) ar.value(p + name, *v);
+    double start[3] = {t0_, bound_, vmax_};
+    ar.value(p + ".start", start);
+    t0_ = start[0], bound_ = start[1], vmax_ = start[2];
   }
   Numbers finish() {
     ledger_.close();

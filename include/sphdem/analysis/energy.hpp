@@ -159,9 +159,12 @@ class EnergyLedger {
     ar.value(p + ".last_kept", last_kept_);
     ar.value(p + ".ch0", ch0_);
     ar.value(p + ".dem0", dem0_);
-    for (auto [name, v] : {std::pair{".cb0", &cb0_}, {".w0", &w0_}, {".e0", &e0_}, {".v0", &v0_}, {".k0", &k0_},
-                           {".max_residual", &max_residual_}, {".released", &released_}, {".min_channel", &min_channel_}})
-      ar.value(p + name, *v);
+    double base[5] = {cb0_, w0_, e0_, v0_, k0_};
+    double maxima[3] = {max_residual_, released_, min_channel_};
+    ar.value(p + ".base", base);
+    ar.value(p + ".maxima", maxima);
+    cb0_ = base[0], w0_ = base[1], e0_ = base[2], v0_ = base[3], k0_ = base[4];
+    max_residual_ = maxima[0], released_ = maxima[1], min_channel_ = maxima[2];
     ar.host(p + ".series", series_);
     ar.value(p + ".last", last_);
   }
@@ -405,8 +408,9 @@ class EnergyProbe {
   template <class Ar>
   void checkpoint(Ar& ar, const std::string& p = "energy") {
     ledger_.checkpoint(ar, p + ".ledger");
-    for (auto [name, v] : {std::pair{".top", &top_}, {".max_speed", &max_speed_}, {".t0", &t0_}, {".v0", &v0_}})
-      ar.value(p + name, *v);
+    double start[4] = {top_, max_speed_, t0_, v0_};
+    ar.value(p + ".start", start);
+    top_ = start[0], max_speed_ = start[1], t0_ = start[2], v0_ = start[3];
   }
 
  private:
