@@ -37,30 +37,12 @@ Solver tiny_column() {
   return s;
 }
 
-// The file layout of io::CheckpointWriter::commit: magic, version, byte order, payload size,
-// payload, FNV-1a of the payload.
-std::string framed(const std::string& payload) {
-  std::string f(sphdem::io::kCheckpointMagic, 8);
-  auto put = [&f](const auto& v) { f.append(reinterpret_cast<const char*>(&v), sizeof(v)); };
-  put(sphdem::io::kCheckpointVersion);
-  put(std::uint32_t(0x01020304));
-  put(std::uint64_t(payload.size()));
-  f += payload;
-  put(sphdem::io::detail::fnv1a(payload));
-  return f;
-}
-
 void write_seed(const char* path) {
   Solver s = tiny_column();
   for (int k = 0; k < 3; ++k) s.step(s.stable_dt());
   sphdem::io::CheckpointWriter w;
   s.checkpoint(w);
-  const std::string tmp = std::string(path) + ".full";
-  w.commit(tmp);
-  std::ifstream in(tmp, std::ios::binary);
-  const std::string file((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  std::ofstream(path, std::ios::binary) << file.substr(24, file.size() - 32);
-  std::remove(tmp.c_str());
+  std::ofstream(path, std::ios::binary) << w.payload();
 }
 }  // namespace
 
@@ -73,7 +55,7 @@ extern "C" int LLVMFuzzerInitialize(int*, char***) {
 }
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  const std::string file = framed(std::string(reinterpret_cast<const char*>(data), size));
+  const std::string file = sphdem::io::detail::checkpoint_frame(std::string(reinterpret_cast<const char*>(data), size));
   const std::string path =
       sphdem_fuzz::write_input(reinterpret_cast<const std::uint8_t*>(file.data()), file.size(), ".ckpt");
   try {

@@ -66,6 +66,18 @@ inline std::uint64_t fnv1a(const std::string& s, std::uint64_t h = 1469598103934
 template <class T>
 inline constexpr bool plain = std::is_trivially_destructible_v<T> && !std::is_pointer_v<T>;
 
+/// The file around a payload: magic, version, byte-order mark, payload size, payload, checksum.
+inline std::string checkpoint_frame(const std::string& payload) {
+  std::string file(kCheckpointMagic, 8);
+  const auto put = [&file](const auto& v) { file.append(reinterpret_cast<const char*>(&v), sizeof(v)); };
+  put(kCheckpointVersion);
+  put(std::uint32_t(0x01020304));
+  put(std::uint64_t(payload.size()));
+  file += payload;
+  put(fnv1a(payload));
+  return file;
+}
+
 inline volatile std::sig_atomic_t g_stop_signal = 0;
 extern "C" inline void on_stop_signal(int sig) {
   if (g_stop_signal != 0) _exit(128 + sig);  // a second signal: stop now, the last checkpoint stays
@@ -96,14 +108,12 @@ class CheckpointWriter {
   void vec(const std::string& name, V& v, bool = false) { put(name, Exec::to_host(v)); }
   void text(const std::string& name, std::string& s) { put_string(name, s); }
 
+  /// The sections as they go into the file, without its frame (the restore fuzzer's seed).
+  const std::string& payload() const { return payload_; }
+
   /// temp file + fsync + rename + fsync of the folder: a crash leaves the old checkpoint or the new one.
   void commit(const std::string& path) const {
-    std::string file(kCheckpointMagic, 8);
-    append_pod(file, kCheckpointVersion);
-    append_pod(file, std::uint32_t(0x01020304));
-    append_pod(file, std::uint64_t(payload_.size()));
-    file += payload_;
-    append_pod(file, detail::fnv1a(payload_));
+    const std::string file = detail::checkpoint_frame(payload_);
     const std::string tmp = path + ".tmp";
     const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     if (fd < 0) throw std::runtime_error("cannot write checkpoint " + tmp + ": " + std::strerror(errno));
