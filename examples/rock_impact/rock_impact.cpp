@@ -89,6 +89,11 @@ interface_stiffness = -1.0   # soil-rock spring k [N/m]; < 0: E_soil dx; 0: off
 soil_gradient = false        # rocks in the soil's velocity gradient and continuity
 [numerics]
 threads = 0
+consistent_walls = true      # wall stress force as the adjoint of the walls' velocity-gradient term: the walls do no net work
+[checks]                     # the physical checks of every run (docs/validation.md)
+enforce = true               # a broken check ends the run with exit status 3, after every output
+speed_factor = 1.05          # max speed <= this x the free-fall bound
+max_balance_error = 0.05     # energy budget residual / released potential energy
 )";
 
 using Real = double;
@@ -110,6 +115,8 @@ struct Inputs {
   double dx = 0.05, t_end = 1.5, force_interval = 0.01, dem_spc = 40;
   double interface_stiffness = -1;  // < 0: E_soil dx (StressCouplingParams)
   bool soil_gradient = false;
+  bool consistent_walls = true;
+  energy_report::Gates gates;
   int frames = 15, threads = 0;
 };
 
@@ -461,6 +468,7 @@ int simulate(const Inputs& in, sphdem::io::Scene& scene) {
   sp.material.cohesion = in.coh;
   sp.density = in.rho;
   sp.dx = in.dx;
+  sp.consistent_walls = in.consistent_walls;
   using Friction = typename Contact::friction_type;
   Coupled s(sp, Contact::template make_params<Real>(in.restitution, Friction::template make_params<Real>(in.friction)));
   const Ramp ramp(in);
@@ -486,11 +494,13 @@ int simulate(const Inputs& in, sphdem::io::Scene& scene) {
   energy_report::Watch<Coupled> energy(s, scene.path("energy.csv"), in.t_end);
   const auto [dem_steps, vmax_soil] = time_loop(s, in, frames, recorder, *force_csv, ck, energy);
   report(sum, s, recorder, house_id, house0, rocks.center.size(), dem_steps, vmax_soil);
-  energy_report::write_keys(sum, energy.finish());
+  const energy_report::Numbers numbers = energy.finish();
+  energy_report::write_keys(sum, numbers);
+  const std::string broken = energy_report::write_gates(sum, numbers, in.gates);
   sum.write();
   ck.finished();
   io::run_plot_script(std::string(SPHDEM_EXAMPLE_DIR) + "/plot_impact_force.py", scene.out_dir(), {out});
-  return 0;
+  return energy_report::gate_status("rock_impact", broken, in.gates);
 }
 
 Inputs read_inputs(const sphdem::io::Scene& scene) {
@@ -533,6 +543,10 @@ Inputs read_inputs(const sphdem::io::Scene& scene) {
   in.interface_stiffness = scene.get<double>("coupling.interface_stiffness", in.interface_stiffness);
   in.soil_gradient = scene.get<bool>("coupling.soil_gradient", in.soil_gradient);
   in.threads = scene.get<int>("numerics.threads", in.threads);
+  in.consistent_walls = scene.get<bool>("numerics.consistent_walls", in.consistent_walls);
+  in.gates.enforce = scene.get<bool>("checks.enforce", in.gates.enforce);
+  in.gates.speed_factor = scene.get<double>("checks.speed_factor", in.gates.speed_factor);
+  in.gates.max_balance_error = scene.get<double>("checks.max_balance_error", in.gates.max_balance_error);
   scene.checkpoint();  // checkpoint.interval_s: checked here, used in simulate()
   scene.reject_unknown();
   return in;
@@ -553,6 +567,8 @@ void validate(const Inputs& in) {
   positive("time.end", in.t_end);
   positive("time.force_interval", in.force_interval);
   positive("time.dem_steps_per_contact", in.dem_spc);
+  positive("checks.max_balance_error", in.gates.max_balance_error);
+  if (!(in.gates.speed_factor >= 1)) throw std::invalid_argument("checks.speed_factor must be >= 1, got " + std::to_string(in.gates.speed_factor));
   if (!(in.angle > 0 && in.angle < 90)) throw std::invalid_argument("ramp.angle_deg must be in (0, 90), got " + std::to_string(in.angle));
   if (in.rocks < 0) throw std::invalid_argument("rocks.count must be >= 0");
   if (in.rock_shape != "scan" && in.rock_shape != "sphere")
