@@ -38,6 +38,7 @@ inline void write_keys(sphdem::io::Summary& sum, const Numbers& n) {
                       {"stress_work_constitutive_j", c.stress_work_constitutive},
                       {"stress_work_momentum_walls_j", c.stress_work_momentum_walls},
                       {"stress_work_constitutive_walls_j", c.stress_work_constitutive_walls},
+                      {"stress_work_constitutive_bodies_j", c.stress_work_constitutive_bodies},
                       {"gravity_work_j", c.gravity_work}};
   sum["energy"] = e;
   for (const char* k : {"energy_balance_error", "max_speed_mps", "speed_bound_mps", "leaked_particles"})

@@ -43,8 +43,10 @@ struct EnergySample {
   DemContactChannels dem;             ///< dissipated parts since the first sample
   double coupling_work_soil = 0;      ///< work of the coupling forces on the soil
   double coupling_work_bodies = 0;    ///< ... and on the bodies
-  /// -(coupling_work_soil + coupling_work_bodies): what the soil-body interface removed (its
-  /// viscosity, plus what its spring holds now). Negative: the coupling created energy.
+  /// -(coupling_work_soil + coupling_work_bodies) less the stress power of the bodies' term in
+  /// the soil's velocity gradient (stored or dissipated by the constitutive update, counted
+  /// there): what the soil-body interface itself removed (its viscosity, the bodies' share of
+  /// the stress term, plus what its spring holds now). Negative: the coupling created energy.
   double coupling_dissipated = 0;
   double energy = 0;                  ///< E = soil (K + V + U_el) + bodies (K + V) + contact elastic
   double dissipated = 0;              ///< D = soil channels + coupling + contact damping + friction
@@ -81,7 +83,8 @@ class EnergyLedger {
     s.dem.friction_dissipated = dem.friction_dissipated - dem0_.friction_dissipated;
     s.coupling_work_soil = s.channels.external_work;
     s.coupling_work_bodies = coupling_work_bodies - cb0_;
-    s.coupling_dissipated = -(s.coupling_work_soil + s.coupling_work_bodies);
+    s.coupling_dissipated =
+        -(s.coupling_work_soil + s.coupling_work_bodies) - s.channels.stress_work_constitutive_bodies;
     s.energy = soil.kinetic + soil.potential + soil.elastic + bodies.kinetic + bodies.potential + dem.elastic;
     s.dissipated =
         s.channels.dissipated() + s.coupling_dissipated + s.dem.damping_dissipated + s.dem.friction_dissipated;
@@ -137,6 +140,7 @@ class EnergyLedger {
             "artificial_stress_J", "momentum_options_J", "xsph_J", "contact_damping_J", "contact_friction_J",
             "coupling_work_soil_J", "coupling_work_bodies_J", "coupling_dissipated_J", "stress_work_momentum_J",
             "stress_work_constitutive_J", "stress_work_momentum_walls_J", "stress_work_constitutive_walls_J",
+            "stress_work_constitutive_bodies_J",
             "gravity_work_J", "energy_J", "dissipated_J", "external_work_J",
             "residual_J"};
   }
@@ -146,7 +150,7 @@ class EnergyLedger {
             s.dem.elastic, c.plastic, c.viscosity, c.wall_repulsion, c.damping, c.artificial_stress,
             c.momentum_options, c.xsph, s.dem.damping_dissipated, s.dem.friction_dissipated, s.coupling_work_soil,
             s.coupling_work_bodies, s.coupling_dissipated, c.stress_work_momentum, c.stress_work_constitutive, c.stress_work_momentum_walls,
-            c.stress_work_constitutive_walls, c.gravity_work, s.energy,
+            c.stress_work_constitutive_walls, c.stress_work_constitutive_bodies, c.gravity_work, s.energy,
             s.dissipated, s.external_work, s.residual};
   }
 

@@ -333,6 +333,7 @@ class RockPlacer {
     if (!valid(m, c, rb)) return false;
     const double v_mesh = geometry::mass_properties(m).volume;
     const Eigen::Vector3d shift = dx_ > 0 ? lattice_shift(m, c, rb, v_mesh) : Eigen::Vector3d(Eigen::Vector3d::Zero());
+    if (!shift.allFinite()) return false;
     geometry::translate(m, shift);
     RockInstance ri;
     ri.shape = shape;
@@ -352,8 +353,20 @@ class RockPlacer {
     return true;
   }
 
+  // The rock's DEM particles (lattice sites inside the mesh, radius dx / 2) all inside the body:
+  // one that reaches through the slip surface starts inside the bedrock's DEM walls, and that
+  // overlap is elastic energy the first contact step releases (issue 13: a rock thrown at
+  // 34 m/s, 1e7 J). The mesh's own gap does not ensure it: a site can lie nearer the surface
+  // than half a cell.
+  bool particles_inside(const geometry::TriangleMesh& ms) const {
+    for (const auto& p : geometry::lattice_fill_mesh(ms, dx_))
+      if (body_.clearance(p) < 0.5 * dx_) return false;
+    return true;
+  }
+
   // Of 32 shifts below half a cell (the first none), the valid one whose lattice particle
-  // volume leaves the smallest running particle-volume error.
+  // volume leaves the smallest running particle-volume error and whose particles lie inside
+  // the body; NaN when none does.
   Eigen::Vector3d lattice_shift(const geometry::TriangleMesh& m, const Eigen::Vector3d& c, double rb,
                                 double v_mesh) {
     std::vector<std::pair<double, Eigen::Vector3d>> cand;
@@ -371,9 +384,9 @@ class RockPlacer {
       (void)err;
       geometry::TriangleMesh ms = m;
       geometry::translate(ms, sh3);
-      if (sh3.isZero() || valid(ms, c + sh3, rb)) return sh3;
+      if ((sh3.isZero() || valid(ms, c + sh3, rb)) && particles_inside(ms)) return sh3;
     }
-    return Eigen::Vector3d::Zero();
+    return Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
   }
 
   std::string jammed_message(std::size_t k) const {

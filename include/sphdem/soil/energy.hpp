@@ -31,6 +31,10 @@ struct SoilEnergyChannels {
   /// walls' extrapolated stress; the velocity gradient from their ghost velocities).
   double stress_work_momentum_walls = 0;
   double stress_work_constitutive_walls = 0;
+  /// The part of stress_work_constitutive from the bodies in the velocity gradient (the
+  /// coupling's soil_gradient): work the coupling forces did on the soil and the bodies that the
+  /// constitutive update stores or dissipates, so the interface did not dissipate it (issue 13).
+  double stress_work_constitutive_bodies = 0;
   double gravity_work = 0;  ///< work of gravity on the kinetic energy (integrator check)
 
   /// Sum of the dissipation channels.
@@ -46,11 +50,12 @@ struct SoilEnergyChannels {
     for (double C::*m : {&C::plastic, &C::viscosity, &C::wall_repulsion, &C::damping, &C::artificial_stress,
                          &C::momentum_options, &C::xsph, &C::external_work, &C::stress_work_momentum,
                          &C::stress_work_constitutive, &C::stress_work_momentum_walls,
-                         &C::stress_work_constitutive_walls, &C::gravity_work})
+                         &C::stress_work_constitutive_walls, &C::stress_work_constitutive_bodies,
+                         &C::gravity_work})
       f(m);
   }
 };
-static_assert(sizeof(SoilEnergyChannels) == 13 * sizeof(double),
+static_assert(sizeof(SoilEnergyChannels) == 14 * sizeof(double),
               "SoilEnergyChannels: a channel was added; list it in for_each_field");
 
 /// \brief The soil's energy at one instant [J]: kinetic, gravitational potential (-m g . x, zero
@@ -73,6 +78,7 @@ template <class Real>
 struct StressWork {
   Real stress = 0, plastic = 0;
   Real stress_walls = 0;  ///< the part of `stress` from the wall pairs of the velocity gradient
+  Real stress_bodies = 0;  ///< the part of `stress` from the bodies' term of the velocity gradient
 };
 /// Sums of a step's momentum work, reduced over the soil particles.
 struct MomentumWorkSums {
@@ -101,6 +107,18 @@ struct Sum3 {
     r.a = a + o.a;
     r.b = b + o.b;
     r.c = c + o.c;
+    return r;
+  }
+};
+/// Sums of a stress update's work (StressWork over the soil particles).
+struct StressWorkSums {
+  double stress = 0, plastic = 0, walls = 0, bodies = 0;
+  SPHDEM_INLINE StressWorkSums operator+(const StressWorkSums& o) const {
+    StressWorkSums r;
+    r.stress = stress + o.stress;
+    r.plastic = plastic + o.plastic;
+    r.walls = walls + o.walls;
+    r.bodies = bodies + o.bodies;
     return r;
   }
 };

@@ -66,9 +66,10 @@ class EnergyBudget {
   void add_stress_work(Index n, const int* kind) {
     if (!on_) return;
     const auto w = stress_work_sums<Exec, Real>(n, kind, Exec::ptr(work_));
-    channels_.stress_work_constitutive += w.a;
-    channels_.plastic += w.b;
-    channels_.stress_work_constitutive_walls += w.c;
+    channels_.stress_work_constitutive += w.stress;
+    channels_.plastic += w.plastic;
+    channels_.stress_work_constitutive_walls += w.walls;
+    channels_.stress_work_constitutive_bodies += w.bodies;
   }
 
   /// Saves or restores the switch and the channels; the work arrays are one step's scratch.

@@ -249,25 +249,36 @@ struct StressPass {
         if (soil_j) Xsph::add(xs, rj.m, rhoi, rj.rho, g.w, vij);
     });
     term(i, xi, vi, L, drho);
+    // The bodies' part of L once more, on its own, for the budget (L keeps its order of sums).
+    Tensor Lb = Tensor::Zero();
+    if (track) {
+      Real unused = 0;
+      term(i, xi, vi, Lb, unused);
+    }
     if constexpr (Xsph) xsph[i] = xsph_eps * xs;
     rho[i] = rhoi + dt * drho;
     if constexpr (Correction) GradientCorrection::correct(Lw, M);
+    if constexpr (Correction) GradientCorrection::correct(Lb, M);
     if constexpr (Correction) GradientCorrection::correct(L, M);
     PointState<Real> st{stress[i], Real(0), rho0 / rho[i], dx};
     if constexpr (Model::needs_plastic_strain) st.kappa = kappa[i];
     const Stress<Real> L3 = embed3<Real, Dim>(L);
     Model::update(material, st, L3, dt);
     if constexpr (Model::needs_plastic_strain) kappa[i] = st.kappa;
-    if (track) work[i] = stress_work(stress[i], st.stress, L3, embed3<Real, Dim>(Lw), rec[i].vol, rec[i].m / rho[i]);
+    if (track)
+      work[i] = stress_work(stress[i], st.stress, L3, embed3<Real, Dim>(Lw), embed3<Real, Dim>(Lb), rec[i].vol,
+                            rec[i].m / rho[i]);
     stress[i] = st.stress;
   }
 
   /// Stress power over the step with the mid-step stress and volume (exact for the elastic
   /// part of a Hooke update, docs/theory/energy.md) and its part not stored elastically.
   SPHDEM_INLINE StressWork<Real> stress_work(const Stress<Real>& s0, const Stress<Real>& s1, const Stress<Real>& L3,
-                                             const Stress<Real>& Lw, Real vol0, Real vol1) const {
+                                             const Stress<Real>& Lw, const Stress<Real>& Lb, Real vol0,
+                                             Real vol1) const {
     const Stress<Real> D = Real(0.5) * (L3 + L3.transpose());
     const Stress<Real> Dw = Real(0.5) * (Lw + Lw.transpose());
+    const Stress<Real> Db = Real(0.5) * (Lb + Lb.transpose());
     const Real p = Real(0.25) * (vol0 + vol1) * (s0 + s1).cwiseProduct(D).sum() * dt;
     const Real e0 = vol0 * elastic_energy_density<Model, Real>(material, s0);
     const Real e1 = vol1 * elastic_energy_density<Model, Real>(material, s1);
@@ -275,6 +286,7 @@ struct StressPass {
     w.stress = p;
     w.plastic = p - (e1 - e0);
     w.stress_walls = Real(0.25) * (vol0 + vol1) * (s0 + s1).cwiseProduct(Dw).sum() * dt;
+    w.stress_bodies = Real(0.25) * (vol0 + vol1) * (s0 + s1).cwiseProduct(Db).sum() * dt;
     return w;
   }
 };
@@ -330,15 +342,16 @@ MomentumWorkSums momentum_work(Index n, const int* kind, const Real* mass, const
   }, exec::Plus{});
 }
 
-/// Sums of the last stress update's work: a = stress power, b = its dissipated part.
+/// Sums of the last stress update's work over the soil particles.
 template <class Exec, class Real>
-Sum3 stress_work_sums(Index n, const int* kind, const StressWork<Real>* w) {
-  return Exec::reduce(n, Sum3{}, SPHDEM_LAMBDA(int i) {
-    Sum3 s;
+StressWorkSums stress_work_sums(Index n, const int* kind, const StressWork<Real>* w) {
+  return Exec::reduce(n, StressWorkSums{}, SPHDEM_LAMBDA(int i) {
+    StressWorkSums s;
     if (kind[i] != kSoil) return s;
-    s.a = double(w[i].stress);
-    s.b = double(w[i].plastic);
-    s.c = double(w[i].stress_walls);
+    s.stress = double(w[i].stress);
+    s.plastic = double(w[i].plastic);
+    s.walls = double(w[i].stress_walls);
+    s.bodies = double(w[i].stress_bodies);
     return s;
   }, exec::Plus{});
 }
