@@ -32,10 +32,11 @@ struct RockBudget {
   double balance = 0, released = 0, min_channel = 0, residual = 0, plastic = 0, viscosity = 0, repulsion = 0;
   double cpl_soil = 0, cpl_bodies = 0, cpl = 0, stress_mom = 0, stress_con = 0, max_speed = 0, bound = 0;
   double walls_net = 0;  ///< stress work of the wall pairs, momentum + constitutive side
+  double stress_bodies = 0;  ///< stress power of the bodies' term in the soil's velocity gradient
   long leaked = 0;
 };
 
-RockBudget run(double drop, bool consistent_walls) {
+RockBudget run(double drop, bool consistent_walls, bool soil_gradient = false) {
   const double dx = 0.05;
   auto p = bed::soil_params<Coupled::Soil::Params>(dx);
   p.material.friction_deg = 30;
@@ -47,6 +48,10 @@ RockBudget run(double drop, bool consistent_walls) {
   auto rock = dem::box_body(Eigen::Vector3d(0.2, 0.2, top + 0.05 + drop), Eigen::Vector3d(0.05, 0.05, 0.05), dx, 2700.0);
   rock.young = 1e9;
   s.dem().add_body(rock);
+  if (soil_gradient) {  // Study 1's interface: the rock in the soil's velocity gradient, no spring
+    s.coupling().params().soil_gradient = true;
+    s.coupling().params().interface_stiffness = 0;
+  }
   analysis::EnergyProbe<Coupled> probe(s);
   while (s.time() < 0.6) {
     s.step(s.stable_dt());
@@ -68,6 +73,7 @@ RockBudget run(double drop, bool consistent_walls) {
   b.stress_mom = e.channels.stress_work_momentum;
   b.stress_con = e.channels.stress_work_constitutive;
   b.walls_net = e.channels.stress_work_momentum_walls + e.channels.stress_work_constitutive_walls;
+  b.stress_bodies = e.channels.stress_work_constitutive_bodies;
   b.max_speed = probe.max_speed();
   b.bound = probe.speed_bound();
   b.leaked = probe.leaked();
@@ -76,7 +82,7 @@ RockBudget run(double drop, bool consistent_walls) {
           << ", wall repulsion " << b.repulsion << ", coupling work on soil " << b.cpl_soil << " on rock "
           << b.cpl_bodies << " (dissipated " << b.cpl << "), stress work momentum " << b.stress_mom
           << " constitutive " << b.stress_con << " (wall pairs: " << e.channels.stress_work_momentum_walls << ", "
-          << e.channels.stress_work_constitutive_walls << "), min channel " << b.min_channel << ", max speed "
+          << e.channels.stress_work_constitutive_walls << "; bodies' term " << b.stress_bodies << "), min channel " << b.min_channel << ", max speed "
           << b.max_speed << " (bound " << b.bound << "), leaked " << b.leaked << ", steps " << s.steps());
   return b;
 }
@@ -91,6 +97,10 @@ const RockBudget& resting_consistent() {
 }
 const RockBudget& dropped() {
   static const RockBudget b = run(0.2, false);
+  return b;
+}
+const RockBudget& dropped_soil_gradient() {
+  static const RockBudget b = run(0.2, true, true);
   return b;
 }
 }  // namespace
@@ -133,5 +143,22 @@ TEST_CASE("rock resting on a soil bed, consistent walls: balance within 2 %, wal
   CHECK(b.balance <= 0.02);
   CHECK(std::abs(b.walls_net) <= 1e-3 * b.released);
   CHECK(b.min_channel >= -1e-9 * b.released);
+  CHECK(b.leaked == 0);
+}
+
+// Study 1's interface (coupling.soil_gradient: the rock's particles in the soil's velocity
+// gradient, no spring). The stress power of that term is the constitutive update's (elastic or
+// plastic) and is work of the coupling's stress force: the ledger counts it once, in the soil,
+// and the interface's own dissipation is what is left (docs/validation.md, cause 4). Counted
+// twice, as before the fix, the residual would be the term's stress power itself.
+TEST_CASE("rock dropped onto a soil bed, rock in the soil's velocity gradient: balance within 2 %, interface passive") {
+  const auto& b = dropped_soil_gradient();
+  REQUIRE(b.released > 0);
+  CHECK(b.stress_bodies > 0.02 * b.released);  // the term is active (else the case tests nothing)
+  CHECK(b.balance <= 0.02);
+  CHECK(std::abs(b.residual + b.stress_bodies) > 0.02 * b.released);  // the double count would fail
+  CHECK(b.cpl >= 0);
+  CHECK(b.min_channel >= -1e-9 * b.released);
+  CHECK(b.max_speed <= b.bound);
   CHECK(b.leaked == 0);
 }
