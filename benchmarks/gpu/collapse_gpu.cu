@@ -1,7 +1,9 @@
 // GPU benchmark of the soil step (issue 14, part 3): the 3D Bui column collapse (set 1
 // material, free-slip side walls) on exec::Cuda at given soil particle counts. Per size:
 // soil particle-steps/s, ms per step and bytes per particle (device memory in use after the
-// warm-up, from cudaMemGetInfo, less what was in use before the solver was made).
+// warm-up, from cudaMemGetInfo, less what was in use before the solver was made); then as many
+// steps again with soil::StageTimer (the card synchronised at each stage boundary): ms per
+// step of each stage, and that timed run's total (a little above the untimed ms/step).
 //   sphdem_gpu_collapse [steps=50] [millions of soil particles ...=0.1 1 4 16]
 // Built as sphdem_gpu_collapse (double) and sphdem_gpu_collapse_float (SPHDEM_BENCH_FLOAT).
 #include <cuda_runtime.h>
@@ -62,10 +64,22 @@ static void run(double millions, int steps) {
   cudaDeviceSynchronize();
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const double ns = static_cast<double>(x0.size()), na = static_cast<double>(s.size());
+  const long rebuilds0 = s.rebuilds();
   std::printf("%-6s soil %9.0f  all %9.0f  dx %.3g mm  %5.2f ms/step  %.3g soil particle-steps/s  %.3g all  "
               "%.0f bytes/particle (%.0f per soil)  setup %.1f s\n",
               kScalar, ns, na, dx * 1e3, 1e3 * wall / steps, steps * ns / wall, steps * na / wall, mem / na, mem / ns,
               build_s);
+  // The split by stage: the same number of steps again, each stage waited for.
+  auto timer = soil::make_stage_timer([] { cudaDeviceSynchronize(); });
+  for (int k = 0; k < steps; ++k) s.step(s.stable_dt(), [](S&) {}, typename S::NoGradientTerm{}, timer);
+  const double per = 1e3 / static_cast<double>(timer.steps());
+  std::printf("%-6s soil %9.0f  by stage, ms/step over %ld timed steps (%ld list builds):", kScalar, ns, timer.steps(),
+              s.rebuilds() - rebuilds0);
+  for (int st = 0; st < soil::kStageCount; ++st) {
+    const auto stage = static_cast<soil::Stage>(st);
+    if (timer.seconds(stage) > 0) std::printf("  %s %.3f", soil::stage_name(stage), per * timer.seconds(stage));
+  }
+  std::printf("  | total %.2f\n", per * timer.total_seconds());
   std::fflush(stdout);
 }
 

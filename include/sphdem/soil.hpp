@@ -9,5 +9,6 @@
 #include "sphdem/soil/options.hpp"
 #include "sphdem/soil/softening.hpp"
 #include "sphdem/soil/solver.hpp"
+#include "sphdem/soil/stage_timer.hpp"
 #include "sphdem/soil/stress.hpp"
 #include "sphdem/soil/time_step.hpp"

@@ -18,9 +18,10 @@ struct Measured {
 
 /// Solver S (soil-only or coupled) on the column scene after `steps` steps.
 template <class S>
-Measured measure(bool energy, int steps = 3) {
+Measured measure(bool energy, int steps = 3, bool consistent_walls = false) {
   using Sp = std::remove_reference_t<decltype(soil_part(std::declval<S&>()))>;
-  const auto p = params<typename Sp::Params>(scene_dx<Sp::dim>());
+  auto p = params<typename Sp::Params>(scene_dx<Sp::dim>());
+  p.consistent_walls = consistent_walls;
   Measured m;
   const long long before = live_heap_bytes().load();
   {

@@ -67,6 +67,35 @@ void check_energy_pays_only_while_on() {
 }
 }  // namespace
 
+template <class Real, int Dim>
+void check_consistent_walls_pay_only_while_on() {
+  using P = Vec<Real, Dim>;
+  using S = Soil<cost::DP, Real, Dim>;
+  const cost::Measured off = cost::measure<S>(false);
+  const cost::Measured on = cost::measure<S>(false, 3, true);
+  const std::size_t n = off.storage.particles;
+  CHECK(off.storage.bytes("soil.tw") == 0);
+  CHECK(on.storage.bytes("soil.tw") == n * sizeof(P));
+  CHECK(on.storage.total() - on.storage.bytes("soil.tw") == off.storage.total());
+  CHECK(on.heap == static_cast<long long>(on.storage.total()));
+  // Switched off at run time: the array goes at the next step.
+  auto p = cost::params<typename S::Params>(cost::scene_dx<Dim>());
+  p.consistent_walls = true;
+  const long long before = cost::live_heap_bytes().load();
+  {
+    S s(p);
+    cost::build(s);
+    s.step(s.stable_dt());
+    CHECK(analysis::soil_storage(s).bytes("soil.tw") == n * sizeof(P));
+    s.params().consistent_walls = false;
+    s.step(s.stable_dt());
+    const long long held = cost::live_heap_bytes().load() - before;
+    const analysis::Storage st = analysis::soil_storage(s);
+    CHECK(st.bytes("soil.tw") == 0);
+    CHECK(held == static_cast<long long>(st.total()));
+  }
+}
+
 TEST_CASE("soil_storage counts every heap byte the soil solver holds") {
   check_counted_exactly<cost::DP, double, 2>(true);
   check_counted_exactly<cost::DPSoft, float, 2>(false);
@@ -82,6 +111,11 @@ TEST_CASE("a model without softening holds no kappa") {
 TEST_CASE("the energy budget's arrays exist only while it is on") {
   check_energy_pays_only_while_on<double, 2>();
   check_energy_pays_only_while_on<float, 3>();
+}
+
+TEST_CASE("the consistent walls' traction array exists only while they are on") {
+  check_consistent_walls_pay_only_while_on<double, 2>();
+  check_consistent_walls_pay_only_while_on<float, 3>();
 }
 
 TEST_CASE("a 2D solver stores 2-component vectors") {

@@ -225,6 +225,65 @@ TEST_CASE("bad solver input is refused naming the input") {
                        doctest::Contains("normal"), std::invalid_argument);
 }
 
+namespace {
+/// Records the stages a step enters, in order (-1: leave).
+struct StageLog {
+  std::vector<int> seen;
+  void enter(soil::Stage s) { seen.push_back(static_cast<int>(s)); }
+  void leave() { seen.push_back(-1); }
+};
+}  // namespace
+
+TEST_CASE("a timed step gives the untimed step's bits and enters its stages in the step's order") {
+  using S = Solver2<exec::Serial>;
+  using soil::Stage;
+  auto a = small_collapse<S>(0);
+  auto b = small_collapse<S>(0);
+  a.enable_energy();
+  b.enable_energy();
+  auto timer = soil::make_stage_timer([] {});
+  StageLog log;
+  const int steps = 40;
+  for (int k = 0; k < steps; ++k) {
+    a.step(a.stable_dt());
+    log.seen.clear();
+    b.step(b.stable_dt(), [](S&) {}, S::NoGradientTerm{}, log);
+    if (k == 0) {
+      // The first step builds the lists and the ghosts before the records.
+      const std::vector<int> first = {int(Stage::neighbors),  int(Stage::wall_velocity), int(Stage::records),
+                                      int(Stage::momentum),   int(Stage::energy),        int(Stage::external),
+                                      int(Stage::time_step),  int(Stage::energy),        int(Stage::kick_drift),
+                                      int(Stage::skin_check), int(Stage::wall_velocity), int(Stage::stress),
+                                      int(Stage::energy),     -1};
+      CHECK(log.seen == first);
+    }
+  }
+  // A step without a list build: no neighbors stage.
+  const std::vector<int> later = {int(Stage::records),    int(Stage::momentum),      int(Stage::energy),
+                                  int(Stage::external),   int(Stage::time_step),     int(Stage::energy),
+                                  int(Stage::kick_drift), int(Stage::skin_check),    int(Stage::wall_velocity),
+                                  int(Stage::stress),     int(Stage::energy),        -1};
+  const long builds = b.rebuilds();
+  log.seen.clear();
+  a.step(a.stable_dt());
+  b.step(b.stable_dt(), [](S&) {}, S::NoGradientTerm{}, log);
+  if (b.rebuilds() == builds) CHECK(log.seen == later);
+  // The wall-clock timer: the same bits again, every stage that ran charged, the steps counted.
+  for (int k = 0; k < steps; ++k) {
+    a.step(a.stable_dt());
+    b.step(b.stable_dt(), [](S&) {}, S::NoGradientTerm{}, timer);
+  }
+  CHECK(timer.steps() == steps);
+  CHECK(timer.seconds(Stage::momentum) > 0);
+  CHECK(timer.seconds(Stage::stress) > 0);
+  CHECK(timer.total_seconds() >= timer.seconds(Stage::momentum) + timer.seconds(Stage::stress));
+  bool same = a.steps() == b.steps();
+  for (Index i = 0; i < a.size(); ++i)
+    same = same && a.x()[i] == b.x()[i] && a.v()[i] == b.v()[i] && a.stress()[i] == b.stress()[i];
+  CHECK(same);
+  CHECK(a.energy_channels().plastic == b.energy_channels().plastic);
+}
+
 #if defined(SPHDEM_HAVE_TBB)
 TEST_CASE("Tbb and Serial give the same collapse") {
   auto a = small_collapse<Solver2<exec::Serial>>(100);

@@ -41,6 +41,9 @@ struct SoilParticles {
   vector<Point> vg;  ///< velocity seen by the gradient: soil v, walls the ghost velocity
   vector<Real> mu_max;
   vector<Record> rec;
+  /// The consistent walls' traction (passes.hpp's RecordPass); empty while they are off, so a
+  /// scene without them neither stores nor reads it (keep_wall_traction).
+  vector<Point> tw;
   std::conditional_t<Xsph, vector<Point>, Empty> xsph;
   std::conditional_t<ArtStress, vector<Tensor>, Empty> art;
 
@@ -62,6 +65,17 @@ struct SoilParticles {
   Tensor* art_ptr() {
     if constexpr (ArtStress) return Exec::ptr(art);
     else return nullptr;
+  }
+  Point* tw_ptr() { return tw.empty() ? nullptr : Exec::ptr(tw); }
+
+  /// Allocates tw (zeroed, one entry a particle) when `on`, frees it when not.
+  void keep_wall_traction(bool on) {
+    const std::size_t n = on ? x.size() : 0;
+    if (tw.size() == n && (on || tw.capacity() == 0)) return;
+    tw = vector<Point>();
+    if (n == 0) return;
+    tw.resize(n);
+    Exec::fill(tw, Point(Point::Zero()));
   }
 
   /// Appends particles of one kind at rest: density rho0, mass m, zero stress (and kappa),
@@ -117,6 +131,7 @@ struct SoilParticles {
     ar.template vec<Exec>(p + ".accel", accel, true);
     ar.template vec<Exec>(p + ".mu_max", mu_max, true);
     ar.template vec<Exec>(p + ".rec", rec, true);
+    ar.template vec<Exec>(p + ".tw", tw);  // empty while consistent walls are off
     if constexpr (Kappa) ar.template vec<Exec>(p + ".kappa", kappa, true);
     if constexpr (Xsph) ar.template vec<Exec>(p + ".xsph", xsph, true);
     if constexpr (ArtStress) ar.template vec<Exec>(p + ".art", art, true);
@@ -139,6 +154,10 @@ struct SoilParticles {
     all_finite("normal", Exec::to_host(normal));
     all_finite("stress", Exec::to_host(stress));
     all_finite("x_build", Exec::to_host(x_build));
+    all_finite("tw", Exec::to_host(tw));
+    if (!tw.empty() && tw.size() != x.size())
+      throw std::invalid_argument(where + ".tw' holds " + std::to_string(tw.size()) + " values, not 0 or one a particle (" +
+                                  std::to_string(x.size()) + ")");
     const auto hrho = Exec::to_host(rho), hm = Exec::to_host(mass);
     for (std::size_t i = 0; i < hrho.size(); ++i) {
       if (!(hrho[i] > Real(0)) || !std::isfinite(static_cast<double>(hrho[i]))) fail("rho", i, "is not a positive number");

@@ -37,24 +37,26 @@ struct RecordPass {
   Stress<Real>* stress;
   Record* rec;
   Mat<Real, Dim>* art;  ///< R of the artificial stress (ArtStress only)
+  Point* tw;            ///< consistent walls: -A^T t_b / sum_j W_bj of each wall b; else null
   Point g;
   Real rho0, art_eps;
 
   template <class Pairs>
   SPHDEM_INLINE void operator()(Index i, const Pairs& pairs) const {
     if (kind[i] == kSoil) {
-      write(i, stress[i], x[i], v[i], rho[i], kSoil);
+      write(i, stress[i], x[i], v[i], rho[i], kSoil);  // tw: walls' only (WallStress reads j = wall)
       return;
     }
     Real sw = 0, srho = 0, sg = 0;
     Stress<Real> ss = Stress<Real>::Zero();
-    Point vsg = Point::Zero();  // sum_j V_j sigma_j grad_b W_bj
+    Point vsg = Point::Zero();  // sum_j V_j sigma_j grad_b W_bj (consistent walls only)
+    const bool traction = tw != nullptr;
     pairs.for_each(i, x[i], [&](const auto& p) {
       sw += p.w;
       ss += p.w * stress[p.j];
       srho += p.w * rho[p.j];
       sg += p.w * rho[p.j] * g.dot(p.xij);
-      vsg.noalias() += (m[p.j] / rho[p.j]) * (stress[p.j].template topLeftCorner<Dim, Dim>() * p.gw);
+      if (traction) vsg.noalias() += (m[p.j] / rho[p.j]) * (stress[p.j].template topLeftCorner<Dim, Dim>() * p.gw);
     });
     Stress<Real> sb = Stress<Real>::Zero();
     Real rb = rho0;
@@ -69,25 +71,24 @@ struct RecordPass {
       sb(2, 2) -= corr;
       rb = srho * inv;
     }
-    // t_b = sum_j V_j V_b sigma_j grad_j W_jb = -V_b vsg; the record keeps -A^T t_b / sw with
+    // t_b = sum_j V_j V_b sigma_j grad_j W_jb = -V_b vsg; tw keeps -A^T t_b / sw with
     // A = -I (no slip) or R (free slip): the momentum's WallStress term (sph/terms/momentum.hpp).
-    Point tw = sw > Real(0) ? Point((m[i] / rb / sw) * vsg) : Point(Point::Zero());
+    Point t = sw > Real(0) ? Point((m[i] / rb / sw) * vsg) : Point(Point::Zero());
     if (kind[i] == kFreeSlipWall) {
       Stress<Real> refl = Stress<Real>::Identity();
       refl.template topLeftCorner<Dim, Dim>() -= Real(2) * normal[i] * normal[i].transpose();
       sb = refl * sb * refl;
-      tw -= Real(2) * tw.dot(normal[i]) * normal[i];  // -R t = R V_b vsg / sw
+      t -= Real(2) * t.dot(normal[i]) * normal[i];  // -R t = R V_b vsg / sw
     } else {
-      tw = -tw;  // -A^T t = t = -V_b vsg / sw
+      t = -t;  // -A^T t = t = -V_b vsg / sw
     }
     stress[i] = sb;
-    write(i, sb, x[i], vg[i], rb, kind[i], tw);
+    write(i, sb, x[i], vg[i], rb, kind[i]);
+    if (traction) tw[i] = t;
   }
 
-  SPHDEM_INLINE void write(Index i, const Stress<Real>& s, const Point& xi, const Point& vi, Real rhoi, int k,
-                           const Point& tw = Point::Zero()) const {
+  SPHDEM_INLINE void write(Index i, const Stress<Real>& s, const Point& xi, const Point& vi, Real rhoi, int k) const {
     Record r;
-    r.tw = tw;
     const Real inv2 = Real(1) / (rhoi * rhoi);
     r.s = s.template topLeftCorner<Dim, Dim>() * inv2;
     r.x = xi;
@@ -119,7 +120,7 @@ struct MomentumPass {
   typename sph::terms::ArtificialStress::Params<Real> art_params;
   typename sph::terms::WallRepulsion::Params<Real> repulsion;
   MomentumSplit<Real, Dim>* split = nullptr;  ///< energy budget on: each term's acceleration
-  bool consistent_walls = false;               ///< SoilParams::consistent_walls
+  const Point* tw = nullptr;  ///< SoilParams::consistent_walls: the walls' traction (RecordPass)
 
   template <class Pairs>
   SPHDEM_INLINE void operator()(Index i, const Pairs& pairs) const {
@@ -140,7 +141,7 @@ struct MomentumPass {
       const MomentumPair<Real, Dim> p{ri, rj, g, (ri.v - rj.v).dot(g.xij)};
       const bool wall_j = rj.kind != kSoil;
       // Consistent walls: their stress enters through WallStress, not the pair tensor.
-      const bool adjoint = wall_j && consistent_walls;
+      const bool adjoint = wall_j && tw != nullptr;
       Tensor T = adjoint ? Tensor(Tensor::Zero()) : StressMomentum::pair_tensor(p);
       const Real mu = MonaghanViscosity::mu(visc, p.vx, g.r2);
       MonaghanViscosity::add_to_pair_tensor(visc, p.vx, mu, ri.rho, rj.rho, T);
@@ -148,7 +149,7 @@ struct MomentumPass {
       mmax = amu > mmax ? amu : mmax;
       if constexpr (ArtStress) ArtificialStress::add_to_pair_tensor(art_params, art[i], art[g.j], g.w, T);
       StressMomentum::accelerate(p, T, acc);
-      if (adjoint) WallStress::accelerate(p, acc);
+      if (adjoint) WallStress::accelerate(p, tw[g.j], acc);
       WallRepulsion::accelerate(repulsion, p, wall_j, acc);
       (option::detail::add_momentum<Options>(p, acc), ...);
       if (track) {
@@ -160,7 +161,7 @@ struct MomentumPass {
         aa.noalias() += rj.m * (Ta * g.gw);
         WallRepulsion::accelerate(repulsion, p, rj.kind != kSoil, ar);
         (option::detail::add_momentum<Options>(p, ao), ...);
-        if (adjoint) WallStress::accelerate(p, aw);
+        if (adjoint) WallStress::accelerate(p, tw[g.j], aw);
         else if (wall_j) StressMomentum::accelerate(p, StressMomentum::pair_tensor(p), aw);
       }
     });

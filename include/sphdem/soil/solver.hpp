@@ -29,6 +29,7 @@
 #include "sphdem/soil/particles.hpp"
 #include "sphdem/soil/restore_check.hpp"
 #include "sphdem/soil/passes.hpp"
+#include "sphdem/soil/stage_timer.hpp"
 #include "sphdem/soil/stress.hpp"
 #include "sphdem/soil/time_step.hpp"
 // The built-in models, for code that includes only the solver (it names none of them).
@@ -235,18 +236,38 @@ class SoilSolver {
 
   template <class AddExternal, class GradientTerm>
   void step(Real dt, AddExternal&& add_external, const GradientTerm& term) {
+    NoStageTimer none;
+    step(dt, add_external, term, none);
+  }
+
+  /// The same step, observed by `timer` (soil/stage_timer.hpp): `timer.enter(stage)` where each
+  /// stage begins, `timer.leave()` at the end. The sums and their order do not change.
+  template <class AddExternal, class GradientTerm, class Timer>
+  void step(Real dt, AddExternal&& add_external, const GradientTerm& term, Timer& timer) {
     check_dt(dt, "step");
-    compute_rates();
+    compute_rates(timer);
+    const bool energy = energy_.on();
+    if (energy) timer.enter(Stage::energy);
     energy_.keep_internal(pt_.accel);
+    timer.enter(Stage::external);
     add_external(*this);
+    timer.enter(Stage::time_step);
     update_stable_dt();
+    if (energy) timer.enter(Stage::energy);
     add_momentum_work(dt);
+    timer.enter(Stage::kick_drift);
     kick_drift(dt);
+    timer.enter(Stage::skin_check);
     if (moved_beyond_skin()) rebuild_ = true;
+    if (rebuild_) timer.enter(Stage::neighbors);
     prepare_neighbors();
+    timer.enter(Stage::wall_velocity);
     wall_velocity();
+    timer.enter(Stage::stress);
     update_stress(dt, term);
+    if (energy) timer.enter(Stage::energy);
     energy_.add_stress_work(size(), Exec::ptr(pt_.kind));
+    timer.leave();
     time_ += dt;
     ++steps_;
   }
@@ -262,23 +283,32 @@ class SoilSolver {
   }
 
   /// Walls' stress and density from the soil, neighbor records, momentum sweep -> accel().
-  void compute_rates() {
+  template <class Timer>
+  void compute_rates(Timer& timer) {
+    if (rebuild_) timer.enter(Stage::neighbors);
     prepare_neighbors();
-    if (ghost_dirty_) wall_velocity();
+    if (ghost_dirty_) {
+      timer.enter(Stage::wall_velocity);
+      wall_velocity();
+    }
     if (size() == 0) return;
+    timer.enter(Stage::records);
     const Point g = gravity();
     Tensor* pR = pt_.art_ptr();
+    pt_.keep_wall_traction(params_.consistent_walls);  // params() may have switched them
+    Point* tw = pt_.tw_ptr();
     sweep(detail::RecordPass<Real, Dim, has_artificial_stress>{
         Exec::ptr(pt_.x), Exec::ptr(pt_.v), Exec::ptr(pt_.vg), Exec::ptr(pt_.normal), Exec::ptr(pt_.rho),
-        Exec::ptr(pt_.mass), Exec::ptr(pt_.kind), Exec::ptr(pt_.stress), Exec::ptr(pt_.rec), pR, g, params_.density,
-        params_.art_stress_eps});
+        Exec::ptr(pt_.mass), Exec::ptr(pt_.kind), Exec::ptr(pt_.stress), Exec::ptr(pt_.rec), pR, tw, g,
+        params_.density, params_.art_stress_eps});
+    timer.enter(Stage::momentum);
     using Visc = sph::terms::MonaghanViscosity;
     const Real r0 = params_.wall_repulsion_range * params_.dx;
     sweep(detail::MomentumPass<Real, Dim, has_artificial_stress, Options...>{
         Exec::ptr(pt_.rec), Exec::ptr(pt_.kind), pR, Exec::ptr(pt_.accel), Exec::ptr(pt_.mu_max), g,
         Visc::make(params_.visc_alpha, params_.visc_beta, c_, h_),
         {params_.art_stress_eps, params_.art_stress_n, Real(1) / Kernel::value(params_.dx, h_)},
-        {params_.wall_repulsion, r0 * r0, c_}, energy_.split(), params_.consistent_walls});
+        {params_.wall_repulsion, r0 * r0, c_}, energy_.split(), tw});
   }
 
   Point gravity() const {
@@ -378,6 +408,7 @@ class SoilSolver {
   /// Adds particles (the storage checks the positions); the grid and ghosts are rebuilt.
   void append(const std::vector<Point>& pts, ParticleKind kind, const std::vector<Point>& normals) {
     pt_.append(pts, kind, normals, params_.density, params_.density * std::pow(params_.dx, Real(Dim)));
+    pt_.keep_wall_traction(params_.consistent_walls);
     if (kind == kSoil) n_soil_ += static_cast<Index>(pts.size());
     energy_.follow_size(pt_.size());
     rebuild_ = true;

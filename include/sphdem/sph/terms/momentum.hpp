@@ -25,10 +25,13 @@ struct StressMomentum {
 /// (docs/theory/soil.md, "Boundary"): m_i a_i = V_i V_b sigma_i grad_i W_ib - W_ib A^T t_b / sum_k W_bk.
 /// The fixed walls' stress forces then do on the soil's kinetic energy exactly minus the stress
 /// power their ghost velocities put into its stress update: they neither create nor remove energy.
+/// `tw_j`: wall b's -A^T t_b / sum_k W_bk, t_b = sum_k V_k V_b sigma_k grad_k W_kb its soil
+/// neighbors' stress traction and A the ghost-velocity map (no slip -I, free slip the mirror R).
 struct WallStress {
   template <class Real, int Dim>
-  SPHDEM_INLINE static void accelerate(const MomentumPair<Real, Dim>& p, Vec<Real, Dim>& acc) {
-    acc.noalias() += (p.j.vol * p.i.rho) * (p.i.s * p.g.gw) + (p.g.w / p.i.m) * p.j.tw;
+  SPHDEM_INLINE static void accelerate(const MomentumPair<Real, Dim>& p, const Vec<Real, Dim>& tw_j,
+                                       Vec<Real, Dim>& acc) {
+    acc.noalias() += (p.j.vol * p.i.rho) * (p.i.s * p.g.gw) + (p.g.w / p.i.m) * tw_j;
   }
 };
 

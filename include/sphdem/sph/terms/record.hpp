@@ -7,16 +7,14 @@
 
 namespace sphdem::sph::terms {
 
-/// One particle's record (soil or wall; walls carry their extrapolated state).
+/// One particle's record (soil or wall; walls carry their extrapolated state). The consistent
+/// walls' traction is not in it (SoilParticles::tw, allocated only when they are on): a pair
+/// reads only what every scene needs.
 template <class Real, int Dim>
 struct Record {
   Mat<Real, Dim> s;    ///< sigma / rho^2 (in-plane block)
   Vec<Real, Dim> x;    ///< position
   Vec<Real, Dim> v;    ///< velocity; walls: the ghost velocity of the slip condition
-  /// Walls: -A^T t / sum_j W_bj, t = sum_j V_j V_b sigma_j grad_j W_jb their soil neighbors'
-  /// stress traction and A the ghost-velocity map (no slip -I, free slip the mirror R);
-  /// soil: 0. The momentum's wall term (WallStress) spreads it back with W_ib.
-  Vec<Real, Dim> tw;
   Real m;              ///< mass
   Real rho;            ///< density
   Real vol;            ///< m / rho
