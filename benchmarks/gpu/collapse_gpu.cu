@@ -3,7 +3,9 @@
 // soil particle-steps/s, ms per step and bytes per particle (device memory in use after the
 // warm-up, from cudaMemGetInfo, less what was in use before the solver was made); then as many
 // steps again with soil::StageTimer (the card synchronised at each stage boundary): ms per
-// step of each stage, and that timed run's total (a little above the untimed ms/step).
+// step of each stage, and that timed run's total (a little above the untimed ms/step). And the
+// solver's arrays by name (analysis::soil_storage: capacity x element size), bytes per soil
+// particle, against the device memory in use (the rest: Thrust's temporaries, the context).
 //   sphdem_gpu_collapse [steps=50] [millions of soil particles ...=0.1 1 4 16]
 // Built as sphdem_gpu_collapse (double) and sphdem_gpu_collapse_float (SPHDEM_BENCH_FLOAT).
 #include <cuda_runtime.h>
@@ -15,6 +17,7 @@
 #include <exception>
 #include <vector>
 
+#include "sphdem/analysis/memory.hpp"
 #include "sphdem/exec/cuda.hpp"
 #include "sphdem/kernel/kernels.hpp"
 #include "sphdem/soil.hpp"
@@ -69,6 +72,12 @@ static void run(double millions, int steps) {
               "%.0f bytes/particle (%.0f per soil)  setup %.1f s\n",
               kScalar, ns, na, dx * 1e3, 1e3 * wall / steps, steps * ns / wall, steps * na / wall, mem / na, mem / ns,
               build_s);
+  const auto st = analysis::soil_storage(s);
+  std::printf("%-6s soil %9.0f  arrays, B per soil particle:", kScalar, ns);
+  for (const auto& f : st.fields)
+    if (f.bytes > 0) std::printf("  %s %.1f", f.name.c_str() + 5, double(f.bytes) / ns);  // less "soil."
+  std::printf("  | counted %.0f of %.0f in use; %.1f list entries per particle\n", double(st.total()) / ns, mem / ns,
+              double(s.neighbor_list().total()) / na);
   // The split by stage: the same number of steps again, each stage waited for.
   auto timer = soil::make_stage_timer([] { cudaDeviceSynchronize(); });
   for (int k = 0; k < steps; ++k) s.step(s.stable_dt(), [](S&) {}, typename S::NoGradientTerm{}, timer);

@@ -18,10 +18,16 @@ namespace {
 using K = kernel::WendlandC2<2, double>;
 using P2 = Vec<double, 2>;
 
+/// A particle's record and its position (the record keeps none: the pair geometry has x_ij).
+struct Particle {
+  Record<double, 2> r;
+  P2 x;
+};
+
 /// Viscous acceleration of a from b (zero stress: the pair tensor is -Pi I).
-P2 viscous_accel(const Record<double, 2>& a, const Record<double, 2>& b, const MonaghanViscosity::Params<double>& vp,
-                 double h) {
-  const P2 xab = a.x - b.x;
+P2 viscous_accel(const Particle& pa, const Particle& pb, const MonaghanViscosity::Params<double>& vp, double h) {
+  const Record<double, 2>&a = pa.r, &b = pb.r;
+  const P2 xab = pa.x - pb.x;
   const auto g = neighbor::detail::pair_geometry<K, double, 2>(1, xab, xab.squaredNorm(), h);
   const MomentumPair<double, 2> p{a, b, g, (a.v - b.v).dot(xab)};
   Mat<double, 2> T = StressMomentum::pair_tensor(p);
@@ -31,34 +37,34 @@ P2 viscous_accel(const Record<double, 2>& a, const Record<double, 2>& b, const M
   return acc;
 }
 
-Record<double, 2> particle(P2 x, P2 v, double m, double rho) {
+Particle particle(P2 x, P2 v, double m, double rho) {
   Record<double, 2> r;
   r.s.setZero();
-  r.x = x;
   r.v = v;
   r.m = m;
   r.rho = rho;
   r.vol = m / rho;
   r.kind = 0;
-  return r;
+  return {r, x};
 }
 }  // namespace
 
 TEST_CASE("Monaghan viscosity: the reported dissipation rate is the power its pair forces remove") {
   const double h = 0.015;
   const auto vp = MonaghanViscosity::make(0.1, 0.05, 60.0, h);
-  const auto a = particle(P2(0, 0), P2(0.3, 0.1), 0.26, 2650);
-  const auto b = particle(P2(0.012, 0.004), P2(-0.2, 0.05), 0.27, 2600);
-  const P2 fa = a.m * viscous_accel(a, b, vp, h), fb = b.m * viscous_accel(b, a, vp, h);
+  const auto pa = particle(P2(0, 0), P2(0.3, 0.1), 0.26, 2650);
+  const auto pb = particle(P2(0.012, 0.004), P2(-0.2, 0.05), 0.27, 2600);
+  const auto &a = pa.r, &b = pb.r;
+  const P2 fa = a.m * viscous_accel(pa, pb, vp, h), fb = b.m * viscous_accel(pb, pa, vp, h);
   CHECK((fa + fb).norm() <= 1e-15 * fa.norm());  // opposite pair forces
   const double power = fa.dot(a.v) + fb.dot(b.v);  // rate of kinetic energy
-  const P2 xab = a.x - b.x;
+  const P2 xab = pa.x - pb.x;
   const auto g = neighbor::detail::pair_geometry<K, double, 2>(1, xab, xab.squaredNorm(), h);
   const double D = MonaghanViscosity::dissipation_rate(vp, a.m, b.m, a.rho, b.rho, P2(a.v - b.v), xab, g.r2, g.gw);
   CHECK(D > 0);
   CHECK(D == doctest::Approx(-power).epsilon(1e-12));
   // A separating pair dissipates nothing.
-  const auto c = particle(P2(0.012, 0.004), P2(0.5, 0), 0.27, 2600);
+  const auto c = particle(P2(0.012, 0.004), P2(0.5, 0), 0.27, 2600).r;
   CHECK(MonaghanViscosity::dissipation_rate(vp, a.m, c.m, a.rho, c.rho, P2(a.v - c.v), xab, g.r2, g.gw) == 0.0);
 }
 

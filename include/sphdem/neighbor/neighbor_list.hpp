@@ -2,6 +2,10 @@
 /// \file
 /// \brief Compressed neighbor lists built from a cell grid (count, scan, fill).
 #include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <stdexcept>
+#include <string>
 
 #include "sphdem/core/macros.hpp"
 #include "sphdem/core/types.hpp"
@@ -53,8 +57,15 @@ class NeighborList {
     });
     offset_.resize(n + 1);
     Exec::exclusive_scan(count_, offset_, Index(0));
-    // exclusive_scan sizes the output to n: append the total.
-    const Index total = Exec::reduce(n, Index(0), SPHDEM_LAMBDA(int i) { return cnt[i]; }, exec::Plus{});
+    // exclusive_scan sizes the output to n: append the total (summed in 64 bits: past 2^31 - 1
+    // entries the 32-bit offsets would wrap, about 11 M particles at 195 neighbours each in 3D).
+    const std::int64_t total64 =
+        Exec::reduce(n, std::int64_t(0), SPHDEM_LAMBDA(int i) { return std::int64_t(cnt[i]); }, exec::Plus{});
+    if (total64 > std::int64_t(std::numeric_limits<Index>::max()))
+      throw std::length_error("NeighborList: " + std::to_string(total64) + " neighbour entries for " +
+                              std::to_string(n) + " particles exceed the 32-bit index (" +
+                              std::to_string(std::numeric_limits<Index>::max()) + ")");
+    const Index total = static_cast<Index>(total64);
     offset_.resize(n + 1);
     Index* po = Exec::ptr(offset_);
     Exec::for_each(1, SPHDEM_LAMBDA(int) { po[n] = total; });

@@ -44,7 +44,7 @@ struct RecordPass {
   template <class Pairs>
   SPHDEM_INLINE void operator()(Index i, const Pairs& pairs) const {
     if (kind[i] == kSoil) {
-      write(i, stress[i], x[i], v[i], rho[i], kSoil);  // tw: walls' only (WallStress reads j = wall)
+      write(i, stress[i], v[i], rho[i], kSoil);  // tw: walls' only (WallStress reads j = wall)
       return;
     }
     Real sw = 0, srho = 0, sg = 0;
@@ -83,15 +83,14 @@ struct RecordPass {
       t = -t;  // -A^T t = t = -V_b vsg / sw
     }
     stress[i] = sb;
-    write(i, sb, x[i], vg[i], rb, kind[i]);
+    write(i, sb, vg[i], rb, kind[i]);
     if (traction) tw[i] = t;
   }
 
-  SPHDEM_INLINE void write(Index i, const Stress<Real>& s, const Point& xi, const Point& vi, Real rhoi, int k) const {
+  SPHDEM_INLINE void write(Index i, const Stress<Real>& s, const Point& vi, Real rhoi, int k) const {
     Record r;
     const Real inv2 = Real(1) / (rhoi * rhoi);
     r.s = s.template topLeftCorner<Dim, Dim>() * inv2;
-    r.x = xi;
     r.v = vi;
     r.m = m[i];
     r.rho = rhoi;
@@ -110,6 +109,7 @@ template <class Real, int Dim, bool ArtStress, class... Options>
 struct MomentumPass {
   using Point = Vec<Real, Dim>;
   using Tensor = Mat<Real, Dim>;
+  const Point* x;
   const sph::terms::Record<Real, Dim>* rec;
   const int* kind;
   const Tensor* art;
@@ -136,7 +136,7 @@ struct MomentumPass {
     const bool track = split != nullptr;
     // The budget's copies: recomputed beside acc so acc's arithmetic is unchanged.
     Point av = Point::Zero(), ar = Point::Zero(), aa = Point::Zero(), ao = Point::Zero(), aw = Point::Zero();
-    pairs.for_each(i, ri.x, [&](const auto& g) {
+    pairs.for_each(i, x[i], [&](const auto& g) {
       const Record<Real, Dim>& rj = rec[g.j];
       const MomentumPair<Real, Dim> p{ri, rj, g, (ri.v - rj.v).dot(g.xij)};
       const bool wall_j = rj.kind != kSoil;

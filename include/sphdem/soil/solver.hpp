@@ -305,7 +305,7 @@ class SoilSolver {
     using Visc = sph::terms::MonaghanViscosity;
     const Real r0 = params_.wall_repulsion_range * params_.dx;
     sweep(detail::MomentumPass<Real, Dim, has_artificial_stress, Options...>{
-        Exec::ptr(pt_.rec), Exec::ptr(pt_.kind), pR, Exec::ptr(pt_.accel), Exec::ptr(pt_.mu_max), g,
+        Exec::ptr(pt_.x), Exec::ptr(pt_.rec), Exec::ptr(pt_.kind), pR, Exec::ptr(pt_.accel), Exec::ptr(pt_.mu_max), g,
         Visc::make(params_.visc_alpha, params_.visc_beta, c_, h_),
         {params_.art_stress_eps, params_.art_stress_n, Real(1) / Kernel::value(params_.dx, h_)},
         {params_.wall_repulsion, r0 * r0, c_}, energy_.split(), tw});

@@ -7,13 +7,13 @@
 
 namespace sphdem::sph::terms {
 
-/// One particle's record (soil or wall; walls carry their extrapolated state). The consistent
-/// walls' traction is not in it (SoilParticles::tw, allocated only when they are on): a pair
-/// reads only what every scene needs.
+/// One particle's record (soil or wall; walls carry their extrapolated state): what a pair
+/// reads of its neighbour j, and nothing more. Positions are not in it (the pair geometry has
+/// x_ij), nor is the consistent walls' traction (SoilParticles::tw, allocated only while they are
+/// on): in 3D double it is 128 bytes, one cache line of the card.
 template <class Real, int Dim>
 struct Record {
   Mat<Real, Dim> s;    ///< sigma / rho^2 (in-plane block)
-  Vec<Real, Dim> x;    ///< position
   Vec<Real, Dim> v;    ///< velocity; walls: the ghost velocity of the slip condition
   Real m;              ///< mass
   Real rho;            ///< density
