@@ -65,6 +65,10 @@ inline RunSettings run_settings(const io::Scene& s, const SoilDefaults& d, doubl
   r.settle_xi = s.get<double>("time.settle_damping", 0.05);
   r.frames = s.get<int>("output.frames", frames);
   r.force_interval = s.get<double>("output.force_interval", force_interval);
+  r.force_mean_window = s.get<double>("output.force_mean_window", 0.2);
+  // The bodies held while settling jolt for ~0.1 s when released: no impact, left out of the
+  // per-step and running-mean peaks (the interval peak, peak_impact_force_n, keeps them).
+  r.force_peaks_from = s.get<double>("output.force_peaks_from", 0.5);
   r.soil = soil_params(s, d, dx);
   r.contact = contact_settings(s);
   r.coupling = coupling_settings(s, soil_gradient_default);
@@ -82,6 +86,10 @@ inline void validate(const RunSettings& r) {
   if (r.frames < 1) throw std::invalid_argument("output.frames must be >= 1");
   if (!(r.gates.speed_factor >= 1)) throw std::invalid_argument("checks.speed_factor must be >= 1");
   if (!(r.gates.max_balance_error > 0)) throw std::invalid_argument("checks.max_balance_error must be > 0");
+  if (!(r.force_mean_window >= 0)) throw std::invalid_argument("output.force_mean_window must be >= 0 s");
+  if (!(r.force_peaks_from >= 0)) throw std::invalid_argument("output.force_peaks_from must be >= 0 s");
+  if (!(r.deposit.radius > 0)) throw std::invalid_argument("output.deposit_radius must be > 0 m");
+  if (!(r.deposit.thickness > 0)) throw std::invalid_argument("output.deposit_thickness must be > 0 m");
 }
 
 /// The keys every study's summary.json ends with: sizes, steps, backend, wall time and
@@ -99,6 +107,7 @@ inline void write_run_keys(io::Summary& summary, const RunStats& r) {
   summary["device"] = BackendScope::device_name();
   summary["scalar"] = "double";
   summary["wall_s"] = r.loop_wall_s;
+  summary["settle_wall_s"] = r.settle_wall_s;
   summary["particle_steps_per_s"] = r.loop_wall_s > 0 ? static_cast<double>(r.particles) * r.steps / r.loop_wall_s : 0.0;
   energy_report::write_keys(summary, r.energy);
 }

@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "deposit.hpp"
 #include "energy_report.hpp"
 #include "sphdem/coupling/solver.hpp"
 #include "sphdem/dem/hertz_mindlin.hpp"
@@ -56,9 +57,19 @@ struct RunSettings {
   double t_end = 0, t_settle = 0, settle_xi = 0;
   int frames = 1;
   double force_interval = 0;
+  double force_mean_window = 0.2;  ///< output.force_mean_window: running mean of the per-step force (s)
+  double force_peaks_from = 0.5;   ///< output.force_peaks_from: per-step / mean peaks after the release (s)
+  DepositRule deposit;             ///< output.deposit_radius / deposit_thickness: runout at a fixed depth
   std::string out_dir;
   io::CheckpointSettings checkpoint;  ///< checkpoint.interval_s, --restart (io/checkpoint.hpp)
   energy_report::Gates gates;         ///< checks.*: the physical checks of every run
+};
+
+/// The impact-force peaks of one building beside the output interval's mean: the per-step
+/// force's and the running mean's (ImpactRecorder), times from the start of the time loop.
+struct StepPeaks {
+  double step_force = 0, step_time = 0;  ///< largest force over one SPH step (N, s)
+  double mean_force = 0, mean_time = 0;  ///< largest running mean (N; s, the window's end)
 };
 
 /// Sizes, steps and backend of a run, for summary.json.
@@ -67,6 +78,7 @@ struct RunStats {
   long steps = 0, settle_steps = 0;
   double dem_substep_s = 0, simulated_s = 0;
   double loop_wall_s = 0;  ///< wall time of the time loop (settling left out)
+  double settle_wall_s = 0;  ///< wall time of the settling
   std::string backend;
   energy_report::Numbers energy;  ///< the time loop's energy budget
 };

@@ -4,6 +4,7 @@
 // observers and writes the frames and time series. Instantiated in simulate_tbb.cpp and
 // simulate_cuda.cu.
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -41,11 +42,13 @@ class Observers {
   Observers(S& sim, const Model& m, const RunSettings& s, double z_floor, const Eigen::Vector3d& house_x0,
             io::RunCheckpoint& ck)
       : sim_(sim), m_(m), t0_(sim.soil().time()), z_floor_(z_floor), interval_(s.force_interval), house_x0_(house_x0),
-        recorder_(sim.dem(), s.force_interval),
-        force_csv_(ck.csv("impact_force", path(s, "impact_force.csv"), {"t", "fx", "fy", "fz", "f"})),
+        deposit_(s.deposit), recorder_(sim.dem(), s.force_interval, s.force_mean_window),
+        force_csv_(ck.csv("impact_force", path(s, "impact_force.csv"), {"t", "fx", "fy", "fz", "f", "f_step_max"})),
         series_(ck.csv("time_series", path(s, "time_series.csv"),
                        {"t", "front_x", "max_speed", "house_x", "house_tilt_deg", "escaped", "body_max_speed",
-                        "soil_speed_p99"})) {}
+                        "soil_speed_p99"})) {
+    recorder_.peaks_from(static_cast<double>(sim.dem().time()) + s.force_peaks_from);
+  }
 
   /// What the observers carry from step to step, for a checkpoint (io/checkpoint.hpp).
   template <class Ar>
@@ -60,7 +63,8 @@ class Observers {
 
   double on_step(double t, long step) {
     recorder_.sample(static_cast<double>(sim_.dem().time()));
-    recorder_.for_each_new(written_, [&](const std::vector<double>& h) { force_csv_->row({h[0] - t0_, h[2], h[3], h[4], h[5]}); });
+    recorder_.for_each_new_with_step(
+        written_, [&](const std::vector<double>& h, double f_step) { force_csv_->row({h[0] - t0_, h[2], h[3], h[4], h[5], f_step}); });
     if (step % 10 == 0 || t >= next_series_) vmax_ = std::max(vmax_, analysis::max_speed(sim_, z_floor_));
     if (t >= next_series_) {
       const auto b = sim_.dem().bodies_host()[m_.house_id];
@@ -80,7 +84,17 @@ class Observers {
     const auto peak = recorder_.peak();
     r.peak_force = peak.force;
     r.peak_time = peak.time - t0_;
+    const auto step = recorder_.step_peak(), mean = recorder_.mean_peak();
+    r.step = {step.force, step.force > 0 ? step.time - t0_ : 0.0, mean.force, mean.force > 0 ? mean.time - t0_ : 0.0};
     r.front = analysis::soil_front_x(sim_, z_floor_);
+    {
+      using Exec = typename S::exec_type;
+      const auto x = Exec::to_host(sim_.soil().x());
+      const double dx = static_cast<double>(sim_.soil().params().dx);
+      r.front_thick = runout_at_thickness(
+          x, Exec::to_host(sim_.soil().kind()), soil::kSoil, dx * dx * dx, deposit_,
+          [&](const Point& p) { return p[2] >= z_floor_; }, [](const Point& p) { return static_cast<double>(p[0]); });
+    }
     r.escaped = analysis::escaped_count(sim_, z_floor_);
     r.max_speed = vmax_;
     r.speed_p99_max = vmax_p99_;
@@ -99,6 +113,7 @@ class Observers {
   const Model& m_;
   double t0_, z_floor_, interval_;
   Eigen::Vector3d house_x0_;
+  DepositRule deposit_;
   analysis::ImpactRecorder<typename S::Dem> recorder_;
   std::unique_ptr<io::CsvWriter> force_csv_, series_;
   std::size_t written_ = 0;
@@ -118,13 +133,15 @@ Result simulate(const Model& m, const RunSettings& s, const Checkpoint& checkpoi
   // A run restarted in its time loop takes the settled state from its checkpoint; one
   // restarted while settling settles on.
   long settle_steps = 0;
+  const auto t_settle = std::chrono::steady_clock::now();
   if (!ck.restarting() || ck.settling())
     settle_steps = settle(sim, s.t_settle, s.settle_xi, [&] { sim.dem().set_bodies_host(bodies0); }, &ck);
+  const double settle_wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_settle).count();
   const double z_floor = analysis::bedrock_floor(sim);
   auto& soil = sim.soil();
   if (!ck.restarting())
-    std::fprintf(stderr, "[slope_house] settled in %ld steps; %d soil + %d boundary particles, %d bodies (%zu rocks)\n",
-                 settle_steps, static_cast<int>(soil.soil_count()), static_cast<int>(soil.size() - soil.soil_count()),
+    std::fprintf(stderr, "[slope_house] settled in %ld steps (%.1f s); %d soil + %d boundary particles, %d bodies (%zu rocks)\n",
+                 settle_steps, settle_wall, static_cast<int>(soil.soil_count()), static_cast<int>(soil.size() - soil.soil_count()),
                  static_cast<int>(sim.dem().n_bodies()), m.bodies.size() - 1);
   io::ParticleFrames<S> out(s.out_dir);
   if (!ck.restarting()) out.write(sim, 0.0);
@@ -143,6 +160,7 @@ Result simulate(const Model& m, const RunSettings& s, const Checkpoint& checkpoi
       });
   Result r = obs.finish();
   r.stats = run_stats(sim, steps, settle_steps, s.t_end, wall);
+  r.stats.settle_wall_s = settle_wall;
   r.stats.energy = energy.finish();
   ck.finished();
   return r;

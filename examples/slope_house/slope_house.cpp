@@ -10,6 +10,7 @@
 //
 // This file: scene -> model (host) -> simulate_study (simulate.hpp, one backend per
 // program) -> report.
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -91,6 +92,10 @@ Inputs read_inputs(const io::Scene& scene) {
   in.dem_steps_per_contact = scene.get<double>("numerics.dem_steps_per_contact", 250.0);
   // No spring: lower peaks and no spring-made ejections over the 31-run study (docs/results.md).
   in.run = run_settings(scene, kSoil, in.dx, 10.0, 0.5, 10, 0.02, true);
+  // Runout at a fixed depth: soil 0.5 m deep over a 2 m disk (above the coarsest spacing of
+  // the convergence study, 1.2 m, so a few particles set it there too).
+  in.run.deposit.radius = scene.get<double>("output.deposit_radius", 2.0);
+  in.run.deposit.thickness = scene.get<double>("output.deposit_thickness", 0.5);
   scene.reject_unknown();
   if (!(in.dx > 0)) throw std::invalid_argument("resolution.dx must be > 0, got " + std::to_string(in.dx));
   validate(in.run);
@@ -178,6 +183,7 @@ Model build_model(const Inputs& in, model::MixtureModel& M) {
   po.x_max = m.slope.section.surface.x_max();
   const model::RockLibrary lib = model::load_rock_library(in.library);
   std::fprintf(stderr, "[slope_house] building the model (dx = %g m, rock content %g)\n", in.dx, in.rocks.content);
+  const auto t_build = std::chrono::steady_clock::now();
   M = model::build_mixture(m.slope, lib, in.rocks, po);
   const auto base = model::bedrock_polyline(m.slope, M.body);
   add_particles(m, M, base, in);
@@ -185,6 +191,8 @@ Model build_model(const Inputs& in, model::MixtureModel& M) {
   // With the spring (coupling.soil_gradient = false) its default is 0.1 E_soil dx: the
   // coupling's own E_soil dx ejected soil between a rock and the house at 40-50 m/s.
   m.spring_default = 0.1 * in.run.soil.material.young * in.dx;
+  m.build_wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_build).count();
+  std::fprintf(stderr, "[slope_house] model built in %.2f s\n", m.build_wall_s);
   return m;
 }
 
@@ -192,6 +200,15 @@ void report(io::Summary& summary, const Model& m, const model::MixtureModel& M, 
   const auto& slope = m.slope;
   summary["peak_impact_force_n"] = r.peak_force;
   summary["peak_impact_time_s"] = r.peak_time;
+  summary["peak_impact_force_step_n"] = r.step.step_force;
+  summary["peak_impact_force_step_time_s"] = r.step.step_time;
+  summary["peak_impact_force_mean02_n"] = r.step.mean_force;  // output.force_mean_window, default 0.2 s
+  summary["peak_impact_force_mean02_time_s"] = r.step.mean_time;
+  summary["force_mean_window_s"] = in.run.force_mean_window;
+  summary["force_peaks_from_s"] = in.run.force_peaks_from;
+  summary["runout_at_thickness_m"] = r.front_thick - slope.toe_x;
+  summary["deposit_thickness_m"] = in.run.deposit.thickness;
+  summary["deposit_radius_m"] = in.run.deposit.radius;
   summary["runout_m"] = r.front - slope.toe_x;
   summary["front_x_m"] = r.front;
   summary["escaped_particles"] = r.escaped;
@@ -210,6 +227,7 @@ void report(io::Summary& summary, const Model& m, const model::MixtureModel& M, 
   const auto hb = slope.house_box();
   summary["house_box_m"] = {hb.lo.x(), hb.lo.y(), hb.lo.z(), hb.hi.x(), hb.hi.y(), hb.hi.z()};
   summary["factor_of_safety"] = slope.factor_of_safety();
+  summary["model_wall_s"] = m.build_wall_s;
   write_run_keys(summary, r.stats);
 }
 

@@ -34,12 +34,15 @@ struct Model {
   std::vector<WallSpec> walls;                ///< bedrock segments, end and sides
   double spring_default = 0;                  ///< interface spring where coupling.soil_gradient = false
   double dem_dt = 0;
+  double build_wall_s = 0;                    ///< wall time of the model building (reported)
 };
 
 /// What the run measured.
 struct Result {
   double peak_force = 0, peak_time = 0;       ///< impact force on the house (N) and its time (s)
+  StepPeaks step;                             ///< per-step and running-mean peaks
   double front = 0, max_speed = 0, speed_p99_max = 0;
+  double front_thick = 0;                     ///< farthest x of a deposit RunSettings::deposit deep
   long escaped = 0;
   double house_displacement = 0, house_tilt_deg = 0;
   double z_floor = 0;                         ///< lowest bedrock particle

@@ -3,6 +3,7 @@
 // from the model, settles the soil, runs the time loop with the observers and writes the
 // frames and time series. Instantiated in simulate_tbb.cpp and simulate_cuda.cu.
 #include <algorithm>
+#include <chrono>
 #include <memory>
 #include <cmath>
 #include <cstdio>
@@ -69,11 +70,13 @@ class Observers {
 
  public:
   Observers(S& sim, const Model& m, const RunSettings& s, io::RunCheckpoint& ck)
-      : sim_(sim), m_(m), t0_(sim.soil().time()), recorder_(sim.dem(), s.force_interval),
-        force_csv_(ck.csv("impact_force", path(s, "impact_force.csv"), {"t", "body", "fx", "fy", "fz", "f", "f_over_weight"})),
+      : sim_(sim), m_(m), t0_(sim.soil().time()), recorder_(sim.dem(), s.force_interval, s.force_mean_window),
+        force_csv_(ck.csv("impact_force", path(s, "impact_force.csv"),
+                          {"t", "body", "fx", "fy", "fz", "f", "f_over_weight", "f_step_max"})),
         series_(ck.csv("time_series", path(s, "time_series.csv"), series_columns(m))),
         soil_force_csv_(ck.csv("soil_force", path(s, "soil_force.csv"), {"t", "body", "fx", "fy", "fz", "f", "f_over_weight"})),
         soil_load_(ids(m), s.force_interval) {
+    recorder_.peaks_from(static_cast<double>(sim.dem().time()) + s.force_peaks_from);
     xs_ = Exec::to_host(sim.soil().x());
     kind_ = Exec::to_host(sim.soil().kind());
     front0_ = front();
@@ -100,8 +103,8 @@ class Observers {
   /// After each step; returns the peak speed so far (the loop stops where it is not finite).
   double on_step(double t, long step) {
     recorder_.sample(static_cast<double>(sim_.dem().time()));
-    recorder_.for_each_new(written_, [&](const std::vector<double>& h) {
-      force_csv_->row({h[0] - t0_, h[1], h[2], h[3], h[4], h[5], h[5] / weight_of(static_cast<int>(h[1]))});
+    recorder_.for_each_new_with_step(written_, [&](const std::vector<double>& h, double f_step) {
+      force_csv_->row({h[0] - t0_, h[1], h[2], h[3], h[4], h[5], h[5] / weight_of(static_cast<int>(h[1])), f_step});
     });
     record_soil_load(t);
     if (step % 5 == 0) sample_speeds();
@@ -120,6 +123,9 @@ class Observers {
     Result r;
     r.front0 = front0_;
     r.front1 = front();
+    r.front_thick = runout_at_thickness(
+        xs_, kind_, soil::kSoil, m_.dx * m_.dx * m_.dx, s.deposit, [&](const P& x) { return on_terrain(x); },
+        [&](const P& x) { return m_.release.lens.along(x); });
     r.max_speed = speeds_.max;  // soil on the terrain and rocks
     r.building_max_speed = building_max_speed_;
     r.soil_speed_5th = analysis::kth_largest(speeds_.per_particle, 5);  // the front's robustness rule
@@ -213,6 +219,9 @@ class Observers {
     BuildingResult b;
     b.peak_force = pk.force;
     b.peak_time = pk.force > 0 ? pk.time - t0_ : 0.0;
+    const auto& st = recorder_.step_peaks()[k];
+    const auto& mn = recorder_.mean_peaks()[k];
+    b.step = {st.force, st.force > 0 ? st.time - t0_ : 0.0, mn.force, mn.force > 0 ? mn.time - t0_ : 0.0};
     b.displacement = analysis::displacement(bodies[B.id], b_start_[B.id]);
     b.peak_soil_force = soil_load_.peak()[k];
     b.peak_soil_force_time = soil_load_.peak_time()[k];
@@ -244,13 +253,15 @@ Result simulate(const Model& m, const RunSettings& s, const Checkpoint& checkpoi
   io::RunCheckpoint ck(s.checkpoint, io::coupled_meta(sim));
   // A run restarted in its time loop takes the settled state from its checkpoint; one
   // restarted while settling settles on.
+  const auto t_settle = std::chrono::steady_clock::now();
   long settle_steps = ck.restarting() && !ck.settling() ? 0 : initial_state(sim, m, s, ck);
+  const double settle_wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_settle).count();
   auto& soil = sim.soil();
   if (!ck.restarting())
     std::fprintf(stderr,
-               "[terrain_landslide] settled in %ld steps; %d soil + %d boundary particles, %d DEM particles "
+               "[terrain_landslide] settled in %ld steps (%.1f s); %d soil + %d boundary particles, %d DEM particles "
                "(%zu terrain), %zu rocks, %zu buildings; dt %.3g s, DEM sub-step %.3g s\n",
-               settle_steps, static_cast<int>(soil.soil_count()), static_cast<int>(soil.size() - soil.soil_count()),
+               settle_steps, settle_wall, static_cast<int>(soil.soil_count()), static_cast<int>(soil.size() - soil.soil_count()),
                static_cast<int>(sim.dem().n_particles()), m.terrain.particles.size(), m.rocks.size(), m.buildings.size(),
                static_cast<double>(sim.stable_dt()), static_cast<double>(sim.dem_dt()));
   io::ParticleFrames<S> out(s.out_dir);
@@ -270,6 +281,7 @@ Result simulate(const Model& m, const RunSettings& s, const Checkpoint& checkpoi
       });
   Result r = obs.finish(s);
   r.stats = run_stats(sim, steps, settle_steps, s.t_end, wall);
+  r.stats.settle_wall_s = settle_wall;
   r.stats.energy = energy.finish();
   ck.finished();
   return r;

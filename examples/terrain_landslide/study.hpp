@@ -45,11 +45,13 @@ struct Model {
   // reported
   double rock_volume = 0;
   long body_sites = 0, rock_particles = 0;
+  double build_wall_s = 0;  ///< wall time of the model building
 };
 
 /// What the run measured for one building.
 struct BuildingResult {
   double peak_force = 0, peak_time = 0;  ///< impact force M dV/dt (N) and its time (s)
+  StepPeaks step;                        ///< per-step and running-mean peaks
   double displacement = 0;
   double peak_soil_force = 0, peak_soil_force_time = 0;
   std::vector<double> two_peaks_t, two_peaks_f;
@@ -58,6 +60,7 @@ struct BuildingResult {
 /// What the run measured.
 struct Result {
   double front0 = 0, front1 = 0;         ///< along the flow (m)
+  double front_thick = 0;                ///< farthest point of a deposit RunSettings::deposit deep
   double max_speed = 0, building_max_speed = 0, soil_speed_5th = 0;
   long lost = 0;
   std::vector<BuildingResult> buildings;

@@ -135,6 +135,10 @@ Inputs read_inputs(const io::Scene& scene) {
   // The spring: bodies in the soil's gradient threw the 12-particle gate house out at 126 m/s
   // (256x its weight against 42x with the spring; docs/results.md).
   in.run = run_settings(scene, kSoil, in.dx, 30.0, 1.0, 15, 0.05, false);
+  // Runout at a fixed depth: soil 5 m deep over a 20 m disk (above the coarsest spacing of the
+  // convergence study, 14 m; the slide is 70 m thick).
+  in.run.deposit.radius = scene.get<double>("output.deposit_radius", 20.0);
+  in.run.deposit.thickness = scene.get<double>("output.deposit_thickness", 5.0);
   scene.reject_unknown();
   if (!(in.dx > 0)) throw std::invalid_argument("resolution.dx must be > 0, got " + std::to_string(in.dx));
   validate(in.run);
@@ -223,6 +227,7 @@ double dem_substep(const Model& m, const Inputs& in) {
 Model build_model(const Inputs& in) {
   geometry::Raster bed = geometry::read_raster(in.terrain_file);
   geometry::to_local(bed);
+  const auto t_build = std::chrono::steady_clock::now();
   Model m;
   m.dx = in.dx;  // DEM particles share the soil lattice (paper: one radius, 1.75 m)
   m.release = model::make_release(std::move(bed), in.lens, in.terrain_file);
@@ -236,6 +241,8 @@ Model build_model(const Inputs& in) {
   m.wall = model::terrain_wall(m.release.bed, in.dx, in.layers);
   add_terrain_and_buildings(m, in);
   m.dem_dt = dem_substep(m, in);
+  m.build_wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_build).count();
+  std::fprintf(stderr, "[terrain_landslide] model built in %.2f s\n", m.build_wall_s);
   return m;
 }
 
@@ -264,6 +271,10 @@ void report_building(io::Summary& summary, const Building& B, const BuildingResu
   nlohmann::json j;
   j["peak_impact_force_n"] = r.peak_force;
   j["peak_impact_time_s"] = r.peak_time;
+  j["peak_impact_force_step_n"] = r.step.step_force;
+  j["peak_impact_force_step_time_s"] = r.step.step_time;
+  j["peak_impact_force_mean02_n"] = r.step.mean_force;  // output.force_mean_window, default 0.2 s
+  j["peak_impact_force_mean02_time_s"] = r.step.mean_time;
   j["weight_n"] = B.weight;
   j["peak_over_weight"] = r.peak_force / B.weight;
   j["displacement_m"] = r.displacement;
@@ -280,8 +291,13 @@ void report_building(io::Summary& summary, const Building& B, const BuildingResu
   summary[B.name + "_peak_soil_force_n"] = r.peak_soil_force;
 }
 
-void report(io::Summary& summary, const Model& m, const Result& r) {
+void report(io::Summary& summary, const Model& m, const Inputs& in, const Result& r) {
   summary["runout_m"] = r.front1 - r.front0;
+  summary["runout_at_thickness_m"] = r.front_thick - r.front0;
+  summary["deposit_thickness_m"] = in.run.deposit.thickness;
+  summary["deposit_radius_m"] = in.run.deposit.radius;
+  summary["force_mean_window_s"] = in.run.force_mean_window;
+  summary["force_peaks_from_s"] = in.run.force_peaks_from;
   summary["front_initial_m"] = r.front0;
   summary["front_final_m"] = r.front1;
   summary["max_speed_mps"] = r.max_speed;  // soil on the terrain and rocks
@@ -293,12 +309,15 @@ void report(io::Summary& summary, const Model& m, const Result& r) {
   summary["rock_content_achieved"] = m.rock_volume / m.release.volume;
   summary["rock_content_particles"] = m.body_sites ? static_cast<double>(m.rock_particles) / m.body_sites : 0.0;
   summary["rocks"] = m.rocks.size();
-  double peak_all = 0;
+  double peak_all = 0, step_all = 0;
   for (std::size_t k = 0; k < m.buildings.size(); ++k) {
     report_building(summary, m.buildings[k], r.buildings[k]);
     peak_all = std::max(peak_all, r.buildings[k].peak_force);
+    step_all = std::max(step_all, r.buildings[k].step.step_force);
   }
   summary["peak_impact_force_n"] = peak_all;
+  summary["peak_impact_force_step_n"] = step_all;
+  summary["model_wall_s"] = m.build_wall_s;
   write_run_keys(summary, r.stats);
   summary["terrain_dem_particles"] = m.terrain.particles.size();
   const auto& o = m.release.top.origin;
@@ -318,7 +337,7 @@ int run(int argc, char** argv) {
     summary["steps"] = steps;
     summary.write();  // partial results survive a killed run
   });
-  report(summary, m, r);
+  report(summary, m, in, r);
   const std::string broken = energy_report::write_gates(summary, r.stats.energy, in.run.gates);
   // + model building and settling
   summary["total_wall_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();

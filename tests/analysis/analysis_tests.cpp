@@ -44,6 +44,47 @@ TEST_CASE("impact recorder: a free-falling building body records M g (impulse / 
   CHECK(rec.series(0, 0.01).front().first == doctest::Approx(0.0).scale(1));
 }
 
+TEST_CASE("impact recorder: the per-step peak and the running mean do not depend on the output interval") {
+  // A sphere dropped onto a plane: the bounce lasts a few hundred 1e-5 s steps. The per-step
+  // force is M dV/dt over each step (impulse theorem, docs/theory/dem.md) and its running mean
+  // over w is M (V(t) - V(t - w)) / w; both follow from the velocity history, to round-off,
+  // whatever the output interval. The interval mean is lower the longer the interval.
+  auto run = [](double interval) {
+    dem::RigidBodySystem<dem::HertzMindlin<>, exec::Serial, double> sys;
+    sys.set_gravity(Eigen::Vector3d(0, 0, -9.81));
+    auto b = dem::single_sphere(Eigen::Vector3d(0, 0, 0.105), 0.1, 2650.0);
+    b.building = true;
+    b.young = 1e8;
+    b.poisson = 0.25;
+    sys.add_body(b);
+    sys.add_wall(dem::PlanarWall<double>::make(Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitZ()));
+    const double dt = 1e-5, w = 2e-3;
+    analysis::ImpactRecorder<decltype(sys)> rec(sys, interval, w);
+    rec.peaks_from(1e-4);  // leaves out the first ten steps (free fall, M g)
+    std::vector<double> t = {0}, vz = {0};
+    double step_peak = 0, mean_peak = 0;
+    const int n_w = static_cast<int>(std::lround(w / dt));
+    for (int i = 0; i < 5000; ++i) {
+      sys.step(dt);
+      rec.sample(sys.time());
+      t.push_back(sys.time());
+      vz.push_back(sys.bodies_host()[0].v.z());
+      const std::size_t k = t.size() - 1;
+      if (t[k] < 1e-4) continue;
+      step_peak = std::max(step_peak, b.mass * std::abs(vz[k] - vz[k - 1]) / dt);
+      if (static_cast<int>(k) >= n_w) mean_peak = std::max(mean_peak, b.mass * std::abs(vz[k] - vz[k - n_w]) / w);
+    }
+    CHECK(rec.step_peak().force == doctest::Approx(step_peak).epsilon(1e-9));
+    CHECK(rec.mean_peak().force == doctest::Approx(mean_peak).epsilon(1e-9));
+    CHECK(step_peak > 5 * b.mass * 9.81);  // the bounce, not the free fall, sets it
+    for (std::size_t k = 0; k < rec.history().size(); ++k) CHECK(rec.step_history()[k] >= rec.history()[k][5] * (1 - 1e-12));
+    return std::make_pair(rec.step_peak().force, rec.peak().force);
+  };
+  const auto fine = run(1e-4), coarse = run(5e-3);
+  CHECK(fine.first == doctest::Approx(coarse.first).epsilon(1e-12));
+  CHECK(coarse.second < 0.8 * fine.second);  // the 5 ms interval mean smears the bounce (0.63x)
+}
+
 TEST_CASE("largest maxima: two peaks at least the separation apart, largest first") {
   // Peaks at t = 1 (5), 1.5 (4: too close to t = 1), 4 (3); plateau ends count once.
   const std::vector<std::pair<double, double>> h = {{0, 0}, {1, 5}, {1.25, 1}, {1.5, 4}, {2, 0}, {4, 3}, {5, 0}};
