@@ -172,6 +172,7 @@ void add_bodies(Model& m, const model::MixtureModel& M, const std::vector<Eigen:
 /// The paper's slope filled with soil and rocks (model::build_mixture), bedrock only where
 /// soil can go: from just behind the body to the end of the section.
 Model build_model(const Inputs& in, model::MixtureModel& M) {
+  const auto t_build = std::chrono::steady_clock::now();
   Model m;
   m.slope = model::default_paper_slope();
   m.slope.house->density = in.house_density;
@@ -183,7 +184,6 @@ Model build_model(const Inputs& in, model::MixtureModel& M) {
   po.x_max = m.slope.section.surface.x_max();
   const model::RockLibrary lib = model::load_rock_library(in.library);
   std::fprintf(stderr, "[slope_house] building the model (dx = %g m, rock content %g)\n", in.dx, in.rocks.content);
-  const auto t_build = std::chrono::steady_clock::now();
   M = model::build_mixture(m.slope, lib, in.rocks, po);
   const auto base = model::bedrock_polyline(m.slope, M.body);
   add_particles(m, M, base, in);

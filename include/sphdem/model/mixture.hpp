@@ -353,20 +353,18 @@ class RockPlacer {
   }
 
   // Of 32 shifts below half a cell (the first none), the valid one whose lattice particle
-  // volume leaves the smallest running particle-volume error; shifts that leave the rock
-  // without a lattice particle come last (a rock near dx in size: a body needs a particle).
+  // volume leaves the smallest running particle-volume error.
   Eigen::Vector3d lattice_shift(const geometry::TriangleMesh& m, const Eigen::Vector3d& c, double rb,
                                 double v_mesh) {
-    std::vector<std::pair<std::pair<bool, double>, Eigen::Vector3d>> cand;
+    std::vector<std::pair<double, Eigen::Vector3d>> cand;
     for (int s = 0; s < 32; ++s) {
       Eigen::Vector3d sh3 = Eigen::Vector3d::Zero();
       if (s > 0)
         for (int a = 0; a < 3; ++a) sh3[a] = (geometry::uniform01(rng_) - 0.5) * dx_;
       geometry::TriangleMesh ms = m;
       geometry::translate(ms, sh3);
-      const std::size_t n = geometry::lattice_fill_mesh(ms, dx_).size();
-      const double vp = static_cast<double>(n) * dx_ * dx_ * dx_;
-      cand.push_back({{n == 0, std::abs(v_part_sum_ + vp - lattice_ratio_ * (v_mesh_sum_ + v_mesh))}, sh3});
+      const double vp = static_cast<double>(geometry::lattice_fill_mesh(ms, dx_).size()) * dx_ * dx_ * dx_;
+      cand.emplace_back(std::abs(v_part_sum_ + vp - lattice_ratio_ * (v_mesh_sum_ + v_mesh)), sh3);
     }
     std::stable_sort(cand.begin(), cand.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
     for (const auto& [err, sh3] : cand) {
@@ -452,6 +450,12 @@ inline void fill_body(MixtureModel& M, const ParticleOptions& po) {
   std::size_t n_rock_particles = 0;
   for (auto& r : M.rocks) {
     discretise(r.part, po.dx);
+    // A rock near dx in size may hold no lattice point: one particle at its centroid (as the
+    // terrain's rocks, terrain_slide.hpp), which takes that soil site, so the body has one.
+    if (r.part.fill.empty()) {
+      r.part.fill.push_back(r.part.props.centroid);
+      r.part.surface.push_back(0);
+    }
     v_rocks += r.part.props.volume;
     n_rock_particles += r.part.fill.size();
   }
