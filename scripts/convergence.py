@@ -168,15 +168,14 @@ def table(args):
         results[case] = hs
         lines.append("**%s**\n" % title)
         lines.append("| | " + " | ".join("dx = %g m (%s)" % (dx, LEVELS[i]) for i, dx in enumerate(dxs)) +
-                     " | change between the two finest |")
-        lines.append("|---|---|---|---|---|")
+                     " | change coarser -> coarse | change between the two finest |")
+        lines.append("|---|---|---|---|---|---|")
         for label, key, fmt, conv in ROWS:
-            change = ""
-            if conv and hs[1] is not None and hs[2] is not None and hs[2][key]:
-                change = "%+.1f %%" % (100 * (hs[2][key] - hs[1][key]) / abs(hs[2][key]))
-            elif conv:
-                change = "awaits the paper-resolution run"
-            lines.append("| %s | %s | %s |" % (label, " | ".join(cell(key, fmt, h) for h in hs), change))
+            def rel(a, b):  # change from a to b, relative to the finer b
+                return "%+.1f %%" % (100 * (b[key] - a[key]) / abs(b[key])) if a and b and b[key] else ""
+            early = rel(hs[0], hs[1]) if conv else ""
+            change = (rel(hs[1], hs[2]) or "awaits the paper-resolution run") if conv else ""
+            lines.append("| %s | %s | %s | %s |" % (label, " | ".join(cell(key, fmt, h) for h in hs), early, change))
         lines.append("")
     text = "\n".join(lines)
     open(os.path.join(args.out, "table.md"), "w").write(text + "\n")
@@ -204,12 +203,14 @@ def plot(args, results):
                 ref = pts[-1][1]
                 ax.plot([p[0] for p in pts], [p[1] / ref for p in pts], "o-", label=case)
         ax.axhspan(0.9, 1.1, color="0.85", zorder=0)
-        ax.set_ylabel("value / value at the finest level run")
         ax.set_xscale("log", base=2)
-        ax.set_xlabel("dx / coarse-default dx")
+        ax.set_xticks([2, 1, 0.5])
+        ax.set_xticklabels(["coarser", "coarse", "paper"])
+        ax.set_xlim(2.3, 0.43)
+        ax.set_xlabel("level (dx halves)")
         ax.set_title(label, fontsize=10)
-        ax.invert_xaxis()
         ax.grid(alpha=0.3)
+    axes[0].set_ylabel("value / value at the finest level run")
     axes[0].legend(fontsize=8)
     fig.suptitle("Convergence of the headline numbers (Study 1: dx 1.2/0.6/0.3 m; Study 2: 14/7/3.5 m)", fontsize=10)
     fig.tight_layout()
