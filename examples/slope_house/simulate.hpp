@@ -47,7 +47,7 @@ class Observers {
         series_(ck.csv("time_series", path(s, "time_series.csv"),
                        {"t", "front_x", "max_speed", "house_x", "house_tilt_deg", "escaped", "body_max_speed",
                         "soil_speed_p99"})) {
-    recorder_.peaks_from(static_cast<double>(sim.dem().time()) + s.force_peaks_from);
+    recorder_.peaks_after(s.force_peaks_from);
   }
 
   /// What the observers carry from step to step, for a checkpoint (io/checkpoint.hpp).

@@ -76,7 +76,7 @@ class Observers {
         series_(ck.csv("time_series", path(s, "time_series.csv"), series_columns(m))),
         soil_force_csv_(ck.csv("soil_force", path(s, "soil_force.csv"), {"t", "body", "fx", "fy", "fz", "f", "f_over_weight"})),
         soil_load_(ids(m), s.force_interval) {
-    recorder_.peaks_from(static_cast<double>(sim.dem().time()) + s.force_peaks_from);
+    recorder_.peaks_after(s.force_peaks_from);
     xs_ = Exec::to_host(sim.soil().x());
     kind_ = Exec::to_host(sim.soil().kind());
     front0_ = front();

@@ -60,7 +60,7 @@ TEST_CASE("impact recorder: the per-step peak and the running mean do not depend
     sys.add_wall(dem::PlanarWall<double>::make(Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitZ()));
     const double dt = 1e-5, w = 2e-3;
     analysis::ImpactRecorder<decltype(sys)> rec(sys, interval, w);
-    rec.peaks_from(1e-4);  // leaves out the first ten steps (free fall, M g)
+    rec.peaks_after(1e-4);  // leaves out the first ten steps (free fall, M g)
     std::vector<double> t = {0}, vz = {0};
     double step_peak = 0, mean_peak = 0;
     const int n_w = static_cast<int>(std::lround(w / dt));

@@ -53,9 +53,10 @@ class ImpactRecorder {
     system.reset_impulses();
   }
 
-  /// Step and running-mean peaks only from time `t` on (the interval peaks are kept from the
-  /// start): a body released from being held jolts for a few steps, which is no impact.
-  void peaks_from(double t) { peaks_from_ = t; }
+  /// Step and running-mean peaks only from `after` seconds past the recorder's start (the
+  /// interval peaks are kept from the start): a body released from being held jolts for a
+  /// few steps, which is no impact. Relative, so a restarted run (checkpoint) keeps it.
+  void peaks_after(double after) { peaks_after_ = after; }
 
   /// Call after each step with the current time: records the step's force, and samples the
   /// interval mean when an interval has elapsed.
@@ -181,7 +182,7 @@ class ImpactRecorder {
       const Eigen::Vector3d impulse = bodies[ids_[k]].impulse.template cast<double>();
       const Eigen::Vector3d f = (impulse - read_[k]) / dt;
       const double mag = f.norm();
-      if (t >= peaks_from_ && mag > step_peaks_[k].force) step_peaks_[k] = {mag, t, f};
+      if (t - t_start_ >= peaks_after_ && mag > step_peaks_[k].force) step_peaks_[k] = {mag, t, f};
       step_max_[k] = std::max(step_max_[k], mag);
       total_[k] += impulse - read_[k];
       read_[k] = impulse;
@@ -207,13 +208,13 @@ class ImpactRecorder {
       const Eigen::Vector3d i0 = tb > ta ? Eigen::Vector3d(ia + (ib - ia) * ((t0 - ta) / (tb - ta))) : ib;
       const Eigen::Vector3d f = (now[k] - i0) / window_;
       const double mag = f.norm();
-      if (t >= peaks_from_ && mag > mean_peaks_[k].force) mean_peaks_[k] = {mag, t, f};
+      if (t - t_start_ >= peaks_after_ && mag > mean_peaks_[k].force) mean_peaks_[k] = {mag, t, f};
     }
   }
 
   System* system_;
   double interval_, window_;
-  double last_ = 0, t_read_ = 0, t_start_ = 0, peaks_from_ = -1e300;
+  double last_ = 0, t_read_ = 0, t_start_ = 0, peaks_after_ = 0;
   std::vector<int> ids_;
   std::vector<Peak> peaks_, step_peaks_, mean_peaks_;
   std::vector<std::vector<double>> history_;
