@@ -117,6 +117,33 @@ TEST_CASE("mixture: 5 % rocks, content from meshes and particles, invariants, de
   CHECK(a.walls.empty());
 }
 
+TEST_CASE("mixture: a rock that holds no lattice point still gets a particle (Study 1, 15 %, dx = 1.2 m)") {
+  // slope_house's rocks at the convergence study's coarsest spacing: rock 11 of seed 1 holds
+  // no lattice point; it gets one particle at its centroid, which takes that soil site.
+  const Slope3D s = default_paper_slope();
+  RockOptions ro;
+  ro.content = 0.15;
+  ro.seed = 1;
+  ro.size_min = 1.5;
+  ro.size_max = 2.5;
+  ro.density = 2731.7;
+  ro.gap = 0.1;
+  ParticleOptions po;
+  po.dx = 1.2;
+  const MixtureModel m = build_mixture(s, library(), ro, po);
+  REQUIRE(!m.rocks.empty());
+  std::size_t rock_particles = 0, single = 0;
+  for (const auto& r : m.rocks) {
+    CHECK(!r.part.fill.empty());
+    rock_particles += r.part.fill.size();
+    if (r.part.fill.size() == 1 && r.part.fill.front() == r.part.props.centroid) ++single;
+  }
+  CHECK(single >= 1);
+  // Every body lattice site is soil or rock, the centroid particle's site included.
+  CHECK(static_cast<double>(m.soil.size() + rock_particles) * 1.2 * 1.2 * 1.2 ==
+        doctest::Approx(m.body_volume_particles).epsilon(1e-12));
+}
+
 TEST_CASE("mixture: bad inputs name the key") {
   const Slope3D s = default_paper_slope();
   RockOptions ro;
