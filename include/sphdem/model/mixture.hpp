@@ -463,6 +463,12 @@ inline void fill_body(MixtureModel& M, const ParticleOptions& po) {
   std::size_t n_rock_particles = 0;
   for (auto& r : M.rocks) {
     discretise(r.part, po.dx);
+    // A rock near dx in size may hold no lattice point: one particle at its centroid (as the
+    // terrain's rocks, terrain_slide.hpp), which takes that soil site, so the body has one.
+    if (r.part.fill.empty()) {
+      r.part.fill.push_back(r.part.props.centroid);
+      r.part.surface.push_back(0);
+    }
     v_rocks += r.part.props.volume;
     n_rock_particles += r.part.fill.size();
   }
