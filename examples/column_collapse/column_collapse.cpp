@@ -58,7 +58,7 @@ poisson = 0.3
 [resolution]
 dx = 0.005
 h_over_dx = 1.5
-kernel = "wendland_c2"   # wendland_c2 | cubic_spline
+kernel = "wendland_c2"   # wendland_c2 | cubic_spline | wendland_c4 (2D, drucker_prager without softening or gradient correction)
 [time]
 end = 1.0
 frames = 20
@@ -70,6 +70,7 @@ wall_repulsion_range = 0.75  # acts below this many dx from a wall particle
 gradient_correction = false   # option::GradientCorrection (2D, wendland_c2, double)
 scalar = "double"   # double | float
 threads = 0         # 0: all
+skin = 0.2          # neighbour-list skin, fraction of the support radius, in [0, 1]; lists are rebuilt once a particle moved skin/2
 [reference]
 experiment = "none"       # none | bui2008_a05 (data/validation/<name>_final_surface.csv, _failure_line.csv)
 move_threshold = 0.0015   # undeformed region: accumulated displacement below this [m]
@@ -90,7 +91,7 @@ struct Inputs {
   std::string kernel = "wendland_c2";
   double t_end = 1.0;
   int frames = 20;
-  double cfl = 0.2, visc_alpha = 0.1;
+  double cfl = 0.2, visc_alpha = 0.1, skin = 0.2;
   double wall_repulsion = 1.0, wall_repulsion_range = 0.75;
   std::string scalar = "double";
   std::string material_name, experiment = "none";
@@ -132,6 +133,7 @@ typename S::Params solver_params(const Inputs& in) {
   p.h_over_dx = Real(in.h_over_dx);
   p.cfl = Real(in.cfl);
   p.visc_alpha = Real(in.visc_alpha);
+  p.skin = Real(in.skin);
   p.wall_repulsion = Real(in.wall_repulsion);
   p.wall_repulsion_range = Real(in.wall_repulsion_range);
   return p;
@@ -440,6 +442,11 @@ template <class Real, int Dim>
 int pick_model(const Inputs& in, sphdem::io::Scene& scene, std::chrono::steady_clock::time_point t_start) {
   using namespace sphdem;
   const bool cubic = in.kernel == "cubic_spline";
+  const bool c4 = in.kernel == "wendland_c4";
+  // Wendland C4: 2D Drucker-Prager without softening or gradient correction only (build time).
+  if (c4 && (Dim != 2 || in.model != "drucker_prager" || in.softening != "none" || in.gradient_correction))
+    throw std::invalid_argument("resolution.kernel = \"wendland_c4\" is offered for dim = 2, material.model = \"drucker_prager\", "
+                                "material.softening = \"none\", without numerics.gradient_correction only");
   if (in.model == "mu_i") {
     // One instantiation (2D, Wendland C2, double): keeps the build time small.
     if (Dim != 2) throw std::invalid_argument("material.model = \"mu_i\" is offered for dim = 2 only");
@@ -480,6 +487,7 @@ int pick_model(const Inputs& in, sphdem::io::Scene& scene, std::chrono::steady_c
       return simulate<C2, Exp, Real, Dim>(in, scene, t_start);
     }
     if (cubic) return simulate<kernel::CubicSpline<Dim, Real>, soil::DruckerPrager<>, Real, Dim>(in, scene, t_start);
+    if (c4) return simulate<kernel::WendlandC4<Dim, Real>, soil::DruckerPrager<>, Real, Dim>(in, scene, t_start);
     return simulate<C2, soil::DruckerPrager<>, Real, Dim>(in, scene, t_start);
   }
 }
@@ -531,13 +539,16 @@ int run(int argc, char** argv) {
   in.dx = scene.get<double>("resolution.dx", in.dx);
   in.h_over_dx = scene.get<double>("resolution.h_over_dx", in.h_over_dx);
   in.kernel = scene.get<std::string>("resolution.kernel", in.kernel);
-  if (in.kernel != "wendland_c2" && in.kernel != "cubic_spline")
-    throw std::invalid_argument("resolution.kernel must be \"wendland_c2\" or \"cubic_spline\", got \"" + in.kernel + "\"");
+  if (in.kernel != "wendland_c2" && in.kernel != "cubic_spline" && in.kernel != "wendland_c4")
+    throw std::invalid_argument("resolution.kernel must be \"wendland_c2\", \"cubic_spline\" or \"wendland_c4\", got \"" + in.kernel +
+                                "\"");
   in.t_end = scene.get<double>("time.end", in.t_end);
   in.frames = scene.get<int>("time.frames", in.frames);
   if (in.frames < 1) throw std::invalid_argument("time.frames must be >= 1, got " + std::to_string(in.frames));
   in.cfl = scene.get<double>("numerics.cfl", in.cfl);
   in.visc_alpha = scene.get<double>("numerics.visc_alpha", in.visc_alpha);
+  in.skin = scene.get<double>("numerics.skin", in.skin);
+  if (!(in.skin >= 0 && in.skin <= 1)) throw std::invalid_argument("numerics.skin must be in [0, 1], got " + std::to_string(in.skin));
   in.wall_repulsion = scene.get<double>("numerics.wall_repulsion", in.wall_repulsion);
   in.wall_repulsion_range = scene.get<double>("numerics.wall_repulsion_range", in.wall_repulsion_range);
   in.gradient_correction = scene.get<bool>("numerics.gradient_correction", false);

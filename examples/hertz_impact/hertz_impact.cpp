@@ -33,7 +33,9 @@ restitution = 0.5
 damping = "tsuji"   # tsuji (delta^1/4, e independent of speed) | kuwabara_kono (delta^1/2)
 reference_speed = 1.0  # m/s: kuwabara_kono hits `restitution` at this speed
 [time]
-steps_per_contact = 50  # dt = elastic Hertz contact time / this
+steps_per_contact = 50  # dt = elastic Hertz contact time / this (>= 5)
+[numerics]
+scalar = "double"   # double | float: the DEM system's scalar
 )";
 
 struct Observed {
@@ -42,16 +44,16 @@ struct Observed {
   double t = 0;
 };
 
-template <class Law>
+template <class Law, class Real>
 Observed simulate(const sphdem::dem::BodySpec& spec, double restitution, double reference_speed, double v0, double dt,
                   sphdem::io::CsvWriter& csv, sphdem::io::RunCheckpoint& ck, const std::string& energy_csv,
                   energy_report::Numbers& energy) {
   using namespace sphdem;
   using Friction = typename Law::friction_type;
-  dem::RigidBodySystem<Law, exec::Serial, double> sys(
-      Law::template make_params<double>(restitution, Friction::template make_params<double>(0.0), reference_speed));
+  dem::RigidBodySystem<Law, exec::Serial, Real> sys(
+      Law::template make_params<Real>(restitution, Friction::template make_params<Real>(0.0), reference_speed));
   sys.add_body(spec);
-  sys.add_wall(dem::PlanarWall<double>::make(Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitZ()));
+  sys.add_wall(dem::PlanarWall<Real>::make(Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitZ()));
   energy_report::BodyWatch<decltype(sys)> watch(sys, Eigen::Vector3d::Zero(), 0.0, energy_csv);
   const double r = spec.particle_radius;
   Observed o;
@@ -70,27 +72,27 @@ Observed simulate(const sphdem::dem::BodySpec& spec, double restitution, double 
   else csv.row({0.0, d_prev, 0.0, -v0});
   const long max_steps = 1000000;
   while (t_out < 0 && o.steps < max_steps) {
-    sys.step(dt);
+    sys.step(Real(dt));
     watch.sample();
     ++o.steps;
     const auto b = sys.bodies_host()[0];
-    const double d = r - b.x.z(), t = sys.time();
-    csv.row({t, d, b.f_contact.z(), b.v.z()});
+    const double d = r - double(b.x.z()), t = double(sys.time());
+    csv.row({t, d, double(b.f_contact.z()), double(b.v.z())});
     // Contact start and end by linear interpolation of the overlap's zero crossings.
     if (d > 0 && d_prev <= 0 && t_in < 0) t_in = t_prev + (t - t_prev) * d_prev / (d_prev - d);
     if (d <= 0 && d_prev > 0 && t_in >= 0) {
       t_out = t_prev + (t - t_prev) * d_prev / (d_prev - d);
-      o.restitution = b.v.z() / v0;
+      o.restitution = double(b.v.z()) / v0;
     }
     o.max_overlap = std::max(o.max_overlap, d);
-    o.max_force = std::max(o.max_force, b.f_contact.norm());
+    o.max_force = std::max(o.max_force, double(b.f_contact.norm()));
     d_prev = d;
     t_prev = t;
     ck.step_boundary(state);
   }
   if (t_out < 0) throw std::runtime_error("the sphere did not leave the wall within " + std::to_string(max_steps) + " steps");
   o.contact_time = t_out - t_in;
-  o.t = sys.time();
+  o.t = double(sys.time());
   energy = watch.finish();
   return o;
 }
@@ -107,7 +109,7 @@ Hertz elastic_hertz(double young, double poisson, double radius, double mass, do
   return {tc, dmax, fmax};
 }
 
-void report(sphdem::io::Summary& sum, const Observed& o, const Hertz& h, double mass, double coefficient) {
+void report(sphdem::io::Summary& sum, const Observed& o, const Hertz& h, double mass, double coefficient, const std::string& scalar) {
   sum["contact_time_s"] = o.contact_time;
   sum["max_overlap_m"] = o.max_overlap;
   sum["max_force_n"] = o.max_force;
@@ -122,7 +124,7 @@ void report(sphdem::io::Summary& sum, const Observed& o, const Hertz& h, double 
   sum["steps"] = o.steps;
   sum["simulated_s"] = o.t;
   sum["backend"] = sphdem::exec::Serial::name;
-  sum["scalar"] = "double";
+  sum["scalar"] = scalar;
 }
 
 int run(int argc, char** argv) {
@@ -137,10 +139,13 @@ int run(int argc, char** argv) {
   const double reference_speed = scene.get<double>("contact.reference_speed", 1.0);
   const std::string damping = scene.get<std::string>("contact.damping", "tsuji");
   const double spc = scene.get<double>("time.steps_per_contact", 50.0);
+  const std::string scalar = scene.get<std::string>("numerics.scalar", "double");
   const auto checkpoint = scene.checkpoint();
   scene.reject_unknown();
   if (!(v0 > 0)) throw std::invalid_argument("impact.speed must be > 0 m/s, got " + std::to_string(v0));
   if (!(spc >= 5)) throw std::invalid_argument("time.steps_per_contact must be >= 5, got " + std::to_string(spc));
+  if (scalar != "double" && scalar != "float")
+    throw std::invalid_argument("numerics.scalar must be \"double\" or \"float\", got \"" + scalar + "\"");
   if (damping != "tsuji" && damping != "kuwabara_kono")
     throw std::invalid_argument("contact.damping must be \"tsuji\" or \"kuwabara_kono\", got \"" + damping + "\"");
   auto spec = dem::single_sphere(Eigen::Vector3d(0, 0, radius + 1e-3 * radius), radius, density);
@@ -154,7 +159,7 @@ int run(int argc, char** argv) {
   const double dt = tc / spc;
 
   io::Summary sum(scene);
-  io::RunCheckpoint ck(checkpoint, {{"scalar", "double"}, {"contact", damping}});
+  io::RunCheckpoint ck(checkpoint, {{"scalar", scalar}, {"contact", damping}});
   const auto csv = ck.csv("contact", scene.path("contact.csv"), {"t_s", "overlap_m", "force_n", "vz_m_s"});
   Observed o;
   energy_report::Numbers energy;
@@ -162,13 +167,15 @@ int run(int argc, char** argv) {
   if (damping == "tsuji") {
     using Law = dem::HertzMindlin<dem::damping::Tsuji>;
     coefficient = Law::make_params<double>(restitution, {}, reference_speed).damping.coefficient;
-    o = simulate<Law>(spec, restitution, reference_speed, v0, dt, *csv, ck, scene.path("energy.csv"), energy);
+    o = scalar == "float" ? simulate<Law, float>(spec, restitution, reference_speed, v0, dt, *csv, ck, scene.path("energy.csv"), energy)
+                          : simulate<Law, double>(spec, restitution, reference_speed, v0, dt, *csv, ck, scene.path("energy.csv"), energy);
   } else {
     using Law = dem::HertzMindlin<dem::damping::KuwabaraKono>;
     coefficient = Law::make_params<double>(restitution, {}, reference_speed).damping.coefficient;
-    o = simulate<Law>(spec, restitution, reference_speed, v0, dt, *csv, ck, scene.path("energy.csv"), energy);
+    o = scalar == "float" ? simulate<Law, float>(spec, restitution, reference_speed, v0, dt, *csv, ck, scene.path("energy.csv"), energy)
+                          : simulate<Law, double>(spec, restitution, reference_speed, v0, dt, *csv, ck, scene.path("energy.csv"), energy);
   }
-  report(sum, o, h, spec.mass, coefficient);
+  report(sum, o, h, spec.mass, coefficient, scalar);
   energy_report::write_keys(sum, energy);
   sum.write();
   ck.finished();

@@ -31,8 +31,8 @@ template <class Real>
 SPHDEM_INLINE Quat<Real> rotation_from_vector(const Vec<Real, 3>& phi) {
   const Real a = phi.norm();
   if (a < Real(1e-12)) return normalized(Quat<Real>{Real(1), phi[0] / 2, phi[1] / 2, phi[2] / 2});
-  const Real s = sin(a / 2) / a;
-  return {cos(a / 2), phi[0] * s, phi[1] * s, phi[2] * s};
+  const Real s = Real(sin(a / 2)) / a;  // Real(): on the host ::sin/::cos are the double ones
+  return {Real(cos(a / 2)), phi[0] * s, phi[1] * s, phi[2] * s};
 }
 
 /// Rotation matrix of a unit quaternion.
