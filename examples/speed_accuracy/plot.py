@@ -19,6 +19,9 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 BUI_FRONT_2CM, BUI_FRONT_1CM = 0.31, 0.36
+# hertz_impact's contact_time_hertz_s uses the rounded 2.87 of t_c = C (m^2 / (R E*^2 v))^(1/5);
+# the exact C = 2 (15/16)^(2/5) (2/5) B(2/5, 1/2) = 2.86827 (2.87 is 0.060 % long).
+HERTZ_TC_EXACT = 2.8682657 / 2.87
 
 
 def f(row, key):
@@ -130,13 +133,13 @@ def bui_section(rows, out, md):
         return math.sqrt(sum((a - b) ** 2 for a, b in zip(s, fs)) / sum(b * b for b in fs))
 
     fig, axes = plt.subplots(1, 3, figsize=(16, 5.2))
-    front_pd = panel(axes[0], ok, "run_s", lambda r: f(r, "surface_error_pd"), label_bui, is_bui_default,
-                     "run time [s]", "Pd (surface vs experiment)", "Bui 2008 a = 0.5: surface error Pd")
-    front_f = panel(axes[1], ok, "run_s",
+    front_pd = panel(axes[0], ok, "cpu_s", lambda r: f(r, "surface_error_pd"), label_bui, is_bui_default,
+                     "CPU time [s]", "Pd (surface vs experiment)", "Bui 2008 a = 0.5: surface error Pd")
+    front_f = panel(axes[1], ok, "cpu_s",
                     lambda r: (abs(f(r, "front_2cm_m") - BUI_FRONT_2CM) + abs(f(r, "front_1cm_m") - BUI_FRONT_1CM))
                     if f(r, "front_2cm_m") is not None and f(r, "front_1cm_m") is not None else None,
-                    label_bui, is_bui_default, "run time [s]", "|dfront 2 cm| + |dfront 1 cm| [m]", "fronts vs experiment")
-    front_d = panel(axes[2], ok, "run_s", diff_finest, label_bui, is_bui_default, "run time [s]",
+                    label_bui, is_bui_default, "CPU time [s]", "|dfront 2 cm| + |dfront 1 cm| [m]", "fronts vs experiment")
+    front_d = panel(axes[2], ok, "cpu_s", diff_finest, label_bui, is_bui_default, "CPU time [s]",
                     "surface difference from the finest run (L2 rel.)",
                     "difference from the finest run (dx %g mm)" % (1e3 * float(finest["dx_m"])) if finest else "")
     fig.suptitle("Speed-accuracy, Bui column (column_collapse); %s" % machine(rows), fontsize=9)
@@ -146,7 +149,7 @@ def bui_section(rows, out, md):
 
     md.append("## Bui 2008 column, a = 0.5 (%d runs, %d ok)\n" % (len(rows), len(ok)))
     md.append("Machine: %s\n" % machine(rows))
-    md.append("| run | status | run s | steps | particle-steps/s | RSS MB | Pd % | front 2 cm | front 1 cm | diff finest % | on front (Pd / fronts / finest) |")
+    md.append("| run | status | CPU s | steps | particle-steps/s | RSS MB | Pd % | front 2 cm | front 1 cm | diff finest % | on front (Pd / fronts / finest) |")
     md.append("|---|---|---|---|---|---|---|---|---|---|---|")
     ids = lambda fr: {r["run_id"] for r in fr}
     on = (ids(front_pd), ids(front_f), ids(front_d))
@@ -154,11 +157,13 @@ def bui_section(rows, out, md):
         d = diff_finest(r) if r["status"] == "ok" else None
         flags = "/".join("x" if r["run_id"] in s else "-" for s in on)
         md.append("| %s%s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |" % (
-            label_bui(r), " (default)" if is_bui_default(r) else "", r["status"], r["run_s"] and "%.1f" % float(r["run_s"]),
+            label_bui(r), " (default)" if is_bui_default(r) else "", r["status"], r["cpu_s"] and "%.1f" % float(r["cpu_s"]),
             r["steps"], r["particle_steps_per_s"] and "%.3g" % float(r["particle_steps_per_s"]), r["peak_rss_mb"],
             r["surface_error_pd"] and "%.2f" % (100 * float(r["surface_error_pd"])),
             r["front_2cm_m"] and "%.4f" % float(r["front_2cm_m"]), r["front_1cm_m"] and "%.4f" % float(r["front_1cm_m"]),
             "%.2f" % (100 * d) if d is not None else "", flags))
+    for name, fr in (("Pd", front_pd), ("fronts", front_f), ("difference from the finest run", front_d)):
+        md.append("\nPareto front (%s): %s" % (name, "; ".join(label_bui(r) for r in fr)))
     # Convergence: each observable's difference from the finest run, against dx.
     if len(base) >= 3:
         md.append("\nConvergence over dx (default numerics), |q(dx) - q(finest)| against dx, least-squares order:\n")
@@ -183,11 +188,11 @@ def bui_section(rows, out, md):
                 pairs.append((r, q))
     if pairs:
         md.append("\nfloat against double (same scene, same machine, same study run):\n")
-        md.append("| dx mm | double run s | float run s | double / float time | RSS MB double / float | Pd % double / float | steps double / float |")
+        md.append("| dx mm | double CPU s | float CPU s | double / float CPU time | RSS MB double / float | Pd % double / float | steps double / float |")
         md.append("|---|---|---|---|---|---|---|")
         for r, q in sorted(pairs, key=lambda p: float(p[0]["dx_m"])):
             md.append("| %g | %.1f | %.1f | %.2f | %s / %s | %.2f / %.2f | %s / %s |" % (
-                1e3 * float(r["dx_m"]), float(q["run_s"]), float(r["run_s"]), float(q["run_s"]) / float(r["run_s"]),
+                1e3 * float(r["dx_m"]), float(q["cpu_s"]), float(r["cpu_s"]), float(q["cpu_s"]) / float(r["cpu_s"]),
                 q["peak_rss_mb"], r["peak_rss_mb"], 100 * float(q["surface_error_pd"]), 100 * float(r["surface_error_pd"]),
                 q["steps"], r["steps"]))
 
@@ -198,7 +203,7 @@ def hertz_section(rows, out, md):
     dm = [r for r in ok if float(r["restitution_input"]) != 1.0]
 
     def err_el(r):
-        return max(abs(f(r, "contact_time_s") / f(r, "contact_time_hertz_s") - 1), abs(f(r, "max_force_n") / f(r, "max_force_hertz_n") - 1),
+        return max(abs(f(r, "contact_time_s") / (HERTZ_TC_EXACT * f(r, "contact_time_hertz_s")) - 1), abs(f(r, "max_force_n") / f(r, "max_force_hertz_n") - 1),
                    abs(f(r, "restitution") - 1))
 
     def err_e(r):
@@ -208,22 +213,24 @@ def hertz_section(rows, out, md):
     lab = lambda r: "%s %s %s/contact" % (r["damping"], r["scalar"], r["steps_per_contact"])
     dflt = lambda r: r["damping"] == "tsuji" and r["scalar"] == "double" and float(r["steps_per_contact"]) == 50
     fig, axes = plt.subplots(1, 2, figsize=(12, 5))
-    panel(axes[0], el, "steps", err_el, lab, dflt, "steps per impact", "max rel. error (t_c, F_max, e)",
-          "elastic (e = 1) against Hertz", annotate=False)
-    panel(axes[1], dm, "steps", err_e, lab, dflt, "steps per impact", "|e - e_input| / e_input",
-          "damped (e = 0.5): restitution", annotate=False)
+    fr_el = panel(axes[0], el, "steps", err_el, lab, dflt, "steps per impact", "max rel. error (t_c, F_max, e)",
+                  "elastic (e = 1) against Hertz", annotate=False)
+    fr_dm = panel(axes[1], dm, "steps", err_e, lab, dflt, "steps per impact", "|e - e_input| / e_input",
+                  "damped (e = 0.5): restitution", annotate=False)
     fig.suptitle("Speed-accuracy, Hertz impact (hertz_impact); cost = steps (one DEM step each)", fontsize=9)
     fig.tight_layout()
     fig.savefig(os.path.join(out, "speed_accuracy_hertz.png"), dpi=130)
     plt.close(fig)
     md.append("\n## Hertz impact (%d runs, %d ok)\n" % (len(rows), len(ok)))
-    md.append("| damping | scalar | e input | steps/contact | steps | t_c / Hertz - 1 | F / Hertz - 1 | e | error |")
+    md.append("| damping | scalar | e input | steps/contact | steps | t_c / Hertz - 1 (exact constant) | F / Hertz - 1 | e | error |")
     md.append("|---|---|---|---|---|---|---|---|---|")
     for r in sorted(ok, key=lambda r: (r["restitution_input"], r["damping"], r["scalar"], float(r["steps_per_contact"]))):
         md.append("| %s | %s | %s | %s | %s | %.2e | %.2e | %.5f | %.2e |" % (
             r["damping"], r["scalar"], r["restitution_input"], r["steps_per_contact"], r["steps"],
-            f(r, "contact_time_s") / f(r, "contact_time_hertz_s") - 1, f(r, "max_force_n") / f(r, "max_force_hertz_n") - 1,
+            f(r, "contact_time_s") / (HERTZ_TC_EXACT * f(r, "contact_time_hertz_s")) - 1, f(r, "max_force_n") / f(r, "max_force_hertz_n") - 1,
             f(r, "restitution"), err_el(r) if r in el else err_e(r)))
+    md.append("\nPareto front, elastic: " + "; ".join(lab(r) for r in fr_el))
+    md.append("\nPareto front, damped: " + "; ".join(lab(r) for r in fr_dm))
     md.append("\nOrder in dt (fit over steps per contact 10-200):\n")
     md.append("| set | observable | order |")
     md.append("|---|---|---|")
@@ -248,24 +255,26 @@ def rock_section(rows, out, md):
     dflt = lambda r: abs(float(r["dx_m"]) - 0.05) < 1e-9 and float(r["cfl"]) == 0.2 and int(float(r["dem_substeps"])) == 1
     dd = lambda r: abs(f(r, "settled_depth_m") - d0) if r is not finest else None
     fig, axes = plt.subplots(1, 2, figsize=(12, 5))
-    panel(axes[0], ok, "run_s", dd, lab, dflt, "run time [s]", "|settled depth - finest| [m]",
+    fr_d = panel(axes[0], ok, "cpu_s", dd, lab, dflt, "CPU time [s]", "|settled depth - finest| [m]",
           "settled depth vs the finest run (dx %.3g cm)" % (100 * float(finest["dx_m"])))
-    panel(axes[1], ok, "run_s", lambda r: abs(f(r, "energy_balance_error")), lab, dflt, "run time [s]",
+    fr_e = panel(axes[1], ok, "cpu_s", lambda r: abs(f(r, "energy_balance_error")), lab, dflt, "CPU time [s]",
           "energy balance error (residual / released)", "energy balance")
     fig.suptitle("Speed-accuracy, rock dropped on a soil bed (rock_bed); %s" % machine(rows), fontsize=9)
     fig.tight_layout()
     fig.savefig(os.path.join(out, "speed_accuracy_rock.png"), dpi=130)
     plt.close(fig)
     md.append("\n## Rock on a soil bed (%d runs, %d ok)\n" % (len(rows), len(ok)))
-    md.append("| run | status | run s | steps | particle-steps/s | RSS MB | settled depth mm | diff finest mm | energy balance % |")
+    md.append("| run | status | CPU s | steps | particle-steps/s | RSS MB | settled depth mm | diff finest mm | energy balance % |")
     md.append("|---|---|---|---|---|---|---|---|---|")
     for r in sorted(rows, key=lambda r: (float(r["dx_m"]), r["run_id"])):
         d = dd(r) if r["status"] == "ok" else None
         md.append("| %s | %s | %s | %s | %s | %s | %s | %s | %s |" % (
-            lab(r), r["status"], r["run_s"] and "%.1f" % float(r["run_s"]), r["steps"],
+            lab(r), r["status"], r["cpu_s"] and "%.1f" % float(r["cpu_s"]), r["steps"],
             r["particle_steps_per_s"] and "%.3g" % float(r["particle_steps_per_s"]), r["peak_rss_mb"],
             r["settled_depth_m"] and "%.2f" % (1e3 * float(r["settled_depth_m"])), "%.2f" % (1e3 * d) if d is not None else "",
             r["energy_balance_error"] and "%.3f" % (100 * float(r["energy_balance_error"]))))
+    md.append("\nPareto front (settled depth): " + "; ".join(lab(r) for r in fr_d))
+    md.append("\nPareto front (energy balance): " + "; ".join(lab(r) for r in fr_e))
     if len(base) >= 3:
         p, n = fit_order([float(r["dx_m"]) for r in base[1:]], [dd(r) for r in base[1:]])
         md.append("\nSettled depth against the finest run: order %.2f over %d levels." % (p, n))

@@ -31,7 +31,7 @@ COLUMNS = [
     "dx_m", "kernel", "h_over_dx", "scalar", "cfl", "skin", "steps_per_contact", "damping", "restitution_input",
     "dem_substeps", "threads",
     # cost
-    "run_s", "wall_s", "peak_rss_mb", "steps", "particles", "soil_particles", "particle_steps_per_s", "dt_s",
+    "cpu_s", "run_s", "wall_s", "peak_rss_mb", "steps", "particles", "soil_particles", "particle_steps_per_s", "dt_s",
     # accuracy
     "surface_error_pd", "max_surface_deviation_m", "front_2cm_m", "front_1cm_m", "failure_line_angle_deg",
     "failure_line_foot_m", "final_height_m", "final_max_speed_mps", "h_stations_m",
@@ -70,11 +70,11 @@ def plan(mode):
     if mode == "smoke":
         return [hertz(spc=10, restitution=1.0), hertz(spc=20, restitution=1.0)]
     if mode == "quick":
-        dxs = [0.01, 0.0075, 0.005, 0.00375, 0.0025, 0.001875]
-        rock_dxs = [0.05, 0.04, 0.0333333333333, 0.025]
+        dxs = [0.01, 0.0075, 0.005, 0.00375, 0.0025]
+        rock_dxs = [0.05, 0.0333333333333, 0.025]  # whole numbers of dx in 0.4 x 0.3 m
     else:
         dxs = [0.01, 0.0075, 0.005, 0.00375, 0.0025, 0.001875, 0.00125, 0.000938]
-        rock_dxs = [0.05, 0.04, 0.0333333333333, 0.025, 0.02, 0.0166666666667]
+        rock_dxs = [0.05, 0.0333333333333, 0.025, 0.02, 0.0166666666667, 0.0125]
     # Hertz: cheap, every combination.
     for e in (1.0, 0.5):
         for damping in ("tsuji", "kuwabara_kono"):
@@ -201,12 +201,13 @@ def execute(ref, k, build, out_root, threads):
     load0 = os.getloadavg()[0]
     t0 = time.monotonic()
     with open(os.path.join(out, "log.txt"), "w") as log:
-        p = subprocess.Popen(args, stdout=log, stderr=subprocess.STDOUT)
+        env = dict(os.environ, SPHDEM_NO_PLOTS="1")  # the drivers' own plots would add to the cost
+        p = subprocess.Popen(args, stdout=log, stderr=subprocess.STDOUT, env=env)
         _, status, ru = os.wait4(p.pid, 0)
         p.returncode = os.waitstatus_to_exitcode(status)
     wall = time.monotonic() - t0
     row = {c: "" for c in COLUMNS}
-    row.update(run_id=rid, reference=ref, wall_s="%.3f" % wall, peak_rss_mb="%.1f" % (ru.ru_maxrss / 1024.0),
+    row.update(run_id=rid, reference=ref, wall_s="%.3f" % wall, cpu_s="%.3f" % (ru.ru_utime + ru.ru_stime), peak_rss_mb="%.1f" % (ru.ru_maxrss / 1024.0),
                load_1m_start="%.2f" % load0, load_1m_end="%.2f" % os.getloadavg()[0], cores=os.cpu_count(), cpu=cpu_model(),
                date_utc=time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime()), threads=threads if ref != "hertz" else 1)
     if ref == "bui":

@@ -39,6 +39,8 @@ inline const std::string& python_with_matplotlib() {
 /// Runs `python3 script args...`; returns false (with a note) when no
 /// interpreter with matplotlib exists or the script fails.
 inline bool run_python(const std::string& script, const std::vector<std::string>& args) {
+  // SPHDEM_NO_PLOTS=1: no plots (a study timing its drivers; the data files are written).
+  if (const char* off = std::getenv("SPHDEM_NO_PLOTS"); off && *off && std::string(off) != "0") return false;
   const std::string& py = python_with_matplotlib();
   if (py.empty()) {
     std::fprintf(stderr, "note: no python3 with matplotlib found; skipping plot %s (data files are written)\n",
