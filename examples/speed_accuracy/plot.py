@@ -32,12 +32,14 @@ def f(row, key):
         return None
 
 
-def pareto(points):
-    """Indices of the points (cost, error) no other point beats in both."""
+def pareto(points, rel=0.005):
+    """Indices of the points (cost, error) no other point beats in both; an error must be
+    `rel` below the best of the cheaper points to count as better (runs that differ only in
+    summation order, e.g. the neighbour-list skin, give errors equal to 1e-6)."""
     order = sorted(range(len(points)), key=lambda i: (points[i][0], points[i][1]))
     front, best = [], float("inf")
     for i in order:
-        if points[i][1] < best:
+        if points[i][1] < best * (1 - rel):
             front.append(i)
             best = points[i][1]
     return front
@@ -79,6 +81,12 @@ def is_bui_base(r):
     """The default numerics (any dx)."""
     return (r["kernel"] == "wendland_c2" and float(r["h_over_dx"]) == 1.5 and r["scalar"] == "double"
             and float(r["cfl"]) == 0.2 and float(r["skin"]) == 0.2)
+
+
+def psps(r):
+    """Soil particle-steps per CPU second (the driver's own figure is per wall second)."""
+    c, n, st = f(r, "cpu_s"), f(r, "soil_particles"), f(r, "steps")
+    return "%.3g" % (n * st / c) if c and n and st else ""
 
 
 def stations(r):
@@ -128,7 +136,8 @@ def bui_section(rows, out, md):
 
     def diff_finest(r):
         s = stations(r)
-        if not s or not fs or r is finest:
+        # Runs at the finest dx measure their knob against the reference, not the discretisation.
+        if not s or not fs or abs(float(r["dx_m"]) - float(finest["dx_m"])) < 1e-12:
             return None
         return math.sqrt(sum((a - b) ** 2 for a, b in zip(s, fs)) / sum(b * b for b in fs))
 
@@ -149,7 +158,7 @@ def bui_section(rows, out, md):
 
     md.append("## Bui 2008 column, a = 0.5 (%d runs, %d ok)\n" % (len(rows), len(ok)))
     md.append("Machine: %s\n" % machine(rows))
-    md.append("| run | status | CPU s | steps | particle-steps/s | RSS MB | Pd % | front 2 cm | front 1 cm | diff finest % | on front (Pd / fronts / finest) |")
+    md.append("| run | status | CPU s | steps | particle-steps per CPU s | RSS MB | Pd % | front 2 cm | front 1 cm | diff finest % | on front (Pd / fronts / finest) |")
     md.append("|---|---|---|---|---|---|---|---|---|---|---|")
     ids = lambda fr: {r["run_id"] for r in fr}
     on = (ids(front_pd), ids(front_f), ids(front_d))
@@ -158,7 +167,7 @@ def bui_section(rows, out, md):
         flags = "/".join("x" if r["run_id"] in s else "-" for s in on)
         md.append("| %s%s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |" % (
             label_bui(r), " (default)" if is_bui_default(r) else "", r["status"], r["cpu_s"] and "%.1f" % float(r["cpu_s"]),
-            r["steps"], r["particle_steps_per_s"] and "%.3g" % float(r["particle_steps_per_s"]), r["peak_rss_mb"],
+            r["steps"], psps(r), r["peak_rss_mb"],
             r["surface_error_pd"] and "%.2f" % (100 * float(r["surface_error_pd"])),
             r["front_2cm_m"] and "%.4f" % float(r["front_2cm_m"]), r["front_1cm_m"] and "%.4f" % float(r["front_1cm_m"]),
             "%.2f" % (100 * d) if d is not None else "", flags))
@@ -253,7 +262,7 @@ def rock_section(rows, out, md):
     lab = lambda r: "dx %.3g cm%s%s" % (100 * float(r["dx_m"]), ", cfl %g" % float(r["cfl"]) if float(r["cfl"]) != 0.2 else "",
                                         ", %s sub" % r["dem_substeps"] if int(float(r["dem_substeps"])) != 1 else "")
     dflt = lambda r: abs(float(r["dx_m"]) - 0.05) < 1e-9 and float(r["cfl"]) == 0.2 and int(float(r["dem_substeps"])) == 1
-    dd = lambda r: abs(f(r, "settled_depth_m") - d0) if r is not finest else None
+    dd = lambda r: abs(f(r, "settled_depth_m") - d0) if abs(float(r["dx_m"]) - float(finest["dx_m"])) > 1e-12 else None
     fig, axes = plt.subplots(1, 2, figsize=(12, 5))
     fr_d = panel(axes[0], ok, "cpu_s", dd, lab, dflt, "CPU time [s]", "|settled depth - finest| [m]",
           "settled depth vs the finest run (dx %.3g cm)" % (100 * float(finest["dx_m"])))
@@ -264,13 +273,13 @@ def rock_section(rows, out, md):
     fig.savefig(os.path.join(out, "speed_accuracy_rock.png"), dpi=130)
     plt.close(fig)
     md.append("\n## Rock on a soil bed (%d runs, %d ok)\n" % (len(rows), len(ok)))
-    md.append("| run | status | CPU s | steps | particle-steps/s | RSS MB | settled depth mm | diff finest mm | energy balance % |")
+    md.append("| run | status | CPU s | steps | particle-steps per CPU s | RSS MB | settled depth mm | diff finest mm | energy balance % |")
     md.append("|---|---|---|---|---|---|---|---|---|")
     for r in sorted(rows, key=lambda r: (float(r["dx_m"]), r["run_id"])):
         d = dd(r) if r["status"] == "ok" else None
         md.append("| %s | %s | %s | %s | %s | %s | %s | %s | %s |" % (
             lab(r), r["status"], r["cpu_s"] and "%.1f" % float(r["cpu_s"]), r["steps"],
-            r["particle_steps_per_s"] and "%.3g" % float(r["particle_steps_per_s"]), r["peak_rss_mb"],
+            psps(r), r["peak_rss_mb"],
             r["settled_depth_m"] and "%.2f" % (1e3 * float(r["settled_depth_m"])), "%.2f" % (1e3 * d) if d is not None else "",
             r["energy_balance_error"] and "%.3f" % (100 * float(r["energy_balance_error"]))))
     md.append("\nPareto front (settled depth): " + "; ".join(lab(r) for r in fr_d))

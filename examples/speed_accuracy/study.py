@@ -101,7 +101,7 @@ def plan(mode):
         runs.append(bui(skin=skin))
     # Larger steps at the finer spacings (candidates for the front).
     for dx in dxs[3:5]:
-        for cfl in (0.3, 0.4, 0.5):
+        for cfl in (0.3, 0.4, 0.5, 0.6, 0.8, 1.0):
             runs.append(bui(dx=dx, cfl=cfl))
     # Rock on a soil bed.
     for dx in rock_dxs:
@@ -111,7 +111,11 @@ def plan(mode):
     for sub in (2, 4):
         runs.append(rock(substeps=sub))
     for cfl in (0.4,):
-        runs.append(rock(dx=rock_dxs[-2], cfl=cfl))
+        runs.append(rock(dx=0.025, cfl=cfl))
+    if mode == "quick":
+        # The finest levels last: a study cut short still has everything else.
+        runs.append(bui(dx=0.001875))
+        runs.append(rock(dx=0.02))
     if mode == "full":
         for dx in dxs[-2:]:
             runs.append(bui(dx=dx, scalar="float"))
