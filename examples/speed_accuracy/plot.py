@@ -176,17 +176,42 @@ def bui_section(rows, out, md):
     # Convergence: each observable's difference from the finest run, against dx.
     if len(base) >= 3:
         md.append("\nConvergence over dx (default numerics), |q(dx) - q(finest)| against dx, least-squares order:\n")
-        md.append("| observable | finest (dx %g mm) | order | levels |" % (1e3 * float(finest["dx_m"])))
-        md.append("|---|---|---|---|")
+        # Richardson from three levels in ratio 2 (4 dx, 2 dx, dx at the finest), where present.
+        by_dx = {round(float(r["dx_m"]), 9): r for r in base}
+        h0 = float(finest["dx_m"])
+        tri = [by_dx.get(round(4 * h0, 9)), by_dx.get(round(2 * h0, 9)), finest]
+        md.append("| observable | finest (dx %g mm) | order (fit) | levels | order (Richardson %g/%g/%g mm) |" % (
+            1e3 * h0, 4e3 * h0, 2e3 * h0, 1e3 * h0))
+        md.append("|---|---|---|---|---|")
         for key in ("surface_error_pd", "front_2cm_m", "front_1cm_m", "failure_line_angle_deg", "final_height_m"):
             qf = f(finest, key)
             hs = [float(r["dx_m"]) for r in base[1:]]
             es = [abs(f(r, key) - qf) if f(r, key) is not None and qf is not None else None for r in base[1:]]
             p, n = fit_order(hs, es)
-            md.append("| %s | %.4g | %.2f | %d |" % (key, qf if qf is not None else float("nan"), p, n))
+            rich = "-"
+            if all(tri) and all(f(r, key) is not None for r in tri):
+                d1, d2 = f(tri[0], key) - f(tri[1], key), f(tri[1], key) - f(tri[2], key)
+                rich = "%.2f" % (math.log(abs(d1 / d2)) / math.log(2)) if d1 * d2 > 0 else "not monotone"
+            md.append("| %s | %.4g | %.2f | %d | %s |" % (key, qf if qf is not None else float("nan"), p, n, rich))
         hs = [float(r["dx_m"]) for r in base[1:]]
         p, n = fit_order(hs, [diff_finest(r) for r in base[1:]])
-        md.append("| surface profile (L2 vs finest) | - | %.2f | %d |" % (p, n))
+        md.append("| surface profile (L2 vs finest) | - | %.2f | %d | - |" % (p, n))
+    # The step: each CFL against CFL 0.2 at the same dx (the answer it keeps or loses).
+    ref02 = {round(float(r["dx_m"]), 9): r for r in base}
+    steps = [r for r in ok if r["kernel"] == "wendland_c2" and float(r["h_over_dx"]) == 1.5 and r["scalar"] == "double"
+             and float(r["skin"]) == 0.2 and float(r["cfl"]) != 0.2 and round(float(r["dx_m"]), 9) in ref02]
+    if steps:
+        md.append("\nThe step: each CFL against CFL 0.2 at the same dx (surface difference, relative L2 over the stations; fronts and Pd differences):\n")
+        md.append("| dx mm | CFL | CPU s (CFL 0.2: s) | speed-up | surface diff % | d front 2 cm mm | d front 1 cm mm | d Pd points |")
+        md.append("|---|---|---|---|---|---|---|---|")
+        for r in sorted(steps, key=lambda r: (float(r["dx_m"]), float(r["cfl"]))):
+            q = ref02[round(float(r["dx_m"]), 9)]
+            a_, b_ = stations(r), stations(q)
+            sd = math.sqrt(sum((x - y) ** 2 for x, y in zip(a_, b_)) / sum(y * y for y in b_)) if a_ and b_ else float("nan")
+            md.append("| %g | %g | %.1f (%.1f) | %.2f | %.2f | %+.1f | %+.1f | %+.2f |" % (
+                1e3 * float(r["dx_m"]), float(r["cfl"]), f(r, "cpu_s"), f(q, "cpu_s"), f(q, "cpu_s") / f(r, "cpu_s"), 100 * sd,
+                1e3 * (f(r, "front_2cm_m") - f(q, "front_2cm_m")), 1e3 * (f(r, "front_1cm_m") - f(q, "front_1cm_m")),
+                100 * (f(r, "surface_error_pd") - f(q, "surface_error_pd"))))
     # float against double, side by side.
     pairs = []
     for r in ok:

@@ -14,6 +14,7 @@ import json
 import math
 import os
 import platform
+import re
 import shutil
 import subprocess
 import sys
@@ -113,8 +114,7 @@ def plan(mode):
     for cfl in (0.4,):
         runs.append(rock(dx=0.025, cfl=cfl))
     if mode == "quick":
-        # The finest levels last: a study cut short still has everything else.
-        runs.append(bui(dx=0.001875))
+        # The finest rock level last: a study cut short still has everything else.
         runs.append(rock(dx=0.02))
     if mode == "full":
         for dx in dxs[-2:]:
@@ -263,6 +263,7 @@ def main():
     m.add_argument("--full", dest="mode", action="store_const", const="full", help="two more dx levels, more combinations")
     m.add_argument("--smoke", dest="mode", action="store_const", const="smoke", help="two Hertz runs (the ctest)")
     ap.add_argument("--only", choices=["bui", "hertz", "rock"], action="append", help="references to run (default: all)")
+    ap.add_argument("--match", help="only the runs whose run_id matches this regular expression")
     ap.add_argument("--threads", type=int, default=2, help="threads per run (default 2)")
     ap.add_argument("--build", default=os.path.join(ROOT, "build/rel"), help="build directory with the drivers")
     ap.add_argument("--out", default=os.path.join(ROOT, "out/speed_accuracy"), help="run directories")
@@ -273,7 +274,7 @@ def main():
     ap.add_argument("--list", action="store_true", help="print the plan and exit")
     a = ap.parse_args()
     mode = a.mode or "quick"
-    runs = [r for r in plan(mode) if not a.only or r[0] in a.only]
+    runs = [r for r in plan(mode) if (not a.only or r[0] in a.only) and (not a.match or re.search(a.match, run_id(*r)))]
     seen, uniq = set(), []
     for ref, k in runs:
         rid = run_id(ref, k)
