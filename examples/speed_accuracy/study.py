@@ -111,8 +111,8 @@ def plan(mode):
         runs.append(rock(cfl=cfl))
     for sub in (2, 4):
         runs.append(rock(substeps=sub))
-    for cfl in (0.4,):
-        runs.append(rock(dx=0.025, cfl=cfl))
+    for dx in (0.0333333333333, 0.025):
+        runs.append(rock(dx=dx, cfl=0.4))
     if mode == "quick":
         # The finest rock level last: a study cut short still has everything else.
         runs.append(rock(dx=0.02))
@@ -260,7 +260,7 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     m = ap.add_mutually_exclusive_group()
     m.add_argument("--quick", dest="mode", action="store_const", const="quick", help="coarse levels (default; ~1 h on 2 cores)")
-    m.add_argument("--full", dest="mode", action="store_const", const="full", help="two more dx levels, more combinations")
+    m.add_argument("--full", dest="mode", action="store_const", const="full", help="three more dx levels, more combinations")
     m.add_argument("--smoke", dest="mode", action="store_const", const="smoke", help="two Hertz runs (the ctest)")
     ap.add_argument("--only", choices=["bui", "hertz", "rock"], action="append", help="references to run (default: all)")
     ap.add_argument("--match", help="only the runs whose run_id matches this regular expression")
