@@ -30,8 +30,8 @@ using Coupled = Solver<kernel::WendlandC2<Dim, Real>, Model, Contact, Exec, Real
 bool g_ok = true;
 
 template <class S>
-cost::Measured measure(bool energy) {
-  const cost::Measured m = cost::measure<S>(energy, 5);
+cost::Measured measure(bool energy, bool consistent_walls = false) {
+  const cost::Measured m = cost::measure<S>(energy, 5, consistent_walls);
   if (!cost::IsCoupled<S>::value && m.heap != static_cast<long long>(m.storage.total())) {
     std::fprintf(stderr, "sphdem_cost_memory: counted %zu bytes, the heap holds %lld\n", m.storage.total(), m.heap);
     g_ok = false;
@@ -40,10 +40,10 @@ cost::Measured measure(bool energy) {
 }
 
 template <class Model>
-void model_row(const char* name, bool energy) {
+void model_row(const char* name, bool energy, bool cw = false) {
   std::printf("| %s | %s", name, energy ? "on" : "off");
-  const cost::Measured r[4] = {measure<Soil<Model, float, 2>>(energy), measure<Soil<Model, double, 2>>(energy),
-                         measure<Soil<Model, float, 3>>(energy), measure<Soil<Model, double, 3>>(energy)};
+  const cost::Measured r[4] = {measure<Soil<Model, float, 2>>(energy, cw), measure<Soil<Model, double, 2>>(energy, cw),
+                               measure<Soil<Model, float, 3>>(energy, cw), measure<Soil<Model, double, 3>>(energy, cw)};
   for (const auto& m : r) std::printf(" | %.1f", m.storage.per_particle());
   std::printf(" |\n");
 }
@@ -81,6 +81,7 @@ int main() {
     model_row<cost::DPSoft>("Drucker-Prager + softening", e);
     model_row<cost::MuI>("mu(I)", e);
   }
+  model_row<cost::DP>("Drucker-Prager, consistent walls", false, true);
   breakdown();
   std::printf("\nDrucker-Prager, energy off: heap bytes of the whole solver\n\n");
   std::printf("| scene | coupled as | soil solver | coupled, no body | difference | same soil arrays |\n"
