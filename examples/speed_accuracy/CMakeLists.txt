@@ -22,3 +22,10 @@ if(BUILD_TESTING OR SPHDEM_BUILD_TESTS)
     endif()
   endif()
 endif()
+
+if(COMMAND sphdem_add_smoke_test)
+  sphdem_add_smoke_test(NAME rock_bed DRIVER rock_bed
+    ARGS --set time.end=0.05 --set numerics.threads=2
+    KEYS settled_depth_m energy_balance_error particles steps simulated_s wall_s
+    FILES summary.json)
+endif()

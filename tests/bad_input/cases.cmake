@@ -64,13 +64,19 @@ sphdem_bad_input(NAME friction_above_90 DRIVER column_collapse
 sphdem_bad_input(NAME dimension_4 DRIVER column_collapse
   EXPECT [[dim must be 2 or 3, got 4]] ARGS --set dim=4)
 sphdem_bad_input(NAME kernel_unknown DRIVER column_collapse
-  EXPECT [[resolution\.kernel must be "wendland_c2" or "cubic_spline", got "foo"]] ARGS --set resolution.kernel=foo)
+  EXPECT [[resolution\.kernel must be "wendland_c2", "cubic_spline" or "wendland_c4", got "foo"]] ARGS --set resolution.kernel=foo)
+sphdem_bad_input(NAME skin_above_1 DRIVER column_collapse
+  EXPECT [[numerics\.skin must be in \x5b0, 1\x5d, got 2]] ARGS --set numerics.skin=2)
 sphdem_bad_input(NAME sphere_radius_zero DRIVER hertz_impact
   EXPECT [[radius must be > 0, got 0]] ARGS --set sphere.radius=0)
 sphdem_bad_input(NAME restitution_above_1 DRIVER hertz_impact
   EXPECT [[contact\.restitution must be in \(0, 1\x5d, got 1\.5]] ARGS --set contact.restitution=1.5)
 sphdem_bad_input(NAME damping_unknown DRIVER hertz_impact
   EXPECT [[contact\.damping must be "tsuji" or "kuwabara_kono", got "foo"]] ARGS --set contact.damping=foo)
+sphdem_bad_input(NAME dem_scalar_unknown DRIVER hertz_impact
+  EXPECT [[numerics\.scalar must be "double" or "float", got "half"]] ARGS --set numerics.scalar=half)
+sphdem_bad_input(NAME rock_bed_dx_not_whole DRIVER rock_bed
+  EXPECT [[bed\.height / resolution\.dx must be a whole number >= 2, got 7\.5]] ARGS --set resolution.dx=0.04)
 sphdem_bad_input(NAME sphere_young_negative DRIVER hertz_impact
   EXPECT [[body 'sphere': young must be > 0 Pa, got -1]] ARGS --set sphere.young=-1)
 sphdem_bad_input(NAME rock_count_negative DRIVER rock_impact
