@@ -1,6 +1,8 @@
 // The paper's default slope, lattice fill volumes, and the mixture builder (issue 5).
 #include <doctest/doctest.h>
 
+#include <cmath>
+
 #include "shared_library.hpp"
 #include "sphdem/model/mixture.hpp"
 
@@ -117,31 +119,37 @@ TEST_CASE("mixture: 5 % rocks, content from meshes and particles, invariants, de
   CHECK(a.walls.empty());
 }
 
-TEST_CASE("mixture: a rock that holds no lattice point still gets a particle (Study 1, 15 %, dx = 1.2 m)") {
-  // slope_house's rocks at the convergence study's coarsest spacing: rock 11 of seed 1 holds
-  // no lattice point; it gets one particle at its centroid, which takes that soil site.
+TEST_CASE("mixture: a rock that holds no lattice point still gets a particle (Study 1 slope, 15 %, rocks 1.0-1.4 m, dx = 1.2 m)") {
+  // slope_house's rocks at the convergence study's coarsest spacing: a rock can hold no
+  // lattice point; it gets one particle at the free body site nearest its centroid, which it
+  // takes from the soil. Which
+  // seeds give one depends on the placement rules, so seeds 1-10 are built and at least one
+  // must. Rocks of 1.0-1.4 m (below the study's 1.5 m) make it likely at every seed.
   const Slope3D s = default_paper_slope();
-  RockOptions ro;
-  ro.content = 0.15;
-  ro.seed = 1;
-  ro.size_min = 1.5;
-  ro.size_max = 2.5;
-  ro.density = 2731.7;
-  ro.gap = 0.1;
-  ParticleOptions po;
-  po.dx = 1.2;
-  const MixtureModel m = build_mixture(s, library(), ro, po);
-  REQUIRE(!m.rocks.empty());
-  std::size_t rock_particles = 0, single = 0;
-  for (const auto& r : m.rocks) {
-    CHECK(!r.part.fill.empty());
-    rock_particles += r.part.fill.size();
-    if (r.part.fill.size() == 1 && r.part.fill.front() == r.part.props.centroid) ++single;
+  std::size_t single = 0;
+  for (int seed = 1; seed <= 10; ++seed) {
+    RockOptions ro;
+    ro.content = 0.15;
+    ro.seed = static_cast<std::uint64_t>(seed);
+    ro.size_min = 1.0;
+    ro.size_max = 1.4;
+    ro.density = 2731.7;
+    ro.gap = 0.1;
+    ParticleOptions po;
+    po.dx = 1.2;
+    const MixtureModel m = build_mixture(s, library(), ro, po);
+    REQUIRE(!m.rocks.empty());
+    std::size_t rock_particles = 0;
+    for (const auto& r : m.rocks) {
+      CHECK(!r.part.fill.empty());
+      rock_particles += r.part.fill.size();
+      if (r.part.fill.size() == 1 && (r.part.fill.front() - r.part.props.centroid).norm() <= 1.2 * std::sqrt(3.0)) ++single;
+    }
+    // Every body lattice site is soil or rock, a centroid particle's site included.
+    CHECK(static_cast<double>(m.soil.size() + rock_particles) * 1.2 * 1.2 * 1.2 ==
+          doctest::Approx(m.body_volume_particles).epsilon(1e-12));
   }
   CHECK(single >= 1);
-  // Every body lattice site is soil or rock, the centroid particle's site included.
-  CHECK(static_cast<double>(m.soil.size() + rock_particles) * 1.2 * 1.2 * 1.2 ==
-        doctest::Approx(m.body_volume_particles).epsilon(1e-12));
 }
 
 TEST_CASE("mixture: bad inputs name the key") {

@@ -461,25 +461,48 @@ inline void fill_body(MixtureModel& M, const ParticleOptions& po) {
   const SlidingBody& B = M.body;
   double v_rocks = 0;
   std::size_t n_rock_particles = 0;
-  for (auto& r : M.rocks) {
-    discretise(r.part, po.dx);
-    // A rock near dx in size may hold no lattice point: one particle at its centroid (as the
-    // terrain's rocks, terrain_slide.hpp), which takes that soil site, so the body has one.
-    if (r.part.fill.empty()) {
-      r.part.fill.push_back(r.part.props.centroid);
-      r.part.surface.push_back(0);
-    }
-    v_rocks += r.part.props.volume;
-    n_rock_particles += r.part.fill.size();
-  }
-  std::size_t n_body = 0;
   const auto cell_key = [&](const Eigen::Vector3d& p) {
     return std::array<long long, 3>{std::llround(p.x() / po.dx - 0.5), std::llround(p.y() / po.dx - 0.5),
                                     std::llround(p.z() / po.dx - 0.5)};
   };
+  const auto site = [&](const std::array<long long, 3>& k) {
+    return Eigen::Vector3d((double(k[0]) + 0.5) * po.dx, (double(k[1]) + 0.5) * po.dx, (double(k[2]) + 0.5) * po.dx);
+  };
   std::vector<std::array<long long, 3>> rock_sites;
-  for (const auto& r : M.rocks)
+  for (auto& r : M.rocks) {
+    discretise(r.part, po.dx);
     for (const auto& p : r.part.fill) rock_sites.push_back(cell_key(p));
+  }
+  for (auto& r : M.rocks) {
+    // A rock near dx in size may hold no lattice point: it takes the body site nearest its
+    // centroid that no other rock holds (as the terrain's rocks get one particle,
+    // terrain_slide.hpp), so every body site stays soil or rock exactly once.
+    if (!r.part.fill.empty()) continue;
+    const auto k0 = cell_key(r.part.props.centroid);
+    double best = std::numeric_limits<double>::infinity();
+    std::array<long long, 3> pick = k0;
+    for (long long dx = -1; dx <= 1; ++dx)
+      for (long long dy = -1; dy <= 1; ++dy)
+        for (long long dz = -1; dz <= 1; ++dz) {
+          const std::array<long long, 3> k{k0[0] + dx, k0[1] + dy, k0[2] + dz};
+          const Eigen::Vector3d p = site(k);
+          const double d = (p - r.part.props.centroid).norm();
+          if (d < best && B.contains(p) && std::find(rock_sites.begin(), rock_sites.end(), k) == rock_sites.end()) {
+            best = d;
+            pick = k;
+          }
+        }
+    if (!std::isfinite(best))
+      throw std::runtime_error("rocks: a rock of " + std::to_string(r.diameter) + " m holds no lattice point and has no free body site near its centroid; lower particles.dx");
+    r.part.fill.push_back(site(pick));
+    r.part.surface.push_back(0);
+    rock_sites.push_back(pick);
+  }
+  for (const auto& r : M.rocks) {
+    v_rocks += r.part.props.volume;
+    n_rock_particles += r.part.fill.size();
+  }
+  std::size_t n_body = 0;
   std::sort(rock_sites.begin(), rock_sites.end());
   geometry::for_each_lattice_point(B.box(), po.dx, [&](const Eigen::Vector3d& p) {
     if (!B.contains(p)) return;
