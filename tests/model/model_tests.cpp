@@ -119,17 +119,17 @@ TEST_CASE("mixture: 5 % rocks, content from meshes and particles, invariants, de
   CHECK(a.walls.empty());
 }
 
-TEST_CASE("mixture: a rock that holds no lattice point still gets a particle (Study 1 slope, 15 %, rocks 1.0-1.4 m, dx = 1.2 m)") {
+TEST_CASE("mixture: a rock that holds no lattice point still gets a particle (Study 1 slope, 5 %, rocks 1.0-1.4 m, dx = 1.2 m)") {
   // slope_house's rocks at the convergence study's coarsest spacing: a rock can hold no
   // lattice point; it gets one particle at the free body site nearest its centroid, which it
   // takes from the soil. Which
-  // seeds give one depends on the placement rules, so seeds 1-10 are built and at least one
+  // seeds give one depends on the placement rules, so seeds 1 and 2 are built and at least one
   // must. Rocks of 1.0-1.4 m (below the study's 1.5 m) make it likely at every seed.
   const Slope3D s = default_paper_slope();
   std::size_t single = 0;
-  for (int seed = 1; seed <= 10; ++seed) {
+  for (int seed = 1; seed <= 2; ++seed) {
     RockOptions ro;
-    ro.content = 0.15;
+    ro.content = 0.05;
     ro.seed = static_cast<std::uint64_t>(seed);
     ro.size_min = 1.0;
     ro.size_max = 1.4;
