@@ -10,7 +10,8 @@
 #   usage: scripts/device_study.sh [parallel_runs] [threads_per_run] [extra --set args...]
 #   env:   STUDY_BIN (default .carry/bin/slope_house_cuda), STUDY_SEEDS (10),
 #          STUDY_CONTENTS ("0.0 0.05 0.10 0.15"), STUDY_TIME_LIMIT (s, none),
-#          STUDY_RUNS (run folder, study/runs), STUDY_FIRST_SEED (1)
+#          STUDY_RUNS (run folder, study/runs), STUDY_FIRST_SEED (1),
+#          STUDY_MIN_LEFT (s: no run starts with less time left; 5)
 set -euo pipefail
 par=${1:-4}
 threads=${2:-2}
@@ -31,7 +32,8 @@ job() {
   local lim=()
   if [ -n "${STUDY_DEADLINE:-}" ]; then
     left=$((STUDY_DEADLINE - $(date +%s)))
-    [ "$left" -le 5 ] && return
+    # A run that cannot finish in the time left is not started (STUDY_MIN_LEFT, s).
+    [ "$left" -le "${STUDY_MIN_LEFT:-5}" ] && return
     lim=(timeout "$left")
   fi
   "${lim[@]}" "$bin" --out "$runs/$name" --set rocks.content="$c" --set rocks.seed="$s" --set rocks.library=data/rocks \

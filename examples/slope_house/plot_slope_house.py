@@ -1,4 +1,5 @@
-# Pictures of a slope_house run (velocity field, plastic strain, impact force):
+# Pictures of a slope_house run (velocity field and plastic strain, side views and 3D views
+# with the house and the rocks; impact force):
 #   /usr/bin/python3 plot_slope_house.py OUT_DIR TOE_X [X_END [Z_FLOOR]]
 # The driver copies this script into OUT_DIR and runs it there when matplotlib is found.
 import csv, glob, os, sys
@@ -15,6 +16,60 @@ def load(path):
 def kept(rows):
     # Particles that fell through the bedrock are left out (counted in the title).
     return [r for r in rows if float(r["z"]) >= z_floor]
+def dem_of(soil_path):
+    # The rocks and buildings of the same frame (dem_NNNN.csv beside soil_NNNN.csv).
+    path = soil_path.replace("soil_", "dem_")
+    return load(path) if os.path.exists(path) else []
+def draw_bodies_xz(ax, soil_path):
+    rows = dem_of(soil_path)
+    house = [r for r in rows if r["building"] == "1"]
+    rocks = [r for r in rows if r["building"] != "1"]
+    ax.scatter([float(r["x"]) for r in house], [float(r["z"]) for r in house], s=3, color="0.35", label="house")
+    ax.scatter([float(r["x"]) for r in rocks], [float(r["z"]) for r in rocks], s=3, color="k", label="rocks")
+def views_3d(snaps, vmax):
+    # Figs. 6-8 of the paper: the slide in 3D with the house and the rocks drawn.
+    from mpl_toolkits.mplot3d import Axes3D  # noqa: F401 (registers the projection)
+    pick = [snaps[int(round(k * (len(snaps) - 1) / 3.0))] for k in range(4)]
+    def panel(ax, path, field, cmap, vmax, title):
+        rows = kept(load(path))
+        sc = ax.scatter([float(r["x"]) for r in rows], [float(r["y"]) for r in rows], [float(r["z"]) for r in rows],
+                        c=[float(r[field]) for r in rows], s=1, cmap=cmap, vmin=0, vmax=vmax, depthshade=False)
+        dem = dem_of(path)
+        house = [r for r in dem if r["building"] == "1"]
+        rocks = [r for r in dem if r["building"] != "1"]
+        ax.scatter([float(r["x"]) for r in house], [float(r["y"]) for r in house], [float(r["z"]) for r in house],
+                   s=2, color="0.45", depthshade=False)
+        if field == "speed":
+            ax.scatter([float(r["x"]) for r in rocks], [float(r["y"]) for r in rocks], [float(r["z"]) for r in rocks],
+                       c=[float(r["speed"]) for r in rocks], s=4, cmap=cmap, vmin=0, vmax=vmax, edgecolors="k",
+                       linewidths=0.2, depthshade=False)
+        else:
+            ax.scatter([float(r["x"]) for r in rocks], [float(r["y"]) for r in rocks], [float(r["z"]) for r in rocks],
+                       s=4, color="0.2", depthshade=False)
+        ax.set_title(title, fontsize=9)
+        ax.set_xlabel("x (m)", fontsize=7); ax.set_ylabel("y (m)", fontsize=7); ax.set_zlabel("z (m)", fontsize=7)
+        ax.tick_params(labelsize=6)
+        ax.view_init(elev=28, azim=-60)
+        try:
+            xs = [float(r["x"]) for r in rows]; ys = [float(r["y"]) for r in rows]; zs = [float(r["z"]) for r in rows]
+            ax.set_box_aspect((max(xs) - min(xs) + 1, max(ys) - min(ys) + 1, max(zs) - min(zs) + 1))
+        except (AttributeError, ValueError):
+            pass
+        return sc
+    fig = plt.figure(figsize=(12, 8.5))
+    for k, path in enumerate(pick):
+        ax = fig.add_subplot(2, 2, k + 1, projection="3d")
+        sc = panel(ax, path, "speed", "jet", vmax, "t = %.2f s: speed (soil and rocks), house grey" % float(load(path)[0]["t"]))
+    fig.colorbar(sc, ax=fig.axes, label="speed (m/s)", shrink=0.5)
+    fig.savefig(os.path.join(out, "velocity_field_3d.png"), dpi=110)
+    last = snaps[-1]
+    kmax = max([float(r["kappa"]) for r in kept(load(last))] or [1.0]) or 1.0
+    fig = plt.figure(figsize=(9, 6))
+    ax = fig.add_subplot(1, 1, 1, projection="3d")
+    sc = panel(ax, last, "kappa", "inferno_r", kmax,
+               "accumulated plastic shear strain at t = %.2f s; house and rocks grey" % float(load(last)[0]["t"]))
+    fig.colorbar(sc, ax=ax, label="kappa", shrink=0.6)
+    fig.savefig(os.path.join(out, "plastic_strain_3d.png"), dpi=120)
 snaps = sorted(glob.glob(os.path.join(out, "snapshots", "soil_*.csv")))
 if snaps:
     first = load(snaps[0])
@@ -30,6 +85,7 @@ if snaps:
         x = [float(r["x"]) for r in keep]; z = [float(r["z"]) for r in keep]
         s = [float(r["speed"]) for r in keep]
         sc = ax.scatter(x, z, c=s, s=3, cmap="jet", vmin=0, vmax=vmax)
+        draw_bodies_xz(ax, path)
         lost = len(rows) - len(keep)
         ax.set_title("t = %.2f s%s" % (float(rows[0]["t"]), " (%d particles below the bedrock not shown)" % lost if lost else ""), fontsize=9)
         ax.set_xlim(xlo, xhi); ax.set_ylim(zlo, zhi)
@@ -46,7 +102,9 @@ if snaps:
     ax.set_xlim(xlo, xhi); ax.set_ylim(zlo, zhi)
     ax.set_title("accumulated plastic shear strain at the end")
     fig.colorbar(sc, ax=ax, label="kappa")
+    draw_bodies_xz(ax, snaps[-1])
     fig.tight_layout(); fig.savefig(os.path.join(out, "plastic_strain.png"), dpi=120)
+    views_3d(snaps, vmax)
 f = os.path.join(out, "impact_force.csv")
 if os.path.exists(f):
     rows = load(f)

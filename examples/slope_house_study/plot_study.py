@@ -1,4 +1,4 @@
-import csv, sys, os
+import csv, json, sys, os
 import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
@@ -29,7 +29,8 @@ fig.savefig(os.path.join(out, "impact_force_histories.png"), dpi=130)
 fig, ax = plt.subplots(figsize=(5, 3.6))
 peak_key = "peak_impact_load_n" if "peak_impact_load_n" in runs[0] else "peak_impact_force_n"
 data = [[float(r[peak_key]) / 1e3 for r in runs if float(r["content"]) == c] for c in contents]
-ax.boxplot(data, labels=["%g %%" % (100 * c) for c in contents])
+# The paper's Fig. 10 marks the mean: the triangle; the line is the median.
+ax.boxplot(data, labels=["%g %%" % (100 * c) for c in contents], showmeans=True)
 ax.axhline(3290, ls="--", color="gray", lw=1, label="paper, homogeneous (3290 kN)")
 ax.set_xlabel("rock content")
 ax.set_ylabel("peak impact force: load (kN)")
@@ -37,3 +38,25 @@ ax.legend(fontsize=8)
 ax.grid(alpha=0.3)
 fig.tight_layout()
 fig.savefig(os.path.join(out, "peak_force_boxplot.png"), dpi=130)
+# The spread of the peak load per content with its bootstrap 95 % interval (summary.json).
+summary_path = os.path.join(out, "summary.json")
+trend = json.load(open(summary_path)).get("spread_trend", {}) if os.path.exists(summary_path) else {}
+rows = trend.get("contents", [])
+if rows:
+    fig, ax = plt.subplots(figsize=(5, 3.6))
+    x = [100 * r["content"] for r in rows]
+    y = [r["std_peak_n"] / 1e3 for r in rows]
+    lo = [y[k] - r["std_peak_ci95_n"][0] / 1e3 for k, r in enumerate(rows)]
+    hi = [r["std_peak_ci95_n"][1] / 1e3 - y[k] for k, r in enumerate(rows)]
+    ax.errorbar(x, y, yerr=[lo, hi], fmt="o", capsize=4, label="std over seeds, 95 % bootstrap interval")
+    sl, ci = trend.get("slope_n_per_unit_content"), trend.get("slope_ci95_n_per_unit_content")
+    if sl is not None:
+        xm, ym = sum(x) / len(x), sum(y) / len(y)
+        ax.plot([x[0], x[-1]], [ym + sl / 1e5 * (x[0] - xm), ym + sl / 1e5 * (x[-1] - xm)], "--", color="gray",
+                label="slope %.0f kN per 10 %% [%.0f, %.0f]" % (sl / 1e4, ci[0] / 1e4, ci[1] / 1e4))
+    ax.set_xlabel("rock content (%)")
+    ax.set_ylabel("spread of the peak load (kN)")
+    ax.legend(fontsize=8)
+    ax.grid(alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, "peak_spread_trend.png"), dpi=130)

@@ -13,6 +13,7 @@
 #include <sys/wait.h>
 #include <filesystem>
 #include <fstream>
+#include <random>
 #include <sstream>
 #include <string>
 #include <utility>
@@ -216,6 +217,64 @@ nlohmann::json content_stats(const ContentRuns& r) {
           {"median_runout_m", quantile(r.runouts, 0.5)}};
 }
 
+double sample_sd(const std::vector<double>& v) {
+  if (v.size() < 2) return 0.0;
+  double mean = 0, ss = 0;
+  for (double x : v) mean += x / v.size();
+  for (double x : v) ss += (x - mean) * (x - mean);
+  return std::sqrt(ss / (v.size() - 1));
+}
+
+/// Percentile bootstrap (seeds resampled with replacement within each content, fixed RNG
+/// seed so the study's summary is reproducible) of the spread of the peak load: each
+/// content's standard deviation and the least-squares slope of that deviation against the
+/// rock content. The paper reports that the spread grows with rock content; the slope's
+/// 95 % interval says whether our seeds can tell. Contents with fewer than 2 runs are left out.
+nlohmann::json spread_trend(const std::vector<std::pair<double, std::vector<double>>>& per, int resamples = 4000) {
+  std::vector<std::pair<double, std::vector<double>>> used;
+  for (const auto& p : per)
+    if (p.second.size() >= 2) used.push_back(p);
+  nlohmann::json j = nlohmann::json::object();
+  j["resamples"] = resamples;
+  j["contents"] = nlohmann::json::array();
+  if (used.size() < 2) {
+    j["slope_n_per_unit_content"] = nullptr;
+    return j;
+  }
+  auto slope = [&](const std::vector<double>& sd) {
+    double cm = 0, sm = 0;
+    for (std::size_t k = 0; k < used.size(); ++k) cm += used[k].first / used.size(), sm += sd[k] / used.size();
+    double num = 0, den = 0;
+    for (std::size_t k = 0; k < used.size(); ++k)
+      num += (used[k].first - cm) * (sd[k] - sm), den += (used[k].first - cm) * (used[k].first - cm);
+    return num / den;
+  };
+  std::mt19937_64 rng(20260);
+  std::vector<double> sd0, slopes;
+  std::vector<std::vector<double>> sds(used.size());
+  for (const auto& p : used) sd0.push_back(sample_sd(p.second));
+  std::vector<double> draw, sd(used.size());
+  for (int b = 0; b < resamples; ++b) {
+    for (std::size_t k = 0; k < used.size(); ++k) {
+      const auto& v = used[k].second;
+      std::uniform_int_distribution<std::size_t> pick(0, v.size() - 1);
+      draw.resize(v.size());
+      for (auto& x : draw) x = v[pick(rng)];
+      sd[k] = sample_sd(draw);
+      sds[k].push_back(sd[k]);
+    }
+    slopes.push_back(slope(sd));
+  }
+  for (std::size_t k = 0; k < used.size(); ++k)
+    j["contents"].push_back({{"content", used[k].first},
+                             {"runs", used[k].second.size()},
+                             {"std_peak_n", sd0[k]},
+                             {"std_peak_ci95_n", {quantile(sds[k], 0.025), quantile(sds[k], 0.975)}}});
+  j["slope_n_per_unit_content"] = slope(sd0);
+  j["slope_ci95_n_per_unit_content"] = {quantile(slopes, 0.025), quantile(slopes, 0.975)};
+  return j;
+}
+
 /// peaks_raw.csv and peaks.csv, one row per collected run.
 class PeakTables {
  public:
@@ -283,6 +342,7 @@ int run(int argc, char** argv) {
   sphdem::io::Progress progress(total, "slope_house_study", 0.0);
   int done = 0, failed = 0, missing = 0;
   nlohmann::json per_content = nlohmann::json::object();
+  std::vector<std::pair<double, std::vector<double>>> peaks_per_content;
   for (double c : st.contents) {
     ContentRuns runs;
     // No rocks: the seed only places rocks, so one run stands for all seeds.
@@ -306,9 +366,11 @@ int run(int argc, char** argv) {
     char key[32];
     std::snprintf(key, sizeof key, "%g", c);
     per_content[key] = content_stats(runs);
+    peaks_per_content.emplace_back(c, runs.values);
   }
   tables.close();
   summary["per_content"] = per_content;
+  summary["spread_trend"] = spread_trend(peaks_per_content);
   summary["energy_per_run"] = tables.energy();
   summary["runs"] = done;
   summary["failed_runs"] = failed;

@@ -1,7 +1,8 @@
 #pragma once
 /// \file
-/// \brief VTU frames of a coupled solver's soil and DEM particles, and a CSV snapshot of
-/// the soil (t, x, y, z, speed, kappa) per frame for picture scripts.
+/// \brief VTU frames of a coupled solver's soil and DEM particles, and CSV snapshots per
+/// frame for picture scripts: the soil (t, x, y, z, speed, kappa) and the rocks and
+/// buildings (t, x, y, z, speed, body, building).
 #include <Eigen/Core>
 #include <array>
 #include <cmath>
@@ -17,7 +18,7 @@
 
 namespace sphdem::io {
 
-/// \brief soil.pvd and dem.pvd series plus snapshots/soil_NNNN.csv in `dir`.
+/// \brief soil.pvd and dem.pvd series plus snapshots/soil_NNNN.csv and dem_NNNN.csv in `dir`.
 /// `Sim` is a sphdem::Solver with DEM bodies (any backend).
 template <class Sim>
 class ParticleFrames {
@@ -87,12 +88,21 @@ class ParticleFrames {
     const auto dx = Exec::to_host(d.x());
     const auto dv = Exec::to_host(d.v());
     const auto body = Exec::to_host(d.body_of());
+    const auto bodies = d.bodies_host();
     std::vector<std::array<double, 3>> dp, dvel;
     std::vector<std::int32_t> ids;
+    // The snapshot keeps the moving bodies and the buildings, for the 3D views; the fixed
+    // ground (most of the particles) is in the VTU frames only.
+    char name[64];
+    std::snprintf(name, sizeof name, "snapshots/dem_%04zu.csv", dem_.frames());
+    CsvWriter snap((std::filesystem::path(dir_) / name).string(), {"t", "x", "y", "z", "speed", "body", "building"});
     for (std::size_t i = 0; i < dx.size(); ++i) {
       dp.push_back(arr(dx[i]));
       dvel.push_back(arr(dv[i]));
       ids.push_back(body[i]);
+      const auto& b = bodies[static_cast<std::size_t>(body[i])];
+      if (b.fixed && !b.building) continue;
+      snap.row({t, dx[i][0], dx[i][1], dx[i][2], dv[i].norm(), double(body[i]), double(b.building)});
     }
     PointFields g;
     g.vectors["velocity"] = dvel;
