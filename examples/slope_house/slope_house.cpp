@@ -69,6 +69,8 @@ struct Inputs {
   double rock_young = 10e9, rock_poisson = 0.25;
   std::string library;
   double house_density = 2400, house_young = 30e9, house_poisson = 0.2;
+  model::HouseSpec house;    ///< size and place (the paper gives neither; our 3 x 4 x 3 m default)
+  bool house_fixed = false;  ///< an anchored house: the load the slide can put on it, nothing moves
   double dem_steps_per_contact = 250;
   RunSettings run;
 };
@@ -103,6 +105,12 @@ Inputs read_inputs(const io::Scene& scene) {
   in.house_density = scene.get<double>("house.density", 2400.0);
   in.house_young = scene.get<double>("house.young", 30e9);
   in.house_poisson = scene.get<double>("house.poisson", 0.2);
+  const model::HouseSpec hs;
+  in.house.length = scene.get<double>("house.length", hs.length);
+  in.house.width = scene.get<double>("house.width", hs.width);
+  in.house.height = scene.get<double>("house.height", hs.height);
+  in.house.gap_from_toe = scene.get<double>("house.gap_from_toe", hs.gap_from_toe);
+  in.house_fixed = scene.get<bool>("house.fixed", false);
   // DEM sub-steps per Hertz contact time: 50 let rocks gain speed in rock-house impacts.
   in.dem_steps_per_contact = scene.get<double>("numerics.dem_steps_per_contact", 250.0);
   // Contact e = 0.5 at 3 m/s: the fastest rock of the coarse default (docs/theory/dem.md).
@@ -117,6 +125,12 @@ Inputs read_inputs(const io::Scene& scene) {
     throw std::invalid_argument("slope.margin must be >= resolution.boundary_layers x resolution.dx (" +
                                 std::to_string(in.boundary_layers * in.dx) + " m), got " + std::to_string(in.margin));
   validate(in.run);
+  for (const auto& [key, v] : {std::pair<const char*, double>{"house.length", in.house.length},
+                               {"house.width", in.house.width}, {"house.height", in.house.height},
+                               {"house.density", in.house_density}})
+    if (!(v > 0)) throw std::invalid_argument(std::string(key) + " must be > 0, got " + std::to_string(v));
+  if (!(in.house.gap_from_toe >= 0))
+    throw std::invalid_argument("house.gap_from_toe must be >= 0 m, got " + std::to_string(in.house.gap_from_toe));
   if (!(ro.content >= 0 && ro.content <= 0.3))
     throw std::invalid_argument("rocks.content must be in [0, 0.3] (a fraction), got " + std::to_string(ro.content));
   if (!(in.dem_steps_per_contact >= 10))
@@ -159,8 +173,9 @@ void add_particles(Model& m, const model::MixtureModel& M, const std::vector<Eig
 }
 
 dem::BodySpec part_body(const model::RigidPart& part, double r, double young, double poisson, bool building,
-                        const std::string& name) {
+                        const std::string& name, bool fixed = false) {
   dem::BodySpec b;
+  b.fixed = fixed;
   b.name = name;
   b.particles = part.fill;
   b.particle_radius = r;
@@ -186,7 +201,7 @@ void add_bodies(Model& m, const model::MixtureModel& M, const std::vector<Eigen:
     rock_mass_min = std::min(rock_mass_min, M.rocks[k].part.props.mass);
   }
   m.house_id = static_cast<int>(m.bodies.size());
-  m.bodies.push_back(part_body(*M.house, r, in.house_young, in.house_poisson, true, "house"));
+  m.bodies.push_back(part_body(*M.house, r, in.house_young, in.house_poisson, true, "house", in.house_fixed));
   const double x_end = m.slope.section.surface.x_max();
   if (in.layout == model::SlopeLayout::Open) {
     for (const auto& w : model::open_dem_walls(m.slope, M.body, base, in.margin, x_min, x_end, r))
@@ -216,7 +231,15 @@ Model build_model(const Inputs& in, model::MixtureModel& M) {
   const auto t_build = std::chrono::steady_clock::now();
   Model m;
   m.slope = model::default_paper_slope();
-  m.slope.house->density = in.house_density;
+  {
+    const double density = in.house_density;
+    *m.slope.house = in.house;
+    m.slope.house->density = density;
+  }
+  // Between the side walls the house must fit the channel (it may fill it).
+  if (in.layout == model::SlopeLayout::Channel && in.house.width > m.slope.width)
+    throw std::invalid_argument("house.width (" + std::to_string(in.house.width) + " m) is wider than the channel (" +
+                                std::to_string(m.slope.width) + " m); use slope.layout = \"open\" for a wider house");
   m.slope.soil_density = in.run.soil.density;
   model::ParticleOptions po;
   po.dx = in.dx;
@@ -266,6 +289,7 @@ void report(io::Summary& summary, const Model& m, const model::MixtureModel& M, 
   summary["house_displacement_m"] = r.house_displacement;
   summary["house_tilt_deg"] = r.house_tilt_deg;
   summary["house_mass_kg"] = M.house->props.mass;
+  summary["house_fixed"] = in.house_fixed;
   summary["rock_content_target"] = in.rocks.content;
   summary["rock_content_achieved"] = M.content_mesh;
   summary["rock_content_particles"] = M.content_particles;
