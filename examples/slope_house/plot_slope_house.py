@@ -31,6 +31,8 @@ def views_3d(snaps, vmax):
     from mpl_toolkits.mplot3d import Axes3D  # noqa: F401 (registers the projection)
     pick = [snaps[int(round(k * (len(snaps) - 1) / 3.0))] for k in range(4)]
     def panel(ax, path, field, cmap, vmax, title):
+        # Drawn in order, rocks and house last: they show through the soil (an x-ray view).
+        ax.computed_zorder = False
         rows = kept(load(path))
         sc = ax.scatter([float(r["x"]) for r in rows], [float(r["y"]) for r in rows], [float(r["z"]) for r in rows],
                         c=[float(r[field]) for r in rows], s=1, cmap=cmap, vmin=0, vmax=vmax, depthshade=False)
