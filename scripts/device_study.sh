@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Runs the slope_house study (contents x seeds) on the GPU machine, several runs side
 # by side (CUDA runs side by side need MPS: without it the card time-slices between the
-# processes and six launch-bound runs did a fifth of one alone; docs/performance.md), with prebuilt binaries and their shared libraries carried in .carry/studies/
+# processes and six launch-bound runs did a fifth of one alone; docs/performance.md),
+# with prebuilt binaries and their shared libraries carried in .carry/studies/
 # (STUDY_CARRY):
 #   bin/slope_house_cuda (or slope_house, TBB), lib/ (libtomlplusplus, libcudart,
 #   libtbb: whatever `ldd` lists that the device image lacks).
