@@ -31,8 +31,8 @@ peak_key = "peak_impact_load_n" if "peak_impact_load_n" in runs[0] else "peak_im
 data = [[float(r[peak_key]) / 1e3 for r in runs if float(r["content"]) == c] for c in contents]
 # The paper's Fig. 10 marks the mean: the triangle; the line is the median.
 ax.boxplot(data, labels=["%g %%" % (100 * c) for c in contents], showmeans=True)
-top = max(max(d) for d in data if d)
-if top > 3290 / 3:
+top = max([max(d) for d in data if d] or [0.0])
+if top <= 0 or top > 3290 / 3:
     ax.axhline(3290, ls="--", color="gray", lw=1, label="paper, homogeneous (3290 kN)")
 else:
     # The paper's figure is far above ours: on one axis it flattens the boxes.

@@ -237,8 +237,8 @@ nlohmann::json spread_trend(const std::vector<std::pair<double, std::vector<doub
   nlohmann::json j = nlohmann::json::object();
   j["resamples"] = resamples;
   j["contents"] = nlohmann::json::array();
-  if (used.size() < 2) {
-    j["slope_n_per_unit_content"] = nullptr;
+  if (used.size() < 2) {  // no slope to fit; no key rather than a null (a smoke check rejects nulls)
+    j["note"] = "fewer than two contents with two or more runs: no spread trend";
     return j;
   }
   auto slope = [&](const std::vector<double>& sd) {
