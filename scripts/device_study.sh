@@ -13,7 +13,7 @@
 #   env:   STUDY_BIN (default .carry/bin/slope_house_cuda), STUDY_SEEDS (10),
 #          STUDY_CONTENTS ("0.0 0.05 0.10 0.15"), STUDY_TIME_LIMIT (s, none),
 #          STUDY_RUNS (run folder, study/runs), STUDY_FIRST_SEED (1),
-#          STUDY_MIN_LEFT (s: no run starts with less time left; 5)
+#          STUDY_MIN_LEFT (s: no run starts with less time left; 5), STUDY_MPS (0; 1: MPS)
 set -euo pipefail
 par=${1:-4}
 threads=${2:-2}
@@ -45,6 +45,15 @@ job() {
 export -f job
 export bin runs
 export extra_str="${extra[*]:-}"
+# STUDY_MPS=1: CUDA runs side by side share the card through MPS (its daemon started here
+# and stopped at the end; no other setting of the card changes). Without it, or when the
+# daemon does not start, several CUDA runs time-slice the card. Not yet tried on a card.
+mps=0
+if [ "${STUDY_MPS:-0}" = 1 ] && [ "$par" -gt 1 ] && command -v nvidia-cuda-mps-control > /dev/null; then
+  export CUDA_MPS_PIPE_DIRECTORY=${CUDA_MPS_PIPE_DIRECTORY:-/tmp/sphdem_mps} CUDA_MPS_LOG_DIRECTORY=${CUDA_MPS_LOG_DIRECTORY:-/tmp/sphdem_mps_log}
+  mkdir -p "$CUDA_MPS_PIPE_DIRECTORY" "$CUDA_MPS_LOG_DIRECTORY"
+  if nvidia-cuda-mps-control -d; then mps=1; else echo "MPS did not start: runs time-slice the card"; fi
+fi
 start=$(date +%s)
 # Seeds outer, contents inner: a study stopped by STUDY_TIME_LIMIT still covers every content.
 [ -n "${STUDY_TIME_LIMIT:-}" ] && export STUDY_DEADLINE=$((start + STUDY_TIME_LIMIT))
@@ -56,7 +65,8 @@ for s in $(seq "$first" $((first + ${STUDY_SEEDS:-10} - 1))); do
     echo "$c $s"
   done
 done | xargs -P "$par" -L 1 bash -c 'job $0 $1' || echo "some runs stopped at the time limit"
-echo "study wall time: $(($(date +%s) - start)) s, $par runs side by side"
+echo "study wall time: $(($(date +%s) - start)) s, $par runs side by side (MPS: $mps)"
+[ "$mps" = 1 ] && echo quit | nvidia-cuda-mps-control
 # Only finished runs travel back (a killed run's partial summary would be taken as done).
 files=()
 for d in "$runs"/*/; do
