@@ -200,3 +200,8 @@ sphdem_bad_input(NAME slope_house_margin_in_channel DRIVER slope_house
   EXPECT [[slope\.margin applies to slope\.layout = "open" only]] ARGS --set slope.margin=5)
 sphdem_bad_input(NAME slope_house_margin_below_layers DRIVER slope_house
   EXPECT [[slope\.margin must be >= resolution\.boundary_layers x resolution\.dx \(2\.4]] ARGS --set slope.layout=open --set slope.margin=1)
+# --- The house (slope_house) -----------------------------------------------------------------
+sphdem_bad_input(NAME slope_house_house_wider_than_channel DRIVER slope_house
+  EXPECT [[house\.width \(7\.0+ m\) is wider than the channel \(6\.039.* m\); use slope\.layout = "open"]] ARGS --set house.width=7)
+sphdem_bad_input(NAME slope_house_house_length_negative DRIVER slope_house
+  EXPECT [[house\.length must be > 0, got -1]] ARGS --set house.length=-1)
