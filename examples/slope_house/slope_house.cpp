@@ -326,10 +326,14 @@ int run(int argc, char** argv) {
   const double x_end = m.slope.section.surface.x_max();
   io::run_plot_script((std::filesystem::path(kExampleDir) / "plot_slope_house.py").string(), scene.out_dir(),
                       {scene.out_dir(), std::to_string(m.slope.toe_x), std::to_string(x_end), std::to_string(r.z_floor)});
-  std::printf("slope_house: peak impact load %.4g kN at t = %.3g s (held %.4g kN over the last second; net force peak "
-              "%.4g kN at t = %.3g s), runout %.3g m beyond the toe, max speed %.3g m/s\n",
-              r.load.force / 1e3, r.load.time, r.load.last_mean / 1e3, r.peak_force / 1e3, r.peak_time,
-              r.front - m.slope.toe_x, r.max_speed);
+  // A run that ends before the slide reaches the house has no load and so no peak time.
+  if (r.load.force > 0)
+    std::printf("slope_house: peak impact load %.4g kN at t = %.3g s (held %.4g kN over the last second; ",
+                r.load.force / 1e3, r.load.time, r.load.last_mean / 1e3);
+  else
+    std::printf("slope_house: no load on the house yet (");
+  std::printf("net force peak %.4g kN at t = %.3g s), runout %.3g m beyond the toe, max speed %.3g m/s\n",
+              r.peak_force / 1e3, r.peak_time, r.front - m.slope.toe_x, r.max_speed);
   return energy_report::gate_status("slope_house", broken, in.run.gates);
 }
 
