@@ -26,6 +26,13 @@ for ax, c in zip(axes[0], contents):
 axes[0][0].set_ylabel("impact force: load on the house (kN)")
 fig.tight_layout()
 fig.savefig(os.path.join(out, "impact_force_histories.png"), dpi=130)
+def finish(fig, ax, xlabel, ylabel, name):
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel(ylabel)
+    ax.legend(fontsize=8)
+    ax.grid(alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, name), dpi=130)
 fig, ax = plt.subplots(figsize=(5, 3.6))
 peak_key = "peak_impact_load_n" if "peak_impact_load_n" in runs[0] else "peak_impact_force_n"
 data = [[float(r[peak_key]) / 1e3 for r in runs if float(r["content"]) == c] for c in contents]
@@ -37,12 +44,7 @@ if top <= 0 or top > 3290 / 3:
 else:
     # The paper's figure is far above ours: on one axis it flattens the boxes.
     ax.plot([], [], ls="--", color="gray", label="paper, homogeneous: 3290 kN (%.1fx the top of this axis)" % (3290 / top))
-ax.set_xlabel("rock content")
-ax.set_ylabel("peak impact force: load (kN)")
-ax.legend(fontsize=8)
-ax.grid(alpha=0.3)
-fig.tight_layout()
-fig.savefig(os.path.join(out, "peak_force_boxplot.png"), dpi=130)
+finish(fig, ax, "rock content", "peak impact force: load (kN)", "peak_force_boxplot.png")
 # The spread of the peak load per content with its bootstrap 95 % interval (summary.json).
 summary_path = os.path.join(out, "summary.json")
 trend = json.load(open(summary_path)).get("spread_trend", {}) if os.path.exists(summary_path) else {}
@@ -59,9 +61,4 @@ if rows:
         xm, ym = sum(x) / len(x), sum(y) / len(y)
         ax.plot([x[0], x[-1]], [ym + sl / 1e5 * (x[0] - xm), ym + sl / 1e5 * (x[-1] - xm)], "--", color="gray",
                 label="slope %.0f kN per 10 %% [%.0f, %.0f]" % (sl / 1e4, ci[0] / 1e4, ci[1] / 1e4))
-    ax.set_xlabel("rock content (%)")
-    ax.set_ylabel("spread of the peak load (kN)")
-    ax.legend(fontsize=8)
-    ax.grid(alpha=0.3)
-    fig.tight_layout()
-    fig.savefig(os.path.join(out, "peak_spread_trend.png"), dpi=130)
+    finish(fig, ax, "rock content (%)", "spread of the peak load (kN)", "peak_spread_trend.png")
