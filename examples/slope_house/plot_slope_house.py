@@ -16,16 +16,18 @@ def load(path):
 def kept(rows):
     # Particles that fell through the bedrock are left out (counted in the title).
     return [r for r in rows if float(r["z"]) >= z_floor]
-def dem_of(soil_path):
-    # The rocks and buildings of the same frame (dem_NNNN.csv beside soil_NNNN.csv).
+def bodies_of(soil_path):
+    # The house and the rocks of the same frame (dem_NNNN.csv beside soil_NNNN.csv).
     path = soil_path.replace("soil_", "dem_")
-    return load(path) if os.path.exists(path) else []
+    rows = load(path) if os.path.exists(path) else []
+    return [r for r in rows if r["building"] == "1"], [r for r in rows if r["building"] != "1"]
+def xyz(rows):
+    return [[float(r[k]) for r in rows] for k in "xyz"]
 def draw_bodies_xz(ax, soil_path):
-    rows = dem_of(soil_path)
-    house = [r for r in rows if r["building"] == "1"]
-    rocks = [r for r in rows if r["building"] != "1"]
-    ax.scatter([float(r["x"]) for r in house], [float(r["z"]) for r in house], s=3, color="0.35", label="house")
-    ax.scatter([float(r["x"]) for r in rocks], [float(r["z"]) for r in rocks], s=3, color="k", label="rocks")
+    house, rocks = bodies_of(soil_path)
+    for rows, color, label in ((house, "0.35", "house"), (rocks, "k", "rocks")):
+        x, _, z = xyz(rows)
+        ax.scatter(x, z, s=3, color=color, label=label)
 def views_3d(snaps, vmax):
     # Figs. 6-8 of the paper: the slide in 3D with the house and the rocks drawn.
     from mpl_toolkits.mplot3d import Axes3D  # noqa: F401 (registers the projection)
@@ -33,27 +35,23 @@ def views_3d(snaps, vmax):
     def panel(ax, path, field, cmap, vmax, title):
         # Drawn in order, rocks and house last: they show through the soil (an x-ray view).
         ax.computed_zorder = False
-        rows = kept(load(path))
-        sc = ax.scatter([float(r["x"]) for r in rows], [float(r["y"]) for r in rows], [float(r["z"]) for r in rows],
-                        c=[float(r[field]) for r in rows], s=1, cmap=cmap, vmin=0, vmax=vmax, depthshade=False)
-        dem = dem_of(path)
-        house = [r for r in dem if r["building"] == "1"]
-        rocks = [r for r in dem if r["building"] != "1"]
-        ax.scatter([float(r["x"]) for r in house], [float(r["y"]) for r in house], [float(r["z"]) for r in house],
-                   s=2, color="0.45", depthshade=False)
+        all_rows = load(path)
+        rows = kept(all_rows)
+        xs, ys, zs = xyz(rows)
+        sc = ax.scatter(xs, ys, zs, c=[float(r[field]) for r in rows], s=1, cmap=cmap, vmin=0, vmax=vmax,
+                        depthshade=False)
+        house, rocks = bodies_of(path)
+        ax.scatter(*xyz(house), s=2, color="0.45", depthshade=False)
         if field == "speed":
-            ax.scatter([float(r["x"]) for r in rocks], [float(r["y"]) for r in rocks], [float(r["z"]) for r in rocks],
-                       c=[float(r["speed"]) for r in rocks], s=4, cmap=cmap, vmin=0, vmax=vmax, edgecolors="k",
-                       linewidths=0.2, depthshade=False)
+            ax.scatter(*xyz(rocks), c=[float(r["speed"]) for r in rocks], s=4, cmap=cmap, vmin=0, vmax=vmax,
+                       edgecolors="k", linewidths=0.2, depthshade=False)
         else:
-            ax.scatter([float(r["x"]) for r in rocks], [float(r["y"]) for r in rocks], [float(r["z"]) for r in rocks],
-                       s=4, color="0.2", depthshade=False)
-        ax.set_title(title, fontsize=9)
+            ax.scatter(*xyz(rocks), s=4, color="0.2", depthshade=False)
+        ax.set_title(title % float(all_rows[0]["t"]), fontsize=9)
         ax.set_xlabel("x (m)", fontsize=7); ax.set_ylabel("y (m)", fontsize=7); ax.set_zlabel("z (m)", fontsize=7)
         ax.tick_params(labelsize=6)
         ax.view_init(elev=28, azim=-60)
         try:
-            xs = [float(r["x"]) for r in rows]; ys = [float(r["y"]) for r in rows]; zs = [float(r["z"]) for r in rows]
             ax.set_box_aspect((max(xs) - min(xs) + 1, max(ys) - min(ys) + 1, max(zs) - min(zs) + 1))
         except (AttributeError, ValueError):
             pass
@@ -61,7 +59,7 @@ def views_3d(snaps, vmax):
     fig = plt.figure(figsize=(12, 8.5))
     for k, path in enumerate(pick):
         ax = fig.add_subplot(2, 2, k + 1, projection="3d")
-        sc = panel(ax, path, "speed", "jet", vmax, "t = %.2f s: speed (soil and rocks), house grey" % float(load(path)[0]["t"]))
+        sc = panel(ax, path, "speed", "jet", vmax, "t = %.2f s: speed (soil and rocks), house grey")
     fig.colorbar(sc, ax=fig.axes, label="speed (m/s)", shrink=0.5)
     fig.savefig(os.path.join(out, "velocity_field_3d.png"), dpi=110)
     last = snaps[-1]
@@ -69,7 +67,7 @@ def views_3d(snaps, vmax):
     fig = plt.figure(figsize=(9, 6))
     ax = fig.add_subplot(1, 1, 1, projection="3d")
     sc = panel(ax, last, "kappa", "inferno_r", kmax,
-               "accumulated plastic shear strain at t = %.2f s; house and rocks grey" % float(load(last)[0]["t"]))
+               "accumulated plastic shear strain at t = %.2f s; house and rocks grey")
     fig.colorbar(sc, ax=ax, label="kappa", shrink=0.6)
     fig.savefig(os.path.join(out, "plastic_strain_3d.png"), dpi=120)
 snaps = sorted(glob.glob(os.path.join(out, "snapshots", "soil_*.csv")))
