@@ -196,14 +196,25 @@ struct ContentRuns {
   std::vector<double> values, starts, ends, smoothed, runouts;
 };
 
+double mean_of(const std::vector<double>& v) {
+  double mean = 0;
+  for (double x : v) mean += x / v.size();
+  return mean;
+}
+
+/// The sample standard deviation (n - 1); 0 for fewer than two values.
+double sample_sd(const std::vector<double>& v) {
+  const double mean = mean_of(v);
+  double var = 0;
+  for (double x : v) var += (x - mean) * (x - mean) / std::max<std::size_t>(1, v.size() - 1);
+  return std::sqrt(var);
+}
+
 nlohmann::json content_stats(const ContentRuns& r) {
   const auto& values = r.values;
-  double mean = 0, sd = 0;
-  for (double v : values) mean += v / values.size();
-  for (double v : values) sd += (v - mean) * (v - mean) / std::max<std::size_t>(1, values.size() - 1);
   return {{"runs", values.size()},
-          {"mean_peak_n", mean},
-          {"std_peak_n", std::sqrt(sd)},
+          {"mean_peak_n", mean_of(values)},
+          {"std_peak_n", sample_sd(values)},
           {"median_peak_n", quantile(values, 0.5)},
           {"q1_peak_n", quantile(values, 0.25)},
           {"q3_peak_n", quantile(values, 0.75)},
@@ -215,14 +226,6 @@ nlohmann::json content_stats(const ContentRuns& r) {
           {"min_peak_smoothed_n", quantile(r.smoothed, 0.0)},
           {"max_peak_smoothed_n", quantile(r.smoothed, 1.0)},
           {"median_runout_m", quantile(r.runouts, 0.5)}};
-}
-
-double sample_sd(const std::vector<double>& v) {
-  if (v.size() < 2) return 0.0;
-  double mean = 0, ss = 0;
-  for (double x : v) mean += x / v.size();
-  for (double x : v) ss += (x - mean) * (x - mean);
-  return std::sqrt(ss / (v.size() - 1));
 }
 
 /// Percentile bootstrap (seeds resampled with replacement within each content, fixed RNG
