@@ -68,8 +68,8 @@ struct Inputs {
   model::RockOptions rocks;
   double rock_young = 10e9, rock_poisson = 0.25;
   std::string library;
-  double house_density = 2400, house_young = 30e9, house_poisson = 0.2;
-  model::HouseSpec house;    ///< size and place (the paper gives neither; our 3 x 4 x 3 m default)
+  double house_young = 30e9, house_poisson = 0.2;
+  model::HouseSpec house;    ///< size, place and density (the paper gives none; our 3 x 4 x 3 m default)
   bool house_fixed = false;  ///< an anchored house: the load the slide can put on it, nothing moves
   double dem_steps_per_contact = 250;
   RunSettings run;
@@ -102,7 +102,6 @@ Inputs read_inputs(const io::Scene& scene) {
   in.rock_young = scene.get<double>("rocks.young", 10e9);
   in.rock_poisson = scene.get<double>("rocks.poisson", 0.25);
   in.library = scene.get<std::string>("rocks.library", model::default_rock_dir().string());
-  in.house_density = scene.get<double>("house.density", 2400.0);
   in.house_young = scene.get<double>("house.young", 30e9);
   in.house_poisson = scene.get<double>("house.poisson", 0.2);
   const model::HouseSpec hs;
@@ -110,6 +109,7 @@ Inputs read_inputs(const io::Scene& scene) {
   in.house.width = scene.get<double>("house.width", hs.width);
   in.house.height = scene.get<double>("house.height", hs.height);
   in.house.gap_from_toe = scene.get<double>("house.gap_from_toe", hs.gap_from_toe);
+  in.house.density = scene.get<double>("house.density", hs.density);
   in.house_fixed = scene.get<bool>("house.fixed", false);
   // DEM sub-steps per Hertz contact time: 50 let rocks gain speed in rock-house impacts.
   in.dem_steps_per_contact = scene.get<double>("numerics.dem_steps_per_contact", 250.0);
@@ -127,7 +127,7 @@ Inputs read_inputs(const io::Scene& scene) {
   validate(in.run);
   for (const auto& [key, v] : {std::pair<const char*, double>{"house.length", in.house.length},
                                {"house.width", in.house.width}, {"house.height", in.house.height},
-                               {"house.density", in.house_density}})
+                               {"house.density", in.house.density}})
     if (!(v > 0)) throw std::invalid_argument(std::string(key) + " must be > 0, got " + std::to_string(v));
   if (!(in.house.gap_from_toe >= 0))
     throw std::invalid_argument("house.gap_from_toe must be >= 0 m, got " + std::to_string(in.house.gap_from_toe));
@@ -231,11 +231,7 @@ Model build_model(const Inputs& in, model::MixtureModel& M) {
   const auto t_build = std::chrono::steady_clock::now();
   Model m;
   m.slope = model::default_paper_slope();
-  {
-    const double density = in.house_density;
-    *m.slope.house = in.house;
-    m.slope.house->density = density;
-  }
+  *m.slope.house = in.house;
   // Between the side walls the house must fit the channel (it may fill it).
   if (in.layout == model::SlopeLayout::Channel && in.house.width > m.slope.width)
     throw std::invalid_argument("house.width (" + std::to_string(in.house.width) + " m) is wider than the channel (" +
