@@ -8,7 +8,9 @@
 #   libtbb: whatever `ldd` lists that the device image lacks).
 # Packs each finished run's summary, force and time series into $OUT/study_runs.tgz;
 # unpack it into out/slope_house_study/ here and run slope_house_study there, which
-# reuses finished runs and draws the figures.
+# reuses finished runs and draws the figures. A run stopped by STUDY_TIME_LIMIT checkpoints
+# (SIGTERM) and continues from its checkpoint when the study is run again on the same runs
+# folder; such runs are packed into $OUT/study_partial.tgz when small enough to carry.
 #   usage: scripts/device_study.sh [parallel_runs] [threads_per_run] [extra --set args...]
 #   env:   STUDY_BIN (default .carry/bin/slope_house_cuda), STUDY_SEEDS (10),
 #          STUDY_CONTENTS ("0.0 0.05 0.10 0.15"), STUDY_TIME_LIMIT (s, none),
@@ -38,9 +40,18 @@ job() {
     [ "$left" -le "${STUDY_MIN_LEFT:-5}" ] && return
     lim=(timeout "$left")
   fi
-  "${lim[@]}" "$bin" --out "$runs/$name" --set rocks.content="$c" --set rocks.seed="$s" --set rocks.library=data/rocks \
-    $extra_str > "$runs/$name.log" 2>&1 || echo "run $name failed"
-  echo "done $name $(date +%T) $(grep -o '"wall_s": [0-9.]*' "$runs/$name/summary.json" 2> /dev/null)"
+  # A run stopped by the deadline wrote a checkpoint (SIGTERM): it continues from there.
+  if [ -f "$runs/$name/checkpoint.bin" ]; then
+    "${lim[@]}" "$bin" --restart "$runs/$name" >> "$runs/$name.log" 2>&1 || echo "run $name (restarted) failed"
+  else
+    "${lim[@]}" "$bin" --out "$runs/$name" --set rocks.content="$c" --set rocks.seed="$s" --set rocks.library=data/rocks \
+      $extra_str > "$runs/$name.log" 2>&1 || echo "run $name failed"
+  fi
+  if grep -q peak_impact_force_n "$runs/$name/summary.json" 2> /dev/null; then
+    echo "done $name $(date +%T) $(grep -o '"wall_s": [0-9.]*' "$runs/$name/summary.json")"
+  else
+    echo "stopped $name $(date +%T)"
+  fi
 }
 export -f job
 export bin runs
@@ -78,4 +89,21 @@ for d in "$runs"/*/; do
 done
 echo "finished runs: $(ls -d "$runs"/*/ 2> /dev/null | while read -r d; do grep -l peak_impact_force_n "$d/summary.json" 2> /dev/null; done | wc -l)"
 [ ${#files[@]} -gt 0 ] && tar czf "${OUT:-.}/study_runs.tgz" "${files[@]}"
+# Runs stopped at the deadline travel back whole (checkpoint and outputs so far) while the
+# pack stays under STUDY_PARTIAL_MB (15: the device tool returns files up to 16 MiB), so a
+# later call can carry them in and continue them.
+partial=()
+for d in "$runs"/*/; do
+  d=${d%/}
+  [ -f "$d/checkpoint.bin" ] && partial+=("$d" "$runs/$(basename "$d").log")
+done
+if [ ${#partial[@]} -gt 0 ]; then
+  tar czf "${OUT:-.}/study_partial.tgz" "${partial[@]}"
+  if [ "$(stat -c %s "${OUT:-.}/study_partial.tgz")" -gt $((${STUDY_PARTIAL_MB:-15} * 1048576)) ]; then
+    echo "stopped runs too large to pack ($(du -h "${OUT:-.}/study_partial.tgz" | cut -f1)): they start again next time"
+    rm -f "${OUT:-.}/study_partial.tgz"
+  else
+    echo "stopped runs packed to continue: $((${#partial[@]} / 2))"
+  fi
+fi
 true
