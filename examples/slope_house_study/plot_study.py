@@ -29,7 +29,8 @@ fig.savefig(os.path.join(out, "impact_force_histories.png"), dpi=130)
 def finish(fig, ax, xlabel, ylabel, name):
     ax.set_xlabel(xlabel)
     ax.set_ylabel(ylabel)
-    ax.legend(fontsize=8)
+    # Above the axes: inside, it can hide the highest boxes and outliers.
+    ax.legend(fontsize=8, loc="lower left", bbox_to_anchor=(0, 1.0), frameon=False)
     ax.grid(alpha=0.3)
     fig.tight_layout()
     fig.savefig(os.path.join(out, name), dpi=130)
