@@ -21,7 +21,7 @@
 using namespace sphdem;
 
 namespace {
-using Coupled =
+using SerialCoupled =
     Solver<kernel::WendlandC2<3, double>, soil::DruckerPrager<>, dem::HertzMindlin<>, exec::Serial, double, 3>;
 
 struct Start {
@@ -34,7 +34,7 @@ struct Start {
 /// (rock_impact's fix); otherwise only the site the DEM particle stands in.
 Start run(bool carve) {
   const double dx = 0.05, young = 2e6;
-  Coupled::Soil::Params p;
+  SerialCoupled::Soil::Params p;
   p.material.young = young;
   p.material.poisson = 0.3;
   p.material.friction_deg = 25;
@@ -42,11 +42,11 @@ Start run(bool carve) {
   p.density = 2000;
   p.dx = dx;
   for (double& g : p.gravity) g = 0;
-  Coupled s(p);
+  SerialCoupled s(p);
   const double k = young * dx;  // the default spring, E_soil dx
   const double d0 = s.coupling().params().rest_distance(dx);
   const Eigen::Vector3d c = Eigen::Vector3d::Constant(3.5 * dx) + Eigen::Vector3d(0.3 * dx, 0, 0);
-  std::vector<Coupled::Soil::Point> soil;
+  std::vector<SerialCoupled::Soil::Point> soil;
   Start out;
   for (int kk = 0; kk < 6; ++kk)
     for (int j = 0; j < 6; ++j)
@@ -69,7 +69,7 @@ Start run(bool carve) {
   b.inertia = Eigen::Matrix3d::Identity() * (0.1 * b.mass * dx * dx);
   b.young = 1e9;
   s.dem().add_body(b);
-  analysis::EnergyProbe<Coupled> probe(s);
+  analysis::EnergyProbe<SerialCoupled> probe(s);
   while (s.time() < 0.02) {
     s.step(s.stable_dt());
     probe.sample();

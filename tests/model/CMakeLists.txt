@@ -3,7 +3,8 @@
 set(SPHDEM_MODEL_DATA_DIR "${PROJECT_SOURCE_DIR}/data")
 sphdem_add_test(NAME sphdem_model_tests
   SOURCES main.cpp mesh_tests.cpp rock_library_tests.cpp bishop_tests.cpp model_tests.cpp terrain_tests.cpp
-  LABELS unit)
+  LABELS unit
+  NO_UNITY)  # the files share helper names (rel_err) and detail namespaces
 target_compile_definitions(sphdem_model_tests PRIVATE SPHDEM_DATA_DIR="${SPHDEM_MODEL_DATA_DIR}")
 
 # The landslide scene builders (terrain slide, footings) on planar rasters.
@@ -58,4 +59,11 @@ if(TARGET sphdem::vtk)
   add_library(sphdem_model_headers_self_contained_vtk STATIC ${_vtk})
   target_link_libraries(sphdem_model_headers_self_contained_vtk PRIVATE sphdem::vtk sphdem_project_options)
   target_compile_options(sphdem_model_headers_self_contained_vtk PRIVATE -O0)
+endif()
+# Compile checks: the strict build makes them; the sanitizer build runs tests only.
+if(SPHDEM_SANITIZE)
+  set_target_properties(sphdem_model_headers_self_contained PROPERTIES EXCLUDE_FROM_ALL TRUE)
+  if(TARGET sphdem_model_headers_self_contained_vtk)
+    set_target_properties(sphdem_model_headers_self_contained_vtk PROPERTIES EXCLUDE_FROM_ALL TRUE)
+  endif()
 endif()
