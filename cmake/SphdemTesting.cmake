@@ -47,3 +47,21 @@ function(sphdem_add_smoke_test)
   add_test(NAME smoke_${S_NAME} COMMAND sphdem_check_outputs ${check_args} -- $<TARGET_FILE:${S_DRIVER}> ${S_ARGS})
   set_tests_properties(smoke_${S_NAME} PROPERTIES LABELS smoke WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 endfunction()
+
+# sphdem_add_header_check(name sources [links...])
+# A static library of generated units that each include one header twice: the header
+# compiles alone and is include-guarded. Never merged into a unity unit (that would hide a
+# missing include), built at -O0 (only compiling matters) and left out of the sanitizer
+# build, which only runs tests.
+function(sphdem_add_header_check name sources)
+  if(NOT sources)
+    return()
+  endif()
+  add_library(${name} STATIC ${sources})
+  target_link_libraries(${name} PRIVATE sphdem::sphdem sphdem_project_options ${ARGN})
+  target_compile_options(${name} PRIVATE -O0)
+  set_target_properties(${name} PROPERTIES UNITY_BUILD OFF)
+  if(SPHDEM_SANITIZE)
+    set_target_properties(${name} PROPERTIES EXCLUDE_FROM_ALL TRUE)
+  endif()
+endfunction()
