@@ -27,11 +27,12 @@ bin=${STUDY_BIN:-$carry/bin/slope_house_cuda}
 runs=${STUDY_RUNS:-study/runs}
 mkdir -p "$runs"
 extra=("$@")
+# A finished run has its final observables in its summary (a stopped run's summary has not).
+finished() { grep -q peak_impact_force_n "$1/summary.json" 2> /dev/null; }
 job() {
   c=$1 s=$2
   name=$(printf 'c%02d_s%02d' "$(awk -v c="$c" 'BEGIN{printf "%d", c*100+0.5}')" "$s")
-  # A finished run (final observables in its summary) is not run again.
-  if grep -q peak_impact_force_n "$runs/$name/summary.json" 2> /dev/null; then return; fi
+  finished "$runs/$name" && return
   # Past STUDY_DEADLINE (from STUDY_TIME_LIMIT) no run starts, and a running one is stopped.
   local lim=()
   if [ -n "${STUDY_DEADLINE:-}" ]; then
@@ -47,18 +48,19 @@ job() {
     "${lim[@]}" "$bin" --out "$runs/$name" --set rocks.content="$c" --set rocks.seed="$s" --set rocks.library=data/rocks \
       $extra_str > "$runs/$name.log" 2>&1 || echo "run $name failed"
   fi
-  if grep -q peak_impact_force_n "$runs/$name/summary.json" 2> /dev/null; then
+  if finished "$runs/$name"; then
     echo "done $name $(date +%T) $(grep -o '"wall_s": [0-9.]*' "$runs/$name/summary.json")"
   else
     echo "stopped $name $(date +%T)"
   fi
 }
-export -f job
+export -f job finished
 export bin runs
 export extra_str="${extra[*]:-}"
 # STUDY_MPS=1: CUDA runs side by side share the card through MPS (its daemon started here
 # and stopped at the end; no other setting of the card changes). Without it, or when the
-# daemon does not start, several CUDA runs time-slice the card. Not yet tried on a card.
+# daemon does not start, several CUDA runs time-slice the card (docs/performance.md: ten
+# runs under MPS on an H200 did about 5x one run alone).
 mps=0
 if [ "${STUDY_MPS:-0}" = 1 ] && [ "$par" -gt 1 ] && command -v nvidia-cuda-mps-control > /dev/null; then
   export CUDA_MPS_PIPE_DIRECTORY=${CUDA_MPS_PIPE_DIRECTORY:-/tmp/sphdem_mps} CUDA_MPS_LOG_DIRECTORY=${CUDA_MPS_LOG_DIRECTORY:-/tmp/sphdem_mps_log}
@@ -80,14 +82,16 @@ echo "study wall time: $(($(date +%s) - start)) s, $par runs side by side (MPS: 
 [ "$mps" = 1 ] && echo quit | nvidia-cuda-mps-control
 # Only finished runs travel back (a killed run's partial summary would be taken as done).
 files=()
+done_runs=0
 for d in "$runs"/*/; do
   d=${d%/}
   n=$(basename "$d")
-  grep -q peak_impact_force_n "$d/summary.json" 2> /dev/null || continue
+  finished "$d" || continue
+  done_runs=$((done_runs + 1))
   for f in summary.json impact_force.csv time_series.csv; do [ -f "$d/$f" ] && files+=("$d/$f"); done
   [ -f "$runs/$n.log" ] && files+=("$runs/$n.log")
 done
-echo "finished runs: $(ls -d "$runs"/*/ 2> /dev/null | while read -r d; do grep -l peak_impact_force_n "$d/summary.json" 2> /dev/null; done | wc -l)"
+echo "finished runs: $done_runs"
 [ ${#files[@]} -gt 0 ] && tar czf "${OUT:-.}/study_runs.tgz" "${files[@]}"
 # Runs stopped at the deadline travel back whole (checkpoint and outputs so far) while the
 # pack stays under STUDY_PARTIAL_MB (15: the device tool returns files up to 16 MiB), so a
