@@ -1,21 +1,25 @@
-# sphdem_add_test(NAME name SOURCES a.cpp ... [LINK targets...] [LABELS labels...] [NO_UNITY])
-# One doctest executable per call, registered in CTest with the given labels. NO_UNITY: its
-# sources are compiled apart (they define the same helper names).
+# doctest's main, compiled once for every test executable (it took 5-10 s per executable).
+function(sphdem_add_doctest_main)
+  add_library(sphdem_doctest_main OBJECT ${PROJECT_SOURCE_DIR}/tests/doctest_main.cpp)
+  target_link_libraries(sphdem_doctest_main PRIVATE doctest::doctest sphdem_project_options)
+endfunction()
+
+# sphdem_add_test(NAME name SOURCES a.cpp ... [LINK targets...] [LABELS labels...] [NO_UNITY]
+#                 [OWN_MAIN])
+# One doctest executable per call, registered in CTest with the given labels, linked with
+# the shared doctest main unless OWN_MAIN (a source defines it). NO_UNITY: its sources are
+# compiled apart (they define the same helper names).
 function(sphdem_add_test)
-  cmake_parse_arguments(T "NO_UNITY" "NAME" "SOURCES;LINK;LABELS" ${ARGN})
+  cmake_parse_arguments(T "NO_UNITY;OWN_MAIN" "NAME" "SOURCES;LINK;LABELS" ${ARGN})
   add_executable(${T_NAME} ${T_SOURCES})
   target_link_libraries(${T_NAME} PRIVATE sphdem::sphdem doctest::doctest sphdem_project_options ${T_LINK})
+  if(NOT T_OWN_MAIN)
+    target_link_libraries(${T_NAME} PRIVATE sphdem_doctest_main)
+  endif()
   # One translation unit per test executable: its sources instantiate the same solvers, and
   # compiling them together took a third of the time of compiling them apart (tests/dem).
   if(SPHDEM_UNITY_TESTS AND NOT T_NO_UNITY)
     set_target_properties(${T_NAME} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
-    # doctest's main (DOCTEST_CONFIG_IMPLEMENT...) must see doctest.h first: its own unit.
-    foreach(src IN LISTS T_SOURCES)
-      get_filename_component(src_name ${src} NAME)
-      if(src_name STREQUAL "main.cpp")
-        set_source_files_properties(${src} TARGET_DIRECTORY ${T_NAME} PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
-      endif()
-    endforeach()
   endif()
   # The sanitizer build runs only the unit tests: the others are defined (so callers can
   # still set their properties) but not built or registered.

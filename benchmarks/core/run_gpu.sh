@@ -20,7 +20,7 @@ flags=(-O3 -std=c++17 -arch=sm_90 --extended-lambda --expt-relaxed-constexpr -di
 bin=/tmp/sphdem_bin
 mkdir -p "$bin"
 start=$(date +%s)
-timeout 170 nvcc "${flags[@]}" tests/core/main.cpp tests/core/cuda_tests.cu -o "$bin/sphdem_cuda_tests" > "$out/build_tests.log" 2>&1 &
+timeout 170 nvcc "${flags[@]}" tests/doctest_main.cpp tests/core/cuda_tests.cu -o "$bin/sphdem_cuda_tests" > "$out/build_tests.log" 2>&1 &
 p1=$!
 timeout 170 nvcc "${flags[@]}" benchmarks/core/cuda_bench.cu -o "$bin/sphdem_cuda_bench" > "$out/build_bench.log" 2>&1 &
 p2=$!

@@ -4,7 +4,7 @@
 # live in cases.cmake; the drivers are defined after tests/, so the cases are registered at the
 # end of the top-level directory, where every driver target exists (a missing one is skipped).
 if(TARGET sphdem::io)
-  sphdem_add_test(NAME sphdem_bad_input_reader_tests SOURCES main.cpp reader_tests.cpp
+  sphdem_add_test(NAME sphdem_bad_input_reader_tests SOURCES reader_tests.cpp
     LINK sphdem::io LABELS "unit;bad_input")
   target_compile_definitions(sphdem_bad_input_reader_tests PRIVATE
     SPHDEM_BAD_INPUT_DIR="${CMAKE_CURRENT_SOURCE_DIR}/inputs" SPHDEM_FUZZ_DIR="${PROJECT_SOURCE_DIR}/fuzz")

@@ -1,11 +1,11 @@
 sphdem_add_test(NAME sphdem_core_tests
-  SOURCES main.cpp kernel_tests.cpp backend_host_tests.cpp
+  SOURCES kernel_tests.cpp backend_host_tests.cpp
   LINK $<TARGET_NAME_IF_EXISTS:sphdem::tbb>
   LABELS unit)
 
 if(TARGET sphdem::thrust_tbb)
   sphdem_add_test(NAME sphdem_thrust_tbb_tests
-    SOURCES main.cpp thrust_tbb_tests.cpp
+    SOURCES thrust_tbb_tests.cpp
     LINK sphdem::thrust_tbb
     LABELS unit)
 endif()
@@ -21,8 +21,8 @@ endforeach()
 
 # Built in CI with nvcc (no GPU there); run on the GPU machine.
 if(SPHDEM_HAVE_CUDA)
-  add_executable(sphdem_cuda_tests main.cpp cuda_tests.cu)
-  target_link_libraries(sphdem_cuda_tests PRIVATE sphdem::cuda doctest::doctest)
+  add_executable(sphdem_cuda_tests cuda_tests.cu)
+  target_link_libraries(sphdem_cuda_tests PRIVATE sphdem::cuda doctest::doctest sphdem_doctest_main)
   target_compile_features(sphdem_cuda_tests PRIVATE cxx_std_17 cuda_std_17)
 endif()
 

@@ -4,5 +4,6 @@
 # sanitizers (they replace it too), hence the verification label.
 sphdem_add_test(NAME sphdem_cost_tests
   SOURCES memory_tests.cpp
+  OWN_MAIN
   LINK $<TARGET_NAME_IF_EXISTS:sphdem::tbb>
   LABELS verification cost)

@@ -4,7 +4,7 @@
 # outputs (kill_restart.py). Coarse scenes, a few seconds each. The drivers are defined after
 # tests/, so the tests are registered at the end of the top-level directory.
 # The solvers' save/restore on Serial: stop, save, restore, continue == never stopped, bit for bit.
-sphdem_add_test(NAME sphdem_restart_tests SOURCES main.cpp checkpoint_tests.cpp LABELS restart)
+sphdem_add_test(NAME sphdem_restart_tests SOURCES checkpoint_tests.cpp LABELS restart)
 
 if(NOT SPHDEM_BUILD_EXAMPLES OR SPHDEM_SANITIZE)
   return()

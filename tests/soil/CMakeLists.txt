@@ -2,17 +2,17 @@
 # mechanics (seconds). Verification: geostatic column and column collapses
 # against published numbers (docs/validation.md), coarse resolution.
 sphdem_add_test(NAME sphdem_soil_unit_tests
-  SOURCES main.cpp constitutive_tests.cpp solver_tests.cpp mu_i_tests.cpp terms_tests.cpp
+  SOURCES constitutive_tests.cpp solver_tests.cpp mu_i_tests.cpp terms_tests.cpp
   LINK $<TARGET_NAME_IF_EXISTS:sphdem::tbb>
   LABELS unit)
 
 sphdem_add_test(NAME sphdem_soil_verification_tests
-  SOURCES main.cpp geostatic_tests.cpp collapse_tests.cpp
+  SOURCES geostatic_tests.cpp collapse_tests.cpp
   LINK $<TARGET_NAME_IF_EXISTS:sphdem::tbb>
   LABELS verification)
 # Tall column a = 2, mu(I) against Drucker-Prager at the same static cone (docs/accuracy.md).
 sphdem_add_test(NAME sphdem_soil_tall_column_tests
-  SOURCES main.cpp tall_column_tests.cpp
+  SOURCES tall_column_tests.cpp
   LINK $<TARGET_NAME_IF_EXISTS:sphdem::tbb>
   LABELS verification)
 
@@ -21,7 +21,7 @@ target_compile_definitions(sphdem_soil_verification_tests PRIVATE SPHDEM_DATA_DI
 
 if(TARGET sphdem::thrust_tbb)
   sphdem_add_test(NAME sphdem_soil_thrust_tbb_tests
-    SOURCES main.cpp thrust_tbb_collapse_tests.cpp
+    SOURCES thrust_tbb_collapse_tests.cpp
     LINK sphdem::thrust_tbb
     LABELS unit)
 endif()
