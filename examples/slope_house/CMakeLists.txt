@@ -1,9 +1,15 @@
 # slope_house.cpp: scene, model and report (host, g++); simulate.hpp: the simulation, the
 # same code instantiated once per backend (simulate_tbb.cpp, simulate_cuda.cu).
 set(SH_DEFS SPHDEM_DATA_DIR="${PROJECT_SOURCE_DIR}/data" SPHDEM_EXAMPLE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+# The host file does not depend on the backend: compiled once for both drivers.
+if(TARGET sphdem::io AND (TARGET sphdem::tbb OR SPHDEM_HAVE_CUDA))
+  add_library(slope_house_host OBJECT slope_house.cpp)
+  target_link_libraries(slope_house_host PRIVATE sphdem::io sphdem_project_options)
+  target_compile_definitions(slope_house_host PRIVATE ${SH_DEFS})
+endif()
 if(TARGET sphdem::io AND TARGET sphdem::tbb)
-  add_executable(slope_house slope_house.cpp simulate_tbb.cpp ../common/backend_tbb.cpp)
-  target_link_libraries(slope_house PRIVATE sphdem::io sphdem::tbb sphdem_project_options)
+  add_executable(slope_house simulate_tbb.cpp ../common/backend_tbb.cpp)
+  target_link_libraries(slope_house PRIVATE slope_house_host sphdem::io sphdem::tbb sphdem_project_options)
   target_compile_definitions(slope_house PRIVATE ${SH_DEFS})
   if(COMMAND sphdem_add_smoke_test)
     sphdem_add_smoke_test(NAME slope_house DRIVER slope_house
@@ -22,8 +28,8 @@ endif()
 # The same driver on exec::Cuda, built where nvcc is found; runs on the GPU machine
 # (scripts/device_study.sh). No smoke test: CI has no GPU.
 if(TARGET sphdem::io AND SPHDEM_HAVE_CUDA)
-  add_executable(slope_house_cuda slope_house.cpp simulate_cuda.cu ../common/backend_cuda.cu)
-  target_link_libraries(slope_house_cuda PRIVATE sphdem::io sphdem::cuda sphdem_project_options)
+  add_executable(slope_house_cuda simulate_cuda.cu ../common/backend_cuda.cu)
+  target_link_libraries(slope_house_cuda PRIVATE slope_house_host sphdem::io sphdem::cuda sphdem_project_options)
   target_compile_features(slope_house_cuda PRIVATE cxx_std_17 cuda_std_17)
   target_compile_definitions(slope_house_cuda PRIVATE ${SH_DEFS})
 endif()

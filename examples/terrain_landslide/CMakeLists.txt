@@ -1,9 +1,15 @@
 # terrain_landslide.cpp: scene, model and report (host, g++); simulate.hpp: the simulation,
 # the same code instantiated once per backend (simulate_tbb.cpp, simulate_cuda.cu).
 set(TL_DEFS SPHDEM_DATA_DIR="${PROJECT_SOURCE_DIR}/data" SPHDEM_EXAMPLE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+# The host file does not depend on the backend: compiled once for both drivers.
+if(TARGET sphdem::io AND (TARGET sphdem::tbb OR SPHDEM_HAVE_CUDA))
+  add_library(terrain_landslide_host OBJECT terrain_landslide.cpp)
+  target_link_libraries(terrain_landslide_host PRIVATE sphdem::io sphdem_project_options)
+  target_compile_definitions(terrain_landslide_host PRIVATE ${TL_DEFS})
+endif()
 if(TARGET sphdem::io AND TARGET sphdem::tbb)
-  add_executable(terrain_landslide terrain_landslide.cpp simulate_tbb.cpp ../common/backend_tbb.cpp)
-  target_link_libraries(terrain_landslide PRIVATE sphdem::io sphdem::tbb sphdem_project_options)
+  add_executable(terrain_landslide simulate_tbb.cpp ../common/backend_tbb.cpp)
+  target_link_libraries(terrain_landslide PRIVATE terrain_landslide_host sphdem::io sphdem::tbb sphdem_project_options)
   target_compile_definitions(terrain_landslide PRIVATE ${TL_DEFS})
   if(COMMAND sphdem_add_smoke_test)
     # The physical gates are enforced (energy-consistent terrain walls, docs/validation.md:
@@ -20,8 +26,8 @@ endif()
 # The same driver on exec::Cuda, built where nvcc is found; runs on the GPU machine.
 # No smoke test: CI has no GPU.
 if(TARGET sphdem::io AND SPHDEM_HAVE_CUDA)
-  add_executable(terrain_landslide_cuda terrain_landslide.cpp simulate_cuda.cu ../common/backend_cuda.cu)
-  target_link_libraries(terrain_landslide_cuda PRIVATE sphdem::io sphdem::cuda sphdem_project_options)
+  add_executable(terrain_landslide_cuda simulate_cuda.cu ../common/backend_cuda.cu)
+  target_link_libraries(terrain_landslide_cuda PRIVATE terrain_landslide_host sphdem::io sphdem::cuda sphdem_project_options)
   target_compile_features(terrain_landslide_cuda PRIVATE cxx_std_17 cuda_std_17)
   target_compile_definitions(terrain_landslide_cuda PRIVATE ${TL_DEFS})
 endif()
