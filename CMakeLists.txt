@@ -139,8 +139,9 @@ if(SPHDEM_WARNINGS_AS_ERRORS)
 endif()
 if(SPHDEM_SANITIZE)
   # -O1, as ASan's authors advise: at -O0 the model tests ran 276 s (0.5 s in Release), at -O1 21 s.
+  # -g1 (line tables: reports keep file and line) in place of -g: one unit compiled in 99 s, not 169.
   target_compile_options(sphdem_project_options INTERFACE
-    $<$<COMPILE_LANGUAGE:CXX>:-O1 -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined>)
+    $<$<COMPILE_LANGUAGE:CXX>:-O1 -g1 -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined>)
   target_link_options(sphdem_project_options INTERFACE -fsanitize=address,undefined)
 endif()
 

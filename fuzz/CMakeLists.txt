@@ -14,7 +14,8 @@ function(sphdem_fuzz_target name src)
     add_executable(fuzz_${name} ${src})
     target_link_libraries(fuzz_${name} PRIVATE ${_link})
     target_compile_definitions(fuzz_${name} PRIVATE ${F_DEFS})
-    target_compile_options(fuzz_${name} PRIVATE -g -O1 -fno-omit-frame-pointer
+    # -g1: line tables for the crash reports, at about half the compile time of -g.
+    target_compile_options(fuzz_${name} PRIVATE -g1 -O1 -fno-omit-frame-pointer
       -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined)
     target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer,address,undefined)
   endif()
