@@ -49,10 +49,11 @@ ForcePeaks force_peaks(const Recorder& r, std::size_t k, sphdem::analysis::Force
 }
 
 /// impact_force.csv's columns after the net force's (which keep their names: fx, fy, fz, f,
-/// f_step_max): the load's and the support's, with `per_weight` an f_over_weight for each.
+/// f_step_max): the load's, the support's, then the load's soil and rock parts, with
+/// `per_weight` an f_over_weight for each.
 inline std::vector<std::string> load_columns(bool per_weight) {
   std::vector<std::string> c;
-  for (const char* p : {"load_", "support_"}) {
+  for (const char* p : {"load_", "support_", "load_soil_", "load_rock_"}) {
     for (const char* q : {"fx", "fy", "fz", "f"}) c.push_back(std::string(p) + q);
     if (per_weight) c.push_back(std::string(p) + "f_over_weight");
     c.push_back(std::string(p) + "f_step_max");
@@ -65,7 +66,7 @@ inline std::vector<std::string> load_columns(bool per_weight) {
 template <class Row, class Steps>
 void append_load(std::vector<double>& out, const Row& h, const Steps& steps, double weight = 0) {
   using sphdem::analysis::Force;
-  for (Force c : {Force::load, Force::support}) {
+  for (Force c : {Force::load, Force::support, Force::soil, Force::rock}) {
     const int col = 2 + 4 * static_cast<int>(c);
     for (int d = 0; d < 4; ++d) out.push_back(h[col + d]);
     if (weight > 0) out.push_back(h[col + 3] / weight);

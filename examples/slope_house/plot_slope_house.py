@@ -114,6 +114,9 @@ if os.path.exists(f):
         # The impact force as the paper defines it: the slide's load (soil + rocks) on the house.
         ax.plot(t, [float(r["load_f"]) / 1e3 for r in rows], label="load |F| (impact force)")
         ax.plot(t, [float(r["load_fx"]) / 1e3 for r in rows], lw=0.7, label="load Fx")
+        if "load_rock_f" in rows[0]:  # the load's parts
+            ax.plot(t, [float(r["load_soil_f"]) / 1e3 for r in rows], lw=0.7, ls="--", label="soil part |F|")
+            ax.plot(t, [float(r["load_rock_f"]) / 1e3 for r in rows], lw=0.9, color="k", label="rock part |F|")
         ax.plot(t, [float(r["f"]) / 1e3 for r in rows], lw=0.6, color="gray", alpha=0.7, label="net |M dV/dt|")
     else:
         ax.plot(t, [float(r["f"]) / 1e3 for r in rows], label="|F| (net)")

@@ -63,7 +63,8 @@ class Observers {
 
   double on_step(double t, long step) {
     recorder_.sample(static_cast<double>(sim_.dem().time()));
-    // Net force (fx .. f_step_max, the columns of old), then the load (the impact force) and the support.
+    // Net force (fx .. f_step_max, the columns of old), then the load (the impact force), the
+    // support and the load's soil and rock parts.
     recorder_.for_each_new_with_steps(written_, [&](const std::vector<double>& h, const auto& steps) {
       std::vector<double> row = {h[0] - t0_, h[2], h[3], h[4], h[5], steps[0]};
       append_load(row, h, steps);
@@ -93,6 +94,8 @@ class Observers {
     if (!recorder_.buildings().empty()) {
       r.load = force_peaks(recorder_, 0, analysis::Force::load, t0_);
       r.support = force_peaks(recorder_, 0, analysis::Force::support, t0_);
+      r.load_soil = force_peaks(recorder_, 0, analysis::Force::soil, t0_);
+      r.load_rock = force_peaks(recorder_, 0, analysis::Force::rock, t0_);
     }
     r.front = analysis::soil_front_x(sim_, z_floor_);
     {

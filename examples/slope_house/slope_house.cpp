@@ -271,6 +271,10 @@ void report(io::Summary& summary, const Model& m, const model::MixtureModel& M, 
   write_peaks(summary, "peak_impact_load", r.load);
   summary["impact_load_last1s_n"] = r.load.last_mean;
   write_peaks(summary, "peak_support", r.support);
+  // The load's parts, each with its own peak (they need not peak together): a rock strike
+  // shows in the rock part.
+  write_peaks(summary, "peak_impact_load_soil", r.load_soil);
+  write_peaks(summary, "peak_impact_load_rock", r.load_rock);
   summary["force_mean_window_s"] = in.run.force_mean_window;
   summary["force_peaks_from_s"] = in.run.force_peaks_from;
   summary["runout_at_thickness_m"] = r.front_thick - slope.toe_x;

@@ -43,6 +43,7 @@ struct Result {
   double peak_force = 0, peak_time = 0;       ///< net force M dV/dt on the house (N) and its time (s)
   StepPeaks step;                             ///< per-step and running-mean peaks (of the net force)
   landslide::ForcePeaks load, support;        ///< the slide's load on the house (the impact force), the ground's support
+  landslide::ForcePeaks load_soil, load_rock; ///< the load's parts: soil coupling, rock contacts
   double front = 0, max_speed = 0, speed_p99_max = 0;
   double front_thick = 0;                     ///< farthest x of a deposit RunSettings::deposit deep
   long escaped = 0;

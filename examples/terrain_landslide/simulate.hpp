@@ -232,6 +232,8 @@ class Observers {
     b.step = {st.force, st.force > 0 ? st.time - t0_ : 0.0, mn.force, mn.force > 0 ? mn.time - t0_ : 0.0};
     b.load = force_peaks(recorder_, k, analysis::Force::load, t0_);
     b.support = force_peaks(recorder_, k, analysis::Force::support, t0_);
+    b.load_soil = force_peaks(recorder_, k, analysis::Force::soil, t0_);
+    b.load_rock = force_peaks(recorder_, k, analysis::Force::rock, t0_);
     b.displacement = analysis::displacement(bodies[B.id], b_start_[B.id]);
     b.peak_soil_force = soil_load_.peak()[k];
     b.peak_soil_force_time = soil_load_.peak_time()[k];

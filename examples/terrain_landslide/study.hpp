@@ -54,6 +54,7 @@ struct BuildingResult {
   double peak_force = 0, peak_time = 0;  ///< net force M dV/dt (N) and its time (s)
   StepPeaks step;                        ///< per-step and running-mean peaks (of the net force)
   ForcePeaks load, support;              ///< the slide's load (the impact force), the ground's support
+  ForcePeaks load_soil, load_rock;       ///< the load's parts: soil coupling, rock contacts
   double displacement = 0;
   double peak_soil_force = 0, peak_soil_force_time = 0;
   std::vector<double> two_peaks_t, two_peaks_f;

@@ -282,6 +282,8 @@ void report_building(io::Summary& summary, const Building& B, const BuildingResu
   j["impact_load_last1s_n"] = r.load.last_mean;
   j["peak_load_over_weight"] = r.load.force / B.weight;
   write_peaks(j, "peak_support", r.support);
+  write_peaks(j, "peak_impact_load_soil", r.load_soil);  // the load's parts, each with its own peak
+  write_peaks(j, "peak_impact_load_rock", r.load_rock);
   j["weight_n"] = B.weight;
   j["peak_over_weight"] = r.peak_force / B.weight;
   j["displacement_m"] = r.displacement;

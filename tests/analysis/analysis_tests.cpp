@@ -35,7 +35,7 @@ TEST_CASE("impact recorder: a free-falling building body records M g (impulse / 
     CHECK(h[1] == 0);
     CHECK(h[4] == doctest::Approx(-9.81 * b.mass).epsilon(1e-9));  // exact up to round-off
     CHECK(h[5] == doctest::Approx(9.81 * b.mass).epsilon(1e-9));
-    for (int c = 6; c < 14; ++c) CHECK(h[c] == 0.0);  // no soil, no contact: load and support 0
+    for (int c = 6; c < 22; ++c) CHECK(h[c] == 0.0);  // no soil, no contact: load, support, parts 0
   }
   CHECK(rec.peak(analysis::Force::load).force == 0.0);
   CHECK(rec.peak().force == doctest::Approx(9.81 * b.mass).epsilon(1e-9));
@@ -126,6 +126,58 @@ TEST_CASE("impact recorder: a sphere bouncing on a wall: load 0, net = support +
   });
   CHECK(rows == 60);
   CHECK(rec.series(0, 0, analysis::Force::support).size() == 60);
+}
+
+TEST_CASE("impact recorder: the load's soil and rock parts; the rock part is the rock's lost momentum") {
+  // A fixed building under a held external (soil) force, struck by a free rock in free space:
+  // load = soil + rock in every row, the soil part is the held force, and the rock part's
+  // impulse is the momentum the rock lost (Newton's third law; docs/theory/dem.md "Impact force").
+  dem::RigidBodySystem<dem::HertzMindlin<>, exec::Serial, double> sys;
+  auto house = dem::single_sphere(Eigen::Vector3d(0, 0, 0), 0.5, 2400.0);
+  house.building = true;
+  house.fixed = true;
+  house.young = 1e8;
+  sys.add_body(house);
+  auto rock = dem::single_sphere(Eigen::Vector3d(-0.7, 0, 0), 0.1, 2650.0);
+  rock.velocity = Eigen::Vector3d(2, 0, 0);
+  rock.young = 1e8;
+  sys.add_body(rock);
+  const Eigen::Vector3d soil_force(300, -40, 25);
+  auto& ext = sys.external_force();
+  for (std::size_t i = 0; i < ext.size(); ++i) ext[i] = sys.body_of()[i] == 0 ? soil_force : Eigen::Vector3d::Zero();
+  using Rec = analysis::ImpactRecorder<decltype(sys)>;
+  const double interval = 1e-3, dt = 1e-5;
+  Rec rec(sys, interval, 2e-3);
+  const Eigen::Vector3d p0 = rock.mass * rock.velocity;
+  for (int i = 0; i < 20000; ++i) {
+    sys.step(dt);
+    rec.sample(sys.time());
+  }
+  const Eigen::Vector3d p1 = rock.mass * sys.bodies_host()[1].v;
+  REQUIRE(p1.x() < 0);  // it bounced
+  const int l = Rec::column(analysis::Force::load), so = Rec::column(analysis::Force::soil),
+            r = Rec::column(analysis::Force::rock);
+  Eigen::Vector3d rock_impulse = Eigen::Vector3d::Zero();
+  int struck = 0;
+  for (const auto& h : rec.history()) {
+    for (int d = 0; d < 3; ++d) {
+      CHECK(h[l + d] == doctest::Approx(h[so + d] + h[r + d]).scale(soil_force.norm()).epsilon(1e-12));
+      CHECK(h[so + d] == doctest::Approx(soil_force[d]).epsilon(1e-12));
+      rock_impulse[d] += h[r + d] * interval;
+    }
+    if (h[r + 3] > 0) ++struck;
+  }
+  // The rows the strike spans: Hertz's contact time (Johnson 1985, eq. 11.24) of an elastic
+  // sphere on a fixed one, 2.87 (m^2 / (R* E*^2 v))^(1/5) = 8.7 ms, plus at most one partial
+  // row at each end (the contact law's damping lengthens it a little).
+  const double r_star = 0.1 * 0.5 / 0.6, e_star = 1e8 / (2 * (1 - 0.25 * 0.25));
+  const double t_contact = 2.87 * std::pow(rock.mass * rock.mass / (r_star * e_star * e_star * 2.0), 0.2);
+  CHECK(struck * interval >= 0.95 * t_contact);
+  CHECK(struck * interval <= 1.1 * t_contact + 2 * interval);
+  for (int d = 0; d < 3; ++d) CHECK(rock_impulse[d] == doctest::Approx(p0[d] - p1[d]).scale(p0.norm()).epsilon(1e-9));
+  CHECK(rec.peak(analysis::Force::soil).force == doctest::Approx(soil_force.norm()).epsilon(1e-12));
+  CHECK(rec.step_peak(analysis::Force::rock).force > rec.peak(analysis::Force::rock).force);  // the step resolves the strike
+  CHECK(rec.step_peak(analysis::Force::rock).force > 10 * soil_force.norm());
 }
 
 TEST_CASE("largest maxima: two peaks at least the separation apart, largest first") {

@@ -1,8 +1,8 @@
 #pragma once
 /// \file
 /// \brief Force histories of every body marked `building`: the load the slide puts on it
-/// (soil + contacts with free bodies, the impact force), the support of the ground (contacts
-/// with fixed bodies and walls) and the net force sum_k m_k dv_k/dt.
+/// (soil + contacts with free bodies, the impact force) and its two parts, the support of the
+/// ground (contacts with fixed bodies and walls) and the net force sum_k m_k dv_k/dt.
 /// An observer: it computes and keeps the histories; writing them is the driver's (io/).
 #include <Eigen/Core>
 #include <algorithm>
@@ -20,18 +20,21 @@ enum class Force {
   net = 0,      ///< M dV/dt: everything, gravity included (a fixed building: load + support = load)
   load = 1,     ///< soil coupling + contacts with free bodies (rocks): the impact force
   support = 2,  ///< contacts with fixed bodies and walls (the ground)
+  soil = 3,     ///< the soil's coupling force: load = soil + rock
+  rock = 4,     ///< contacts with free bodies (rocks)
 };
-inline constexpr int kForces = 3;
+inline constexpr int kForces = 5;
 
 /// \brief Samples the forces on building bodies every `interval` seconds.
 ///
 /// The value kept is the mean force over the interval, impulse / interval, where the
 /// impulse is accumulated from the integrator's own kicks: for a free body the net impulse
 /// equals M (V(t) - V(t - interval)) exactly, i.e. sum_k m_k dv_k/dt averaged, gravity
-/// included; for a fixed building it is the contact + soil force that holds it. The load and
-/// the support are accumulated over the same kicks, so net = load + support + M g exactly.
-/// One history row per sample and building: t, body, then fx, fy, fz, |f| of the net force
-/// (columns 2-5), the load (6-9) and the support (10-13).
+/// included; for a fixed building it is the contact + soil force that holds it. The load, its
+/// soil and rock parts and the support are accumulated over the same kicks, so net = load +
+/// support + M g and load = soil + rock to round-off. One history row per sample and
+/// building: t, body, then fx, fy, fz, |f| of the net force (columns 2-5), the load (6-9), the
+/// support (10-13), the soil part (14-17) and the rock part (18-21).
 ///
 /// Beside the interval means it keeps, at every call of sample() (after each step), the mean
 /// force over that step, (impulse now - impulse at the previous call) / dt: its peak and its
@@ -120,7 +123,7 @@ class ImpactRecorder {
   const std::vector<Peak>& mean_peaks(Force c = Force::net) const { return tracks_[int(c)].mean_peaks; }
   Peak mean_peak(Force c = Force::net) const { return largest(mean_peaks(c)); }
   double mean_window() const { return window_; }
-  /// Rows sampled so far (t, body, then fx, fy, fz, |f| of net, load, support: column()).
+  /// Rows sampled so far (t, body, then fx, fy, fz, |f| of net, load, support, soil, rock: column()).
   const std::vector<std::vector<double>>& history() const { return history_; }
   /// The largest per-step |F| within the interval of each history row (same index).
   const std::vector<double>& step_history(Force c = Force::net) const { return tracks_[int(c)].step_history; }
@@ -154,6 +157,8 @@ class ImpactRecorder {
     ar.host(p + ".step_history", step_hist[0]);
     ar.host(p + ".step_history_load", step_hist[1]);
     ar.host(p + ".step_history_support", step_hist[2]);
+    ar.host(p + ".step_history_soil", step_hist[3]);
+    ar.host(p + ".step_history_rock", step_hist[4]);
     ar.host(p + ".steps", steps);
     ar.host(p + ".window", window);
     if constexpr (!Ar::saving) {
@@ -161,7 +166,7 @@ class ImpactRecorder {
       bool ok = peaks.size() == 15 * kForces * n && hist.size() % kRow == 0 && steps.size() == 7 * kForces * n &&
                 window.size() % w == 0;
       for (const auto& s : step_hist) ok = ok && s.size() == rows;
-      if (!ok) throw std::runtime_error("checkpoint: impact history does not match this run's buildings (or is from before the load split)");
+      if (!ok) throw std::runtime_error("checkpoint: impact history does not match this run's buildings (or is from before the soil / rock split of the load)");
       std::size_t i = 0, j = 0;
       for (Track& tr : tracks_) {
         for (auto* v : {&tr.peaks, &tr.step_peaks, &tr.mean_peaks})
@@ -221,6 +226,8 @@ class ImpactRecorder {
     switch (c) {
       case Force::load: return (b.impulse_soil + b.impulse_free).template cast<double>();
       case Force::support: return b.impulse_support.template cast<double>();
+      case Force::soil: return b.impulse_soil.template cast<double>();
+      case Force::rock: return b.impulse_free.template cast<double>();
       default: return b.impulse.template cast<double>();
     }
   }
