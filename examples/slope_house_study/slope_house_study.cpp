@@ -286,7 +286,7 @@ class PeakTables {
              {"content", "seed", "peak_impact_load_n", "peak_impact_load_time_s", "rock_content_achieved"}),
         table_(out / "peaks.csv") {
     table_ << "content,seed,peak_impact_load_n,peak_impact_load_time_s,rock_content_achieved,load_start_s,load_end_s,"
-              "peak_smoothed_n,runout_m,dir\n";
+              "peak_smoothed_n,runout_m,peak_load_soil_n,peak_load_rock_n,dir\n";
   }
   /// Reads a finished run and adds it to the tables and to `r`.
   void collect(const fs::path& dir, double c, int s, ContentRuns& r) {
@@ -310,13 +310,19 @@ class PeakTables {
     r.values.push_back(peak);
     raw_.row({c, double(s), peak, t_peak, j.value("rock_content_achieved", 0.0)});
     const auto h = load_history(dir / "impact_force.csv");
+    // The load's parts' peaks (a rock strike shows in the rock part); empty for a run from
+    // before the split.
+    auto part = [&](const char* which) {
+      const std::string key = std::string("peak_impact_load_") + which + "_n";
+      return j.contains(key) ? j[key].dump() : std::string();
+    };
     r.starts.push_back(h.start);
     r.ends.push_back(h.end);
     r.smoothed.push_back(h.peak_smoothed);
     r.runouts.push_back(j.value("runout_m", 0.0));
     table_ << c << "," << s << "," << peak << "," << t_peak << ","
            << j.value("rock_content_achieved", 0.0) << "," << h.start << "," << h.end << "," << h.peak_smoothed << ","
-           << r.runouts.back() << "," << dir.string() << "\n";
+           << r.runouts.back() << "," << part("soil") << "," << part("rock") << "," << dir.string() << "\n";
     table_.flush();
   }
   void close() { table_.close(); }
