@@ -52,11 +52,13 @@ ForcePeaks force_peaks(const Recorder& r, std::size_t k, sphdem::analysis::Force
 /// f_step_max): the load's, the support's, then the load's soil and rock parts, with
 /// `per_weight` an f_over_weight for each.
 inline std::vector<std::string> load_columns(bool per_weight) {
+  using sphdem::analysis::Force;
   std::vector<std::string> c;
-  for (const char* p : {"load_", "support_", "load_soil_", "load_rock_"}) {
-    for (const char* q : {"fx", "fy", "fz", "f"}) c.push_back(std::string(p) + q);
-    if (per_weight) c.push_back(std::string(p) + "f_over_weight");
-    c.push_back(std::string(p) + "f_step_max");
+  for (int k = static_cast<int>(Force::load); k < sphdem::analysis::kForces; ++k) {
+    const std::string p = sphdem::analysis::column_prefix(Force(k));
+    for (const char* q : {"fx", "fy", "fz", "f"}) c.push_back(p + q);
+    if (per_weight) c.push_back(p + "f_over_weight");
+    c.push_back(p + "f_step_max");
   }
   return c;
 }
@@ -65,12 +67,11 @@ inline std::vector<std::string> load_columns(bool per_weight) {
 /// order); `weight` > 0 adds the f_over_weight values.
 template <class Row, class Steps>
 void append_load(std::vector<double>& out, const Row& h, const Steps& steps, double weight = 0) {
-  using sphdem::analysis::Force;
-  for (Force c : {Force::load, Force::support, Force::soil, Force::rock}) {
-    const int col = 2 + 4 * static_cast<int>(c);
+  for (int c = static_cast<int>(sphdem::analysis::Force::load); c < sphdem::analysis::kForces; ++c) {
+    const int col = 2 + 4 * c;
     for (int d = 0; d < 4; ++d) out.push_back(h[col + d]);
     if (weight > 0) out.push_back(h[col + 3] / weight);
-    out.push_back(steps[static_cast<int>(c)]);
+    out.push_back(steps[c]);
   }
 }
 

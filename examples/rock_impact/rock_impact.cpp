@@ -488,12 +488,9 @@ int simulate(const Inputs& in, sphdem::io::Scene& scene) {
   Frames<Coupled> frames(out, s, w);
   analysis::ImpactRecorder<typename Coupled::Dem> recorder(s.dem(), in.force_interval);
   io::RunCheckpoint ck(scene.checkpoint(), io::coupled_meta(s));
-  const auto force_csv = ck.csv("impact_force", scene.path("impact_force.csv"),
-                                {"t", "body", "fx", "fy", "fz", "f",  // net force M dV/dt
-                                 "load_fx", "load_fy", "load_fz", "load_f",  // soil + rock contacts on the house
-                                 "support_fx", "support_fy", "support_fz", "support_f",  // the ground's
-                                 "load_soil_fx", "load_soil_fy", "load_soil_fz", "load_soil_f",  // the load's parts
-                                 "load_rock_fx", "load_rock_fy", "load_rock_fz", "load_rock_f"});
+  // The recorder's rows as they are: net force M dV/dt, load (soil + rock contacts on the
+  // house), the ground's support, the load's soil and rock parts.
+  const auto force_csv = ck.csv("impact_force", scene.path("impact_force.csv"), decltype(recorder)::history_columns());
   io::Summary sum(scene);
   const V3 house0 = s.dem().bodies_host()[house_id].x.template cast<double>();
   energy_report::Watch<Coupled> energy(s, scene.path("energy.csv"), in.t_end);

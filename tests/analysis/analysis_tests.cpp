@@ -171,7 +171,7 @@ TEST_CASE("impact recorder: the load's soil and rock parts; the rock part is the
   // sphere on a fixed one, 2.87 (m^2 / (R* E*^2 v))^(1/5) = 8.7 ms, plus at most one partial
   // row at each end (the contact law's damping lengthens it a little).
   const double r_star = 0.1 * 0.5 / 0.6, e_star = 1e8 / (2 * (1 - 0.25 * 0.25));
-  const double t_contact = 2.87 * std::pow(rock.mass * rock.mass / (r_star * e_star * e_star * 2.0), 0.2);
+  const double t_contact = 2.87 * std::pow(rock.mass * rock.mass / (r_star * e_star * e_star * rock.velocity.norm()), 0.2);
   CHECK(struck * interval >= 0.95 * t_contact);
   CHECK(struck * interval <= 1.1 * t_contact + 2 * interval);
   for (int d = 0; d < 3; ++d) CHECK(rock_impulse[d] == doctest::Approx(p0[d] - p1[d]).scale(p0.norm()).epsilon(1e-9));

@@ -25,6 +25,13 @@ enum class Force {
 };
 inline constexpr int kForces = 5;
 
+/// The prefix of a force's columns in the drivers' CSVs (fx, fy, fz, f follow it): the net
+/// force's carry none, the names they had before the split.
+inline std::string column_prefix(Force c) {
+  static const char* const prefix[kForces] = {"", "load_", "support_", "load_soil_", "load_rock_"};
+  return prefix[static_cast<int>(c)];
+}
+
 /// \brief Samples the forces on building bodies every `interval` seconds.
 ///
 /// The value kept is the mean force over the interval, impulse / interval, where the
@@ -125,6 +132,13 @@ class ImpactRecorder {
   double mean_window() const { return window_; }
   /// Rows sampled so far (t, body, then fx, fy, fz, |f| of net, load, support, soil, rock: column()).
   const std::vector<std::vector<double>>& history() const { return history_; }
+  /// The names of a history row's columns: t, body, then fx, fy, fz, f with each force's prefix.
+  static std::vector<std::string> history_columns() {
+    std::vector<std::string> c = {"t", "body"};
+    for (int k = 0; k < kForces; ++k)
+      for (const char* q : {"fx", "fy", "fz", "f"}) c.push_back(column_prefix(Force(k)) + q);
+    return c;
+  }
   /// The largest per-step |F| within the interval of each history row (same index).
   const std::vector<double>& step_history(Force c = Force::net) const { return tracks_[int(c)].step_history; }
 
@@ -154,11 +168,11 @@ class ImpactRecorder {
     ar.value(p + ".t_start", t_start_);
     ar.host(p + ".peaks", peaks);
     ar.host(p + ".history", hist);
-    ar.host(p + ".step_history", step_hist[0]);
-    ar.host(p + ".step_history_load", step_hist[1]);
-    ar.host(p + ".step_history_support", step_hist[2]);
-    ar.host(p + ".step_history_soil", step_hist[3]);
-    ar.host(p + ".step_history_rock", step_hist[4]);
+    for (int c = 0; c < kForces; ++c) {  // .step_history, then _load, _support, _load_soil, _load_rock
+      std::string name = column_prefix(Force(c));
+      if (!name.empty()) name = "_" + name.substr(0, name.size() - 1);
+      ar.host(p + ".step_history" + name, step_hist[c]);
+    }
     ar.host(p + ".steps", steps);
     ar.host(p + ".window", window);
     if constexpr (!Ar::saving) {
