@@ -15,7 +15,8 @@
 #   env:   STUDY_BIN (default .carry/bin/slope_house_cuda), STUDY_SEEDS (10),
 #          STUDY_CONTENTS ("0.0 0.05 0.10 0.15"), STUDY_TIME_LIMIT (s, none),
 #          STUDY_RUNS (run folder, study/runs), STUDY_FIRST_SEED (1),
-#          STUDY_MIN_LEFT (s: no run starts with less time left; 5), STUDY_MPS (0; 1: MPS)
+#          STUDY_MIN_LEFT (s: no run starts with less time left; 5), STUDY_MPS (0; 1: MPS),
+#          STUDY_PAIRS ("content:seed ...": exactly these runs, instead of contents x seeds)
 set -euo pipefail
 par=${1:-4}
 threads=${2:-2}
@@ -71,13 +72,20 @@ start=$(date +%s)
 # Seeds outer, contents inner: a study stopped by STUDY_TIME_LIMIT still covers every content.
 [ -n "${STUDY_TIME_LIMIT:-}" ] && export STUDY_DEADLINE=$((start + STUDY_TIME_LIMIT))
 first=${STUDY_FIRST_SEED:-1}
-for s in $(seq "$first" $((first + ${STUDY_SEEDS:-10} - 1))); do
-  for c in ${STUDY_CONTENTS:-0.0 0.05 0.10 0.15}; do
-    # No rocks: the seed changes nothing (it only places rocks), so one run.
-    if [ "$(awk -v c="$c" 'BEGIN{print (c == 0)}')" = 1 ] && [ "$s" != "$first" ]; then continue; fi
-    echo "$c $s"
+run_list() {
+  if [ -n "${STUDY_PAIRS:-}" ]; then
+    for p in $STUDY_PAIRS; do echo "${p%%:*} ${p##*:}"; done
+    return
+  fi
+  for s in $(seq "$first" $((first + ${STUDY_SEEDS:-10} - 1))); do
+    for c in ${STUDY_CONTENTS:-0.0 0.05 0.10 0.15}; do
+      # No rocks: the seed changes nothing (it only places rocks), so one run.
+      if [ "$(awk -v c="$c" 'BEGIN{print (c == 0)}')" = 1 ] && [ "$s" != "$first" ]; then continue; fi
+      echo "$c $s"
+    done
   done
-done | xargs -P "$par" -L 1 bash -c 'job $0 $1' || echo "some runs stopped at the time limit"
+}
+run_list | xargs -P "$par" -L 1 bash -c 'job $0 $1' || echo "some runs stopped at the time limit"
 echo "study wall time: $(($(date +%s) - start)) s, $par runs side by side (MPS: $mps)"
 [ "$mps" = 1 ] && echo quit | nvidia-cuda-mps-control
 # Only finished runs travel back (a killed run's partial summary would be taken as done).

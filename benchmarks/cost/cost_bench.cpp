@@ -4,6 +4,8 @@
 // Serial and Tbb backends. The coupled solver comes twice in 3D: with dem::NoContact (no DEM
 // at compile time) and with dem::HertzMindlin<> but no body added (an empty DEM at run time).
 // Each benchmark steps both solvers side by side (pair()): the ratio coupled / soil-only.
+// The "energy" pairs step the soil solver with its energy budget off and on: what the budget,
+// which every driver turns on, costs.
 // Run: nice -n 5 sphdem_cost_bench --benchmark_repetitions=3 [--threads=2]; see
 // docs/performance.md and ratios.py.
 #include <benchmark/benchmark.h>
@@ -63,19 +65,32 @@ double wall_seconds() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
-/// One step of the soil solver alone and one of the coupled solver in each iteration, in
-/// alternating order, each timed (process CPU and wall): on a shared machine both see the same
-/// load, so their ratio holds where the absolute times drift. `dem_substeps` > 1 sets the
-/// coupled solver's DEM step to the first soil step / dem_substeps.
-template <class A, class B>
-void pair(benchmark::State& st, int dem_substeps) {
-  auto a = make<A>();
-  auto b = make<B>();
+/// `dem_substeps` > 1 sets the coupled solver's DEM step to the first soil step / dem_substeps.
+template <class B>
+void set_substeps(B& b, int dem_substeps) {
   if constexpr (B::has_dem) {
-    if (dem_substeps > 1) b->set_dem_dt(b->stable_dt() / dem_substeps);
+    if (dem_substeps > 1) b.set_dem_dt(b.stable_dt() / dem_substeps);
   } else {
+    (void)b;
     (void)dem_substeps;
   }
+}
+/// The second solver of a pair with the soil's energy budget on (what every driver runs).
+struct EnergyOn {
+  template <class B>
+  void operator()(B& b) const {
+    b.enable_energy(true);
+  }
+};
+
+/// One step of solver A and one of solver B (`setup_b` applied) in each iteration, in
+/// alternating order, each timed (process CPU and wall): on a shared machine both see the same
+/// load, so their ratio holds where the absolute times drift.
+template <class A, class B, class SetupB>
+void pair(benchmark::State& st, const SetupB& setup_b) {
+  auto a = make<A>();
+  auto b = make<B>();
+  setup_b(*b);
   double ca = 0, cb = 0, wa = 0, wb = 0;
   auto timed = [](auto& s, double& c, double& w) {
     const double c0 = cpu_seconds(), w0 = wall_seconds();
@@ -93,7 +108,7 @@ void pair(benchmark::State& st, int dem_substeps) {
       timed(*a, ca, wa);
     }
   }
-  if (!cost::same_bits(cost::soil_part(*a), cost::soil_part(*b))) st.SkipWithError("soil-only and coupled differ in the bits");
+  if (!cost::same_bits(cost::soil_part(*a), cost::soil_part(*b))) st.SkipWithError("the pair's soils differ in the bits");
   const double n = double(k);
   st.counters["soil_cpu_ms"] = 1e3 * ca / n;
   st.counters["coupled_cpu_ms"] = 1e3 * cb / n;
@@ -105,10 +120,11 @@ void pair(benchmark::State& st, int dem_substeps) {
 }
 
 // One bit-identity check before timing: n steps through each path, positions and stresses.
-template <class A, class B>
-bool identical(int n) {
+template <class A, class B, class SetupB = void (*)(B&)>
+bool identical(int n, SetupB setup_b = [](B&) {}) {
   auto a = make<A>();
   auto b = make<B>();
+  setup_b(*b);
   for (int k = 0; k < n; ++k) {
     a->step(a->stable_dt());
     b->step(b->stable_dt());
@@ -121,7 +137,11 @@ bool check_identical(const char* name) {
   const bool ok = identical<Soil<Exec, 2>, NoDem<Exec, 2>>(50) && identical<Soil<Exec, 3>, NoDem<Exec, 3>>(20) &&
                   identical<Soil<Exec, 3>, EmptyDem<Exec>>(20);
   std::printf("bit-identical soil-only vs coupled (%s): %s\n", name, ok ? "yes" : "NO");
-  return ok;
+  // The budget reads the step; it must not change it.
+  const bool same = identical<Soil<Exec, 2>, Soil<Exec, 2>>(50, EnergyOn{}) &&
+                    identical<Soil<Exec, 3>, Soil<Exec, 3>>(20, EnergyOn{});
+  std::printf("bit-identical energy budget off vs on (%s): %s\n", name, same ? "yes" : "NO");
+  return ok && same;
 }
 
 /// One DEM step of a system with no body (what the coupled solver runs per sub-step).
@@ -138,10 +158,19 @@ void register_all(const std::string& b) {
   auto reg = [&](const std::string& name, auto fn, int steps) {
     benchmark::RegisterBenchmark(name.c_str(), fn)->Iterations(steps)->MeasureProcessCPUTime()->Unit(benchmark::kMillisecond);
   };
-  reg("column2d/" + b + "/nocontact", [](benchmark::State& st) { pair<Soil<Exec, 2>, NoDem<Exec, 2>>(st, 1); }, kSteps2);
-  reg("column3d/" + b + "/nocontact", [](benchmark::State& st) { pair<Soil<Exec, 3>, NoDem<Exec, 3>>(st, 1); }, kSteps3);
-  reg("column3d/" + b + "/hertz_nobody", [](benchmark::State& st) { pair<Soil<Exec, 3>, EmptyDem<Exec>>(st, 1); }, kSteps3);
-  reg("column3d/" + b + "/hertz_nobody_sub20", [](benchmark::State& st) { pair<Soil<Exec, 3>, EmptyDem<Exec>>(st, 20); },
+  const auto substeps = [](int n) { return [n](auto& s) { set_substeps(s, n); }; };
+  reg("column2d/" + b + "/nocontact", [=](benchmark::State& st) { pair<Soil<Exec, 2>, NoDem<Exec, 2>>(st, substeps(1)); },
+      kSteps2);
+  reg("column3d/" + b + "/nocontact", [=](benchmark::State& st) { pair<Soil<Exec, 3>, NoDem<Exec, 3>>(st, substeps(1)); },
+      kSteps3);
+  reg("column3d/" + b + "/hertz_nobody",
+      [=](benchmark::State& st) { pair<Soil<Exec, 3>, EmptyDem<Exec>>(st, substeps(1)); }, kSteps3);
+  reg("column3d/" + b + "/hertz_nobody_sub20",
+      [=](benchmark::State& st) { pair<Soil<Exec, 3>, EmptyDem<Exec>>(st, substeps(20)); }, kSteps3);
+  // Soil alone, the energy budget off (ratio 1 = free) against on.
+  reg("column2d/" + b + "/energy", [](benchmark::State& st) { pair<Soil<Exec, 2>, Soil<Exec, 2>>(st, EnergyOn{}); },
+      kSteps2);
+  reg("column3d/" + b + "/energy", [](benchmark::State& st) { pair<Soil<Exec, 3>, Soil<Exec, 3>>(st, EnergyOn{}); },
       kSteps3);
 }
 }  // namespace

@@ -105,7 +105,9 @@ struct RecordPass {
 
 /// Pass 2: momentum of soil particles from the stress, the artificial viscosity, the
 /// artificial stress (option), the wall repulsion and user momentum options; mu_max for dt.
-template <class Real, int Dim, bool ArtStress, class... Options>
+/// Track (the energy budget on): each term's acceleration into `split` as well. A template
+/// argument, not a run-time flag, so the sweep without the budget carries none of its work.
+template <class Real, int Dim, bool ArtStress, bool Track, class... Options>
 struct MomentumPass {
   using Point = Vec<Real, Dim>;
   using Tensor = Mat<Real, Dim>;
@@ -119,7 +121,7 @@ struct MomentumPass {
   typename sph::terms::MonaghanViscosity::Params<Real> visc;
   typename sph::terms::ArtificialStress::Params<Real> art_params;
   typename sph::terms::WallRepulsion::Params<Real> repulsion;
-  MomentumSplit<Real, Dim>* split = nullptr;  ///< energy budget on: each term's acceleration
+  MomentumSplit<Real, Dim>* split = nullptr;  ///< Track: each term's acceleration
   const Point* tw = nullptr;  ///< SoilParams::consistent_walls: the walls' traction (RecordPass)
 
   template <class Pairs>
@@ -133,7 +135,6 @@ struct MomentumPass {
     const Record<Real, Dim> ri = rec[i];
     Point acc = Point::Zero();
     Real mmax = 0;
-    const bool track = split != nullptr;
     // The budget's copies: recomputed beside acc so acc's arithmetic is unchanged.
     Point av = Point::Zero(), ar = Point::Zero(), aa = Point::Zero(), ao = Point::Zero(), aw = Point::Zero();
     pairs.for_each(i, x[i], [&](const auto& g) {
@@ -152,14 +153,19 @@ struct MomentumPass {
       if (adjoint) WallStress::accelerate(p, tw[g.j], acc);
       WallRepulsion::accelerate(repulsion, p, wall_j, acc);
       (option::detail::add_momentum<Options>(p, acc), ...);
-      if (track) {
-        Tensor Tv = Tensor::Zero();
-        MonaghanViscosity::add_to_pair_tensor(visc, p.vx, mu, ri.rho, rj.rho, Tv);
-        av.noalias() += rj.m * (Tv * g.gw);
-        Tensor Ta = Tensor::Zero();
-        if constexpr (ArtStress) ArtificialStress::add_to_pair_tensor(art_params, art[i], art[g.j], g.w, Ta);
-        aa.noalias() += rj.m * (Ta * g.gw);
-        WallRepulsion::accelerate(repulsion, p, rj.kind != kSoil, ar);
+      if constexpr (Track) {
+        // The viscous tensor is -Pi_ij on the diagonal: m_j (-Pi_ij) grad W, the same bits as
+        // m_j (T_visc grad W) without the tensor.
+        if (p.vx < Real(0)) {
+          const Real pi = MonaghanViscosity::rho_pi(visc, p.vx, mu) / (Real(0.5) * (ri.rho + rj.rho));
+          av.noalias() -= rj.m * (pi * g.gw);
+        }
+        if constexpr (ArtStress) {
+          Tensor Ta = Tensor::Zero();
+          ArtificialStress::add_to_pair_tensor(art_params, art[i], art[g.j], g.w, Ta);
+          aa.noalias() += rj.m * (Ta * g.gw);
+        }
+        WallRepulsion::accelerate(repulsion, p, wall_j, ar);
         (option::detail::add_momentum<Options>(p, ao), ...);
         if (adjoint) WallStress::accelerate(p, tw[g.j], aw);
         else if (wall_j) StressMomentum::accelerate(p, StressMomentum::pair_tensor(p), aw);
@@ -167,7 +173,7 @@ struct MomentumPass {
     });
     accel[i] = acc + g;
     mu_max[i] = mmax;
-    if (track) split[i] = MomentumSplit<Real, Dim>{av, ar, aa, ao, aw};
+    if constexpr (Track) split[i] = MomentumSplit<Real, Dim>{av, ar, aa, ao, aw};
   }
 };
 
@@ -205,7 +211,9 @@ struct WallVelocityPass {
 
 /// Pass 4: velocity gradient and continuity at the new state (plus an outside gradient term,
 /// density diffusion, XSPH), then the constitutive update of stress (and kappa).
-template <class Model, class Real, int Dim, class GradientTerm, bool Xsph, bool Diffusion, bool Correction>
+/// Track (the energy budget on): the update's stress work into `work` as well.
+template <class Model, class Real, int Dim, class GradientTerm, bool Xsph, bool Diffusion, bool Correction,
+          bool Track>
 struct StressPass {
   using Point = Vec<Real, Dim>;
   using Tensor = Mat<Real, Dim>;
@@ -220,7 +228,7 @@ struct StressPass {
   GradientTerm term;
   sph::terms::DensityDiffusion::Params<Real> diffusion;
   Real xsph_eps, dx, rho0, dt;
-  StressWork<Real>* work = nullptr;  ///< energy budget on: this update's stress work
+  StressWork<Real>* work = nullptr;  ///< Track: this update's stress work
 
   template <class Pairs>
   SPHDEM_INLINE void operator()(Index i, const Pairs& pairs) const {
@@ -232,7 +240,6 @@ struct StressPass {
     Tensor L = Tensor::Zero();
     Tensor M = Tensor::Zero();  // kernel-gradient moment (Correction)
     Tensor Lw = Tensor::Zero();  // the wall pairs' part of L (energy budget)
-    const bool track = work != nullptr;
     Real drho = 0;
     Point xs = Point::Zero();
     pairs.for_each(i, xi, [&](const auto& g) {
@@ -242,7 +249,8 @@ struct StressPass {
       // Continuity with the wall's own (zero) velocity; the gradient with the ghost velocity.
       Continuity::add(drho, rj.m, soil_j ? vij : vi, g.gw);
       VelocityGradient::add(L, rj.vol, vij, g.gw);
-      if (track && !soil_j) VelocityGradient::add(Lw, rj.vol, vij, g.gw);
+      if constexpr (Track)
+        if (!soil_j) VelocityGradient::add(Lw, rj.vol, vij, g.gw);
       if constexpr (Correction) GradientCorrection::add_moment(M, rj.vol, g.xij, g.gw);
       if constexpr (Diffusion)
         if (soil_j) DensityDiffusion::add(diffusion, drho, rhoi, rj.rho, g.fw, rj.vol);
@@ -258,15 +266,15 @@ struct StressPass {
     drho += drho_bodies;
     if constexpr (Xsph) xsph[i] = xsph_eps * xs;
     rho[i] = rhoi + dt * drho;
-    if constexpr (Correction) GradientCorrection::correct(Lw, M);
-    if constexpr (Correction) GradientCorrection::correct(Lb, M);
+    if constexpr (Correction && Track) GradientCorrection::correct(Lw, M);
+    if constexpr (Correction && Track) GradientCorrection::correct(Lb, M);
     if constexpr (Correction) GradientCorrection::correct(L, M);
     PointState<Real> st{stress[i], Real(0), rho0 / rho[i], dx};
     if constexpr (Model::needs_plastic_strain) st.kappa = kappa[i];
     const Stress<Real> L3 = embed3<Real, Dim>(L);
     Model::update(material, st, L3, dt);
     if constexpr (Model::needs_plastic_strain) kappa[i] = st.kappa;
-    if (track)
+    if constexpr (Track)
       work[i] = stress_work(stress[i], st.stress, L3, embed3<Real, Dim>(Lw), embed3<Real, Dim>(Lb), rec[i].vol,
                             rec[i].m / rho[i]);
     stress[i] = st.stress;
