@@ -1,7 +1,11 @@
 // Grid and density sweeps on the host backends, and Serial == Tbb.
+#include <cmath>
+
 #include "backend_suite.hpp"
 #include "sphdem/exec/serial.hpp"
 #if defined(SPHDEM_HAVE_TBB)
+#include <tbb/task_arena.h>
+
 #include "sphdem/exec/tbb.hpp"
 #endif
 #if defined(SPHDEM_HAVE_NANOFLANN)
@@ -63,6 +67,25 @@ TEST_CASE("tbb reductions and scans match serial") {
   std::vector<int> in(n, 1), out;
   exec::Tbb::exclusive_scan(in, out, 0);
   CHECK(out[n - 1] == static_cast<int>(n - 1));
+}
+
+// A restart is compared bit for bit with the run it continues (tests/restart), so a sum must
+// not depend on how the threads happened to split the range.
+TEST_CASE("tbb reduce gives the same bits in every run and with any thread count") {
+  const std::size_t n = 250007;
+  // Terms of mixed sign and size: their sum's last bits depend on the order of addition.
+  const auto term = [](int i) { return std::sin(0.37 * i) * std::exp(1e-5 * (i % 977)) * (1.0 + 1e7 * (i % 5 == 0)); };
+  const auto sum_with = [&](int threads) {
+    tbb::task_arena arena(threads);
+    double s = 0;
+    arena.execute([&] { s = exec::Tbb::reduce(n, 0.0, term, exec::Plus{}); });
+    return s;
+  };
+  const double first = sum_with(2);
+  for (int k = 0; k < 20; ++k) REQUIRE(sum_with(2) == first);
+  CHECK(sum_with(1) == first);
+  CHECK(sum_with(4) == first);
+  CHECK(first == doctest::Approx(exec::Serial::reduce(n, 0.0, term, exec::Plus{})).epsilon(1e-12));
 }
 #endif
 

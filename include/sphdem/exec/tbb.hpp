@@ -34,9 +34,12 @@ struct Tbb : detail::HostMemory {
     });
   }
 
+  /// Deterministic: the range splits down to the grain whatever the threads do and the parts
+  /// join in a fixed order, so a sum has the same bits in every run and with any thread count
+  /// (a restart reproduces the run's energy ledger; parallel_reduce's splits follow stealing).
   template <class T, class F, class Op>
   static T reduce(std::size_t n, T init, F f, Op op) {
-    return tbb::parallel_reduce(
+    return tbb::parallel_deterministic_reduce(
         tbb::blocked_range<std::size_t>(0, n, 1024), init,
         [&](const tbb::blocked_range<std::size_t>& r, T acc) {
           for (std::size_t i = r.begin(); i != r.end(); ++i) acc = op(acc, f(static_cast<int>(i)));
