@@ -367,3 +367,40 @@ TEST_CASE("deposit_front finds the H0/5 front of a wedge independently of dx") {
   auto zero_thickness = [&] { return soil::deposit_front<double, 2>(none, 0.01, 0.0, 0.01); };
   CHECK_THROWS_AS(zero_thickness(), std::invalid_argument);
 }
+
+namespace {
+/// Positions, velocities, densities and stresses after `steps` steps with the energy budget
+/// off and on must be the same bits: the budget's sweeps (Track) only add to its own arrays.
+template <class S>
+void check_budget_reads_only(bool consistent_walls) {
+  auto run = [&](bool energy) {
+    auto p = sand_params<S>(0.01);
+    p.consistent_walls = consistent_walls;
+    S s(p);
+    soil::build_column(s, tiny_column(0.01));
+    soil::set_geostatic_stress(s, [](const auto&) { return 0.05; }, soil::k0_elastic(0.3));
+    if (energy) s.enable_energy();
+    for (int k = 0; k < 80; ++k) s.step(s.stable_dt());
+    return s;
+  };
+  const S off = run(false);
+  const S on = run(true);
+  REQUIRE(off.size() == on.size());
+  int differ = 0;
+  for (Index i = 0; i < off.size(); ++i)
+    differ += !(off.x()[i] == on.x()[i] && off.v()[i] == on.v()[i] && off.rho()[i] == on.rho()[i] &&
+                off.stress()[i] == on.stress()[i]);
+  CHECK(differ == 0);
+  // And the budget did run: the soil fell, so gravity worked.
+  CHECK(on.energy_channels().gravity_work > 0);
+}
+}  // namespace
+
+TEST_CASE("the energy budget leaves the step's bits alone (momentum and stress sweeps, both wall kinds)") {
+  using Plain = Solver2<exec::Serial>;
+  using Art = Solver2<exec::Serial, soil::DruckerPrager<>, soil::option::ArtificialStress, soil::option::Xsph>;
+  check_budget_reads_only<Plain>(false);
+  check_budget_reads_only<Plain>(true);
+  check_budget_reads_only<Art>(false);
+  check_budget_reads_only<Art>(true);
+}
