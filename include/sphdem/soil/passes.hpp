@@ -145,7 +145,10 @@ struct MomentumPass {
       const bool adjoint = wall_j && tw != nullptr;
       Tensor T = adjoint ? Tensor(Tensor::Zero()) : StressMomentum::pair_tensor(p);
       const Real mu = MonaghanViscosity::mu(visc, p.vx, g.r2);
-      MonaghanViscosity::add_to_pair_tensor(visc, p.vx, mu, ri.rho, rj.rho, T);
+      // Pi_ij once, for the tensor and (Track) the viscous split: the same bits as add_to_pair_tensor.
+      const bool approaching = p.vx < Real(0);
+      const Real pi = approaching ? MonaghanViscosity::pi(visc, p.vx, mu, ri.rho, rj.rho) : Real(0);
+      if (approaching) T.diagonal().array() -= pi;
       const Real amu = mu < Real(0) ? -mu : mu;
       mmax = amu > mmax ? amu : mmax;
       if constexpr (ArtStress) ArtificialStress::add_to_pair_tensor(art_params, art[i], art[g.j], g.w, T);
@@ -156,10 +159,7 @@ struct MomentumPass {
       if constexpr (Track) {
         // The viscous tensor is -Pi_ij on the diagonal: m_j (-Pi_ij) grad W, the same bits as
         // m_j (T_visc grad W) without the tensor.
-        if (p.vx < Real(0)) {
-          const Real pi = MonaghanViscosity::rho_pi(visc, p.vx, mu) / (Real(0.5) * (ri.rho + rj.rho));
-          av.noalias() -= rj.m * (pi * g.gw);
-        }
+        if (approaching) av.noalias() -= rj.m * (pi * g.gw);
         if constexpr (ArtStress) {
           Tensor Ta = Tensor::Zero();
           ArtificialStress::add_to_pair_tensor(art_params, art[i], art[g.j], g.w, Ta);

@@ -34,11 +34,17 @@ struct MonaghanViscosity {
     return -p.alpha * p.c * mu + p.beta * mu * mu;
   }
 
-  /// Pi_ij with rho_ij = (rho_i + rho_j) / 2, taken off the pair stress tensor's diagonal.
+  /// Pi_ij with rho_ij = (rho_i + rho_j) / 2 (zero for separating pairs).
+  template <class Real>
+  SPHDEM_INLINE static Real pi(const Params<Real>& p, Real vx, Real mu, Real rho_i, Real rho_j) {
+    return rho_pi(p, vx, mu) / (Real(0.5) * (rho_i + rho_j));
+  }
+
+  /// Pi_ij taken off the pair stress tensor's diagonal.
   template <class Real, int Dim>
   SPHDEM_INLINE static void add_to_pair_tensor(const Params<Real>& p, Real vx, Real mu, Real rho_i, Real rho_j,
                                                Mat<Real, Dim>& T) {
-    if (vx < Real(0)) T.diagonal().array() -= rho_pi(p, vx, mu) / (Real(0.5) * (rho_i + rho_j));
+    if (vx < Real(0)) T.diagonal().array() -= pi(p, vx, mu, rho_i, rho_j);
   }
 
   /// Rate of kinetic energy the pair's viscous forces remove, >= 0 [W]:
