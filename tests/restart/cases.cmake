@@ -19,8 +19,10 @@ endfunction()
 
 sphdem_restart_test(NAME column_collapse DRIVER column_collapse MAX_DELAY 1
   OPTS --file time_series.csv --file profile.csv --file soil.pvd --file soil_0002.vtu
-  ARGS --set resolution.dx=0.01 --set time.end=0.05 --set time.frames=2 --set numerics.threads=2
-       --set numerics.cfl=0.2)  # the step the kill delays were chosen for
+  # 0.3 s: a time loop of about 1.3 s here; at 0.05 s it lasted 0.27 s, so once the step got
+  # faster the kill (after the first checkpoint at 0.2 s) mostly came after the end.
+  ARGS --set resolution.dx=0.01 --set time.end=0.3 --set time.frames=2 --set numerics.threads=2
+       --set numerics.cfl=0.2)
 
 sphdem_restart_test(NAME rock_impact DRIVER rock_impact MAX_DELAY 2
   OPTS --file impact_force.csv --file soil.pvd --file bodies.pvd --file dem_particles.pvd --file soil_0002.vtu
