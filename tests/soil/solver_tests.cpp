@@ -45,9 +45,10 @@ soil::ColumnGeometry<double> tiny_column(double dx) {
 }
 
 template <class S>
-S small_collapse(int steps, double dx = 0.01, double wall_repulsion = 1) {
+S small_collapse(int steps, double dx = 0.01, double wall_repulsion = 1, bool consistent_walls = false) {
   auto p = sand_params<S>(dx);
   p.wall_repulsion = wall_repulsion;
+  p.consistent_walls = consistent_walls;
   S s(p);
   soil::build_column(s, tiny_column(dx));
   soil::set_geostatic_stress(s, [](const auto&) { return 0.05; }, soil::k0_elastic(0.3));
@@ -374,11 +375,7 @@ namespace {
 template <class S>
 void check_budget_reads_only(bool consistent_walls) {
   auto run = [&](bool energy) {
-    auto p = sand_params<S>(0.01);
-    p.consistent_walls = consistent_walls;
-    S s(p);
-    soil::build_column(s, tiny_column(0.01));
-    soil::set_geostatic_stress(s, [](const auto&) { return 0.05; }, soil::k0_elastic(0.3));
+    S s = small_collapse<S>(0, 0.01, 1, consistent_walls);
     if (energy) s.enable_energy();
     for (int k = 0; k < 80; ++k) s.step(s.stable_dt());
     return s;

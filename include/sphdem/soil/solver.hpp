@@ -304,15 +304,21 @@ class SoilSolver {
     timer.enter(Stage::momentum);
     using Visc = sph::terms::MonaghanViscosity;
     const Real r0 = params_.wall_repulsion_range * params_.dx;
-    const auto momentum = [&](auto track) {
+    with_budget([&](auto track) {
       sweep(detail::MomentumPass<Real, Dim, has_artificial_stress, decltype(track)::value, Options...>{
           Exec::ptr(pt_.x), Exec::ptr(pt_.rec), Exec::ptr(pt_.kind), pR, Exec::ptr(pt_.accel), Exec::ptr(pt_.mu_max),
           g, Visc::make(params_.visc_alpha, params_.visc_beta, c_, h_),
           {params_.art_stress_eps, params_.art_stress_n, Real(1) / Kernel::value(params_.dx, h_)},
           {params_.wall_repulsion, r0 * r0, c_}, energy_.split(), tw});
-    };
-    if (energy_.on()) momentum(std::true_type{});
-    else momentum(std::false_type{});
+    });
+  }
+
+  /// `run(track)` with track = std::true_type while the energy budget is on, else
+  /// std::false_type: the sweeps' Track, chosen once per sweep.
+  template <class Run>
+  void with_budget(Run&& run) {
+    if (energy_.on()) run(std::true_type{});
+    else run(std::false_type{});
   }
 
   Point gravity() const {
@@ -357,16 +363,14 @@ class SoilSolver {
   /// Velocity gradient and continuity at the new state; constitutive update; XSPH for the next drift.
   template <class GradientTerm>
   void update_stress(Real dt, const GradientTerm& term) {
-    const auto stress = [&](auto track) {
+    with_budget([&](auto track) {
       using Pass = detail::StressPass<Constitutive, Real, Dim, GradientTerm, has_xsph, has_density_diffusion,
                                       has_gradient_correction, decltype(track)::value>;
       sweep(Pass{Exec::ptr(pt_.x), Exec::ptr(pt_.v), Exec::ptr(pt_.vg), Exec::ptr(pt_.rec), Exec::ptr(pt_.kind),
                  Exec::ptr(pt_.rho), Exec::ptr(pt_.stress), pt_.kappa_ptr(), pt_.xsph_ptr(), params_.material, term,
                  {Real(2) * params_.diffusion_delta * h_ * c_}, params_.xsph_eps, params_.dx, params_.density, dt,
                  energy_.work()});
-    };
-    if (energy_.on()) stress(std::true_type{});
-    else stress(std::false_type{});
+    });
   }
 
   /// True once any particle has moved half the skin since the last neighbor build.
