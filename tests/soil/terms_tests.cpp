@@ -28,7 +28,7 @@ struct Particle {
 P2 viscous_accel(const Particle& pa, const Particle& pb, const MonaghanViscosity::Params<double>& vp, double h) {
   const Record<double, 2>&a = pa.r, &b = pb.r;
   const P2 xab = pa.x - pb.x;
-  const auto g = neighbor::detail::pair_geometry<K, double, 2>(1, xab, xab.squaredNorm(), h);
+  const auto g = neighbor::detail::pair_geometry<true>(1, xab, xab.squaredNorm(), kernel::At<K, double>(h));
   const MomentumPair<double, 2> p{a, b, g, (a.v - b.v).dot(xab)};
   Mat<double, 2> T = StressMomentum::pair_tensor(p);
   MonaghanViscosity::add_to_pair_tensor(vp, p.vx, MonaghanViscosity::mu(vp, p.vx, g.r2), a.rho, b.rho, T);
@@ -59,7 +59,7 @@ TEST_CASE("Monaghan viscosity: the reported dissipation rate is the power its pa
   CHECK((fa + fb).norm() <= 1e-15 * fa.norm());  // opposite pair forces
   const double power = fa.dot(a.v) + fb.dot(b.v);  // rate of kinetic energy
   const P2 xab = pa.x - pb.x;
-  const auto g = neighbor::detail::pair_geometry<K, double, 2>(1, xab, xab.squaredNorm(), h);
+  const auto g = neighbor::detail::pair_geometry<true>(1, xab, xab.squaredNorm(), kernel::At<K, double>(h));
   const double D = MonaghanViscosity::dissipation_rate(vp, a.m, b.m, a.rho, b.rho, P2(a.v - b.v), xab, g.r2, g.gw);
   CHECK(D > 0);
   CHECK(D == doctest::Approx(-power).epsilon(1e-12));

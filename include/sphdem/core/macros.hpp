@@ -15,5 +15,15 @@
 
 #define SPHDEM_INLINE SPHDEM_HOST_DEVICE inline
 
+/// For the small per-particle tensor functions of the stress update: g++ leaves them out of line
+/// in the large fused sweeps (perf: 5 % of the 2D soil step in calls), so they are forced in.
+#if defined(__CUDACC__)
+#define SPHDEM_FORCE_INLINE __forceinline__ __host__ __device__
+#elif defined(__GNUC__)
+#define SPHDEM_FORCE_INLINE inline __attribute__((always_inline))
+#else
+#define SPHDEM_FORCE_INLINE inline
+#endif
+
 /// A lambda that may run on the device: capture by value, host and device.
 #define SPHDEM_LAMBDA [=] SPHDEM_HOST_DEVICE

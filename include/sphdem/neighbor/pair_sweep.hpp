@@ -4,13 +4,16 @@
 ///
 /// A pass is a small functor `pass(i, pairs)` run for every particle i on a backend; it asks
 /// `pairs.for_each(i, x_i, f)` for its neighbors and gets each pair inside the support as a
-/// PairGeometry (x_ij, r, W, grad_i W). Sources: a neighbor list (NeighborListView) or a cell
+/// PairGeometry (x_ij, r, W, grad_i W); `pairs.template for_each<false>` leaves W out for a
+/// pass that reads only grad W. Sources: a neighbor list (NeighborListView) or a cell
 /// grid (GridPairs). The physics lives in the terms (sph/terms/), never in the loop.
 #include <cmath>
+#include <limits>
 #include <type_traits>
 
 #include "sphdem/core/macros.hpp"
 #include "sphdem/core/types.hpp"
+#include "sphdem/kernel/kernels.hpp"
 #include "sphdem/neighbor/cell_grid.hpp"
 
 namespace sphdem::neighbor {
@@ -27,16 +30,18 @@ struct PairGeometry {
 };
 
 namespace detail {
-/// The pair geometry of x_ij with r2 = |x_ij|^2 < support^2 (unused parts are dead code).
-template <class Kernel, class Real, int Dim>
-SPHDEM_INLINE PairGeometry<Real, Dim> pair_geometry(Index j, const Vec<Real, Dim>& xij, Real r2, Real h) {
+/// The pair geometry of x_ij with r2 = |x_ij|^2 < support^2. Without `WithValue` W is left
+/// NaN, so a term that reads it anyway shows at once: g++ does not drop W's arithmetic from a
+/// sweep that never reads it (callgrind: 12 % of the 2D soil step's instructions).
+template <bool WithValue, class KernelAt, class Real, int Dim>
+SPHDEM_INLINE PairGeometry<Real, Dim> pair_geometry(Index j, const Vec<Real, Dim>& xij, Real r2, const KernelAt& k) {
   PairGeometry<Real, Dim> p;
   p.j = j;
   p.xij = xij;
   p.r2 = r2;
   p.r = std::sqrt(r2);
-  p.w = Kernel::value(p.r, h);
-  p.fw = Kernel::grad_factor(p.r, h);
+  p.w = WithValue ? k.value(p.r) : std::numeric_limits<Real>::quiet_NaN();
+  p.fw = k.grad_factor(p.r);
   p.gw = xij * p.fw;
   return p;
 }
@@ -55,16 +60,19 @@ struct ListPairs {
   const Vec<Real, Dim>* x = nullptr;  ///< positions of the neighbors
   Real h = 0, support2 = 0;
 
-  template <class F>
+  /// `WithValue = false`: the pairs carry grad W only (W is NaN; kernel_value gives it).
+  template <bool WithValue = true, class F>
   SPHDEM_INLINE void for_each(Index i, const Vec<Real, Dim>& xi, F&& f) const {
+    const kernel::At<Kernel, Real> kh(h);
     for (Index k = list.offset[i]; k < list.offset[i + 1]; ++k) {
       const Index j = list.index[k];
       const Vec<Real, Dim> xij = xi - x[j];
       const Real r2 = xij.squaredNorm();
       if (r2 >= support2) continue;
-      f(detail::pair_geometry<Kernel, Real, Dim>(j, xij, r2, h));
+      f(detail::pair_geometry<WithValue>(j, xij, r2, kh));
     }
   }
+  SPHDEM_INLINE Real kernel_value(Real r) const { return Kernel::value(r, h); }
 };
 
 /// Pairs from a cell grid of another particle set (e.g. DEM particles around a soil particle).
@@ -78,16 +86,18 @@ struct GridPairs {
   Skip skip{};
   bool skip_coincident = true;
 
-  template <class F>
+  template <bool WithValue = true, class F>
   SPHDEM_INLINE void for_each(Index, const Vec<Real, Dim>& xi, F&& f) const {
+    const kernel::At<Kernel, Real> kh(h);
     grid.for_each_candidate(xi, [&](Index j) {
       if (skip(j)) return;
       const Vec<Real, Dim> xij = xi - x[j];
       const Real r2 = xij.squaredNorm();
       if (r2 >= support2 || (skip_coincident && r2 == Real(0))) return;
-      f(detail::pair_geometry<Kernel, Real, Dim>(j, xij, r2, h));
+      f(detail::pair_geometry<WithValue>(j, xij, r2, kh));
     });
   }
+  SPHDEM_INLINE Real kernel_value(Real r) const { return Kernel::value(r, h); }
 };
 
 /// Runs `pass(i, pairs)` for every particle on backend Exec, in cell order when `order` (a

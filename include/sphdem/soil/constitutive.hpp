@@ -35,7 +35,7 @@ SPHDEM_INLINE auto shear_modulus(const P& p) { return p.young / (2 * (1 + p.pois
 /// sigma + dt (W sigma - sigma W + 2 G D + (K - 2G/3) tr(D) I), D and W the symmetric and
 /// skew parts of the velocity gradient L (3x3; zeros out of plane in 2D).
 template <class Real>
-SPHDEM_INLINE Stress<Real> jaumann_elastic_trial(Real K, Real G, const Stress<Real>& s, const Stress<Real>& L,
+SPHDEM_FORCE_INLINE Stress<Real> jaumann_elastic_trial(Real K, Real G, const Stress<Real>& s, const Stress<Real>& L,
                                                  Real dt) {
   const Stress<Real> D = Real(0.5) * (L + L.transpose());
   const Stress<Real> W = Real(0.5) * (L - L.transpose());
@@ -50,7 +50,7 @@ SPHDEM_INLINE Stress<Real> jaumann_elastic_trial(Real K, Real G, const Stress<Re
 /// Stored elastic energy per unit volume of an isotropic linear elastic stress state:
 /// w = I1^2 / (18 K) + J2 / (2 G) (docs/theory/energy.md). For `elastic_energy` of a model.
 template <class Real>
-SPHDEM_INLINE Real isotropic_elastic_energy(Real K, Real G, const Stress<Real>& s) {
+SPHDEM_FORCE_INLINE Real isotropic_elastic_energy(Real K, Real G, const Stress<Real>& s) {
   const Real I1 = first_invariant(s);
   return I1 * I1 / (Real(18) * K) + second_invariant_dev(s) / (Real(2) * G);
 }

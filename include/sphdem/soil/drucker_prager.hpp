@@ -13,6 +13,15 @@
 
 namespace sphdem::soil {
 
+/// alpha and k_c of one (c, phi) with one tan and one sqrt (the same bits as dp_alpha, dp_kc).
+template <class Real>
+SPHDEM_INLINE void dp_cone(Real c, Real phi, Real& a, Real& kc) {
+  const Real t = std::tan(phi);
+  const Real root = std::sqrt(Real(9) + Real(12) * t * t);
+  a = t / root;
+  kc = Real(3) * c / root;
+}
+
 /// Plane-strain matching constant alpha = tan(phi) / sqrt(9 + 12 tan^2 phi), phi in radians.
 template <class Real>
 SPHDEM_INLINE Real dp_alpha(Real phi) {
@@ -107,7 +116,7 @@ struct DruckerPrager : IsotropicElastic {
 
   /// Jaumann elastic predictor, then the return of return_map.
   template <class Real>
-  SPHDEM_INLINE static void update(const Params<Real>& p, PointState<Real>& st, const Stress<Real>& L, Real dt) {
+  SPHDEM_FORCE_INLINE static void update(const Params<Real>& p, PointState<Real>& st, const Stress<Real>& L, Real dt) {
     st.stress = jaumann_elastic_trial<Real>(bulk_modulus(p), shear_modulus(p), st.stress, L, dt);
     return_map(p, st.stress, st.kappa, st.dx, st.volume_ratio);
   }
@@ -115,16 +124,19 @@ struct DruckerPrager : IsotropicElastic {
   /// `volume_ratio` = V / V0 = rho0 / rho of the particle (the solver passes it): at or beyond
   /// 1 + max_dilation the flow is isochoric (psi = 0).
   template <class Real>
-  SPHDEM_INLINE static void return_map(const Params<Real>& p, Stress<Real>& sig, Real& kappa, Real dx,
+  SPHDEM_FORCE_INLINE static void return_map(const Params<Real>& p, Stress<Real>& sig, Real& kappa, Real dx,
                                        Real volume_ratio = Real(1)) {
     const Real K = bulk_modulus(p);
     const Real G = shear_modulus(p);
     const Real sqrt3 = Real(1.7320508075688772);
     Real c, dc, phi, dphi;
     Softening::strength(p.softening, p.cohesion, p.friction_deg * deg<Real>(), kappa, dx, c, dc, phi, dphi);
-    Real a = dp_alpha(phi);
-    Real kc = dp_kc(c, phi);
-    const Real apsi = volume_ratio - Real(1) < p.max_dilation ? dp_alpha(p.dilatancy_deg * deg<Real>()) : Real(0);
+    Real a, kc;
+    dp_cone(c, phi, a, kc);
+    // psi = 0 (the default) gives alpha_psi = 0 without its tan.
+    const Real apsi = p.dilatancy_deg > Real(0) && volume_ratio - Real(1) < p.max_dilation
+                          ? dp_alpha(p.dilatancy_deg * deg<Real>())
+                          : Real(0);
     Real I1 = first_invariant(sig);
     Stress<Real> s = deviator(sig);
     const Real q = std::sqrt(Real(0.5) * s.cwiseProduct(s).sum());
@@ -170,8 +182,7 @@ struct DruckerPrager : IsotropicElastic {
     }
     kappa += dl / sqrt3;
     Softening::strength(p.softening, p.cohesion, p.friction_deg * deg<Real>(), kappa, dx, c, dc, phi, dphi);
-    a = dp_alpha(phi);
-    kc = dp_kc(c, phi);
+    dp_cone(c, phi, a, kc);
     return dl;
   }
 

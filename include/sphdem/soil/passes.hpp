@@ -137,12 +137,17 @@ struct MomentumPass {
     Real mmax = 0;
     // The budget's copies: recomputed beside acc so acc's arithmetic is unchanged.
     Point av = Point::Zero(), ar = Point::Zero(), aa = Point::Zero(), ao = Point::Zero(), aw = Point::Zero();
-    pairs.for_each(i, x[i], [&](const auto& g) {
-      const Record<Real, Dim>& rj = rec[g.j];
-      const MomentumPair<Real, Dim> p{ri, rj, g, (ri.v - rj.v).dot(g.xij)};
+    // W only where a term reads it; WallStress's wall pairs get it on their own (few pairs).
+    constexpr bool with_w = ArtStress || sizeof...(Options) > 0;
+    pairs.template for_each<with_w>(i, x[i], [&](const auto& g0) {
+      const Record<Real, Dim>& rj = rec[g0.j];
       const bool wall_j = rj.kind != kSoil;
       // Consistent walls: their stress enters through WallStress, not the pair tensor.
       const bool adjoint = wall_j && tw != nullptr;
+      auto g = g0;
+      if constexpr (!with_w)
+        if (adjoint) g.w = pairs.kernel_value(g.r);
+      const MomentumPair<Real, Dim> p{ri, rj, g, (ri.v - rj.v).dot(g.xij)};
       Tensor T = adjoint ? Tensor(Tensor::Zero()) : StressMomentum::pair_tensor(p);
       const Real mu = MonaghanViscosity::mu(visc, p.vx, g.r2);
       // Pi_ij once, for the tensor and (Track) the viscous split: the same bits as add_to_pair_tensor.
@@ -242,7 +247,7 @@ struct StressPass {
     Tensor Lw = Tensor::Zero();  // the wall pairs' part of L (energy budget)
     Real drho = 0;
     Point xs = Point::Zero();
-    pairs.for_each(i, xi, [&](const auto& g) {
+    pairs.template for_each<Xsph>(i, xi, [&](const auto& g) {
       const Record<Real, Dim>& rj = rec[g.j];
       const bool soil_j = rj.kind == kSoil;
       const Point vij = vi - vg[g.j];  // soil: v; walls: the ghost velocity

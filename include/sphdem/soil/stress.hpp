@@ -36,7 +36,7 @@ SPHDEM_INLINE Stress<Real> deviator(const Stress<Real>& s) {
 
 /// Second invariant of the deviator, J2 = s:s / 2.
 template <class Real>
-SPHDEM_INLINE Real second_invariant_dev(const Stress<Real>& s) {
+SPHDEM_FORCE_INLINE Real second_invariant_dev(const Stress<Real>& s) {
   const Stress<Real> d = deviator(s);
   return Real(0.5) * d.cwiseProduct(d).sum();
 }
