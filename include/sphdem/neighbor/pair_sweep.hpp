@@ -64,11 +64,16 @@ struct ListPairs {
   template <bool WithValue = true, class F>
   SPHDEM_INLINE void for_each(Index i, const Vec<Real, Dim>& xi, F&& f) const {
     const kernel::At<Kernel, Real> kh(h);
-    for (Index k = list.offset[i]; k < list.offset[i + 1]; ++k) {
-      const Index j = list.index[k];
-      const Vec<Real, Dim> xij = xi - x[j];
+    // Locals, not members: f writes through pointers, so members would be reloaded per entry.
+    const Index* const index = list.index;
+    const Vec<Real, Dim>* const xs = x;
+    const Real cut2 = support2;
+    const Index end = list.offset[i + 1];
+    for (Index k = list.offset[i]; k < end; ++k) {
+      const Index j = index[k];
+      const Vec<Real, Dim> xij = xi - xs[j];
       const Real r2 = xij.squaredNorm();
-      if (r2 >= support2) continue;
+      if (r2 >= cut2) continue;
       f(detail::pair_geometry<WithValue>(j, xij, r2, kh));
     }
   }
