@@ -22,7 +22,8 @@ import statistics
 import sys
 
 FIELDS = ["content", "seed", "rocks", "peak_impact_load_n", "peak_impact_load_time_s", "impact_load_last1s_n",
-          "runout_m", "house_displacement_m", "peak_impact_load_soil_n", "peak_impact_load_rock_n", "source"]
+          "runout_m", "house_displacement_m", "peak_impact_load_soil_n", "peak_impact_load_rock_n", "dx", "time_end",
+          "source"]
 
 
 def quantile(v, q):
@@ -61,7 +62,8 @@ def read_runs(folder):
         c = round(s["rock_content_target"], 4)
         seed = int(s["inputs"].get("rocks.seed", 1))
         row = {k: s.get(k) for k in FIELDS}
-        row.update(content=c, seed=seed, source=os.path.dirname(f))
+        row.update(content=c, seed=seed, source=os.path.dirname(f), dx=s["inputs"]["resolution.dx"],
+                   time_end=s["inputs"]["time.end"])
         rows[(c, seed)] = row
     return rows
 
@@ -108,6 +110,13 @@ def main():
         rows.update(read_runs(folder))
     if not rows:
         sys.exit("no runs found")
+    # One study: runs of another resolution or length do not mix in silently.
+    for key in ("dx", "time_end"):
+        seen = {}
+        for r in rows.values():
+            seen.setdefault(r.get(key), []).append(r["source"] + " c%.2f s%d" % (r["content"], r["seed"]))
+        if len(seen) > 1:
+            sys.exit("runs differ in %s: %s" % (key, "; ".join("%s: %s" % (v, ", ".join(w[:3])) for v, w in seen.items())))
     os.makedirs(a.out, exist_ok=True)
     with open(os.path.join(a.out, "peaks.csv"), "w", newline="") as f:
         w = csv.DictWriter(f, FIELDS)
