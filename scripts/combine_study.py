@@ -175,7 +175,7 @@ def main():
     for i, d in enumerate(data, start=1):
         ax.scatter([i] * len(d), d, s=10, color="k", alpha=0.5, zorder=3)
     ax.set_xticks(range(1, len(keys) + 1))
-    ax.set_xticklabels(["%.0f %%\n(%d runs)" % (100 * float(k), stats[k]["runs"]) for k in keys])
+    ax.set_xticklabels(["%.0f %%\n(%d run%s)" % (100 * float(k), stats[k]["runs"], "" if stats[k]["runs"] == 1 else "s") for k in keys])
     ax.set_xlabel("rock content")
     ax.set_ylabel("peak load on the house [kN]")
     ax.set_title("Peak load per content (box: quartiles, red diamond: mean)")
