@@ -13,7 +13,9 @@
 
 namespace sphdem::soil {
 
-/// alpha and k_c of one (c, phi) with one tan and one sqrt (the same bits as dp_alpha, dp_kc).
+/// The Drucker-Prager cone matched to Mohr-Coulomb in plane strain, phi in radians:
+/// alpha = tan(phi) / sqrt(9 + 12 tan^2 phi), k_c = 3 c / sqrt(9 + 12 tan^2 phi), both from one
+/// tan and one sqrt.
 template <class Real>
 SPHDEM_INLINE void dp_cone(Real c, Real phi, Real& a, Real& kc) {
   const Real t = std::tan(phi);
@@ -22,17 +24,19 @@ SPHDEM_INLINE void dp_cone(Real c, Real phi, Real& a, Real& kc) {
   kc = Real(3) * c / root;
 }
 
-/// Plane-strain matching constant alpha = tan(phi) / sqrt(9 + 12 tan^2 phi), phi in radians.
+/// alpha of dp_cone alone.
 template <class Real>
 SPHDEM_INLINE Real dp_alpha(Real phi) {
-  const Real t = std::tan(phi);
-  return t / std::sqrt(Real(9) + Real(12) * t * t);
+  Real a, kc;
+  dp_cone(Real(0), phi, a, kc);
+  return a;
 }
-/// k_c = 3 c / sqrt(9 + 12 tan^2 phi).
+/// k_c of dp_cone alone.
 template <class Real>
 SPHDEM_INLINE Real dp_kc(Real c, Real phi) {
-  const Real t = std::tan(phi);
-  return Real(3) * c / std::sqrt(Real(9) + Real(12) * t * t);
+  Real a, kc;
+  dp_cone(c, phi, a, kc);
+  return kc;
 }
 
 /// \brief The end of Bui et al. 2008's return, reusable by any model with a Drucker-Prager
@@ -109,9 +113,10 @@ struct DruckerPrager : IsotropicElastic {
   /// f(sigma, kappa) = alpha I1 + sqrt(J2) - k_c.
   template <class Real>
   SPHDEM_INLINE static Real yield_function(const Params<Real>& p, const Stress<Real>& s, Real kappa, Real dx) {
-    Real c, phi;
+    Real c, phi, a, kc;
     strength(p, kappa, dx, c, phi);
-    return dp_alpha(phi) * first_invariant(s) + std::sqrt(second_invariant_dev(s)) - dp_kc(c, phi);
+    dp_cone(c, phi, a, kc);
+    return a * first_invariant(s) + std::sqrt(second_invariant_dev(s)) - kc;
   }
 
   /// Jaumann elastic predictor, then the return of return_map.
