@@ -20,6 +20,6 @@ find_program(SPHDEM_DEBIAN_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
 if(SPHDEM_DEBIAN_PYTHON)
   set(_combine "${SPHDEM_DEBIAN_PYTHON} ${PROJECT_SOURCE_DIR}/scripts/combine_study.py --prior ${CMAKE_CURRENT_SOURCE_DIR}/paper_resolution_21_runs.csv --out ${CMAKE_CURRENT_BINARY_DIR}/combine_21")
   add_test(NAME combine_study_21_runs
-    COMMAND bash -c "set -o pipefail; ${_combine} 2>/dev/null | tee /dev/stderr | grep -F '| 5 % | 7 | 426; 427 kN [413-443] | 418-432 kN | 11 kN' && ${_combine} 2>/dev/null | grep -F '| 10 % | 7 | 432; 428 kN [414-473] | 422-432 kN | 19 kN' && ${_combine} 2>/dev/null | grep -F '| 15 % | 6 | 436; 436 kN [404-477] | 425-439 kN | 24 kN'")
+    COMMAND bash -c "table=$(${_combine} 2>/dev/null) && echo \"$table\" && grep -qF '| 5 % | 7 | 426; 427 kN [413-443] | 418-432 kN | 11 kN' <<< \"$table\" && grep -qF '| 10 % | 7 | 432; 428 kN [414-473] | 422-432 kN | 19 kN' <<< \"$table\" && grep -qF '| 15 % | 6 | 436; 436 kN [404-477] | 425-439 kN | 24 kN' <<< \"$table\"")
   set_tests_properties(combine_study_21_runs PROPERTIES LABELS smoke)
 endif()
