@@ -280,27 +280,30 @@ struct StressPass {
     Model::update(material, st, L3, dt);
     if constexpr (Model::needs_plastic_strain) kappa[i] = st.kappa;
     if constexpr (Track)
-      work[i] = stress_work(stress[i], st.stress, L3, embed3<Real, Dim>(Lw), embed3<Real, Dim>(Lb), rec[i].vol,
-                            rec[i].m / rho[i]);
+      work[i] = stress_work(stress[i], st.stress, L, Lw, Lb, rec[i].vol, rec[i].m / rho[i]);
     stress[i] = st.stress;
   }
 
   /// Stress power over the step with the mid-step stress and volume (exact for the elastic
   /// part of a Hooke update, docs/theory/energy.md) and its part not stored elastically.
-  SPHDEM_INLINE StressWork<Real> stress_work(const Stress<Real>& s0, const Stress<Real>& s1, const Stress<Real>& L3,
-                                             const Stress<Real>& Lw, const Stress<Real>& Lb, Real vol0,
-                                             Real vol1) const {
-    const Stress<Real> D = Real(0.5) * (L3 + L3.transpose());
-    const Stress<Real> Dw = Real(0.5) * (Lw + Lw.transpose());
-    const Stress<Real> Db = Real(0.5) * (Lb + Lb.transpose());
-    const Real p = Real(0.25) * (vol0 + vol1) * (s0 + s1).cwiseProduct(D).sum() * dt;
+  /// The rates are in-plane (zero out of plane in 2D), so only the stress's Dim x Dim block
+  /// works: summing that block alone is a third of the 3x3 sums in 2D.
+  SPHDEM_INLINE StressWork<Real> stress_work(const Stress<Real>& s0, const Stress<Real>& s1, const Tensor& L,
+                                             const Tensor& Lw, const Tensor& Lb, Real vol0, Real vol1) const {
+    const Tensor s_sum = (s0 + s1).template topLeftCorner<Dim, Dim>();
+    const Real scale = Real(0.25) * (vol0 + vol1);
+    const auto power = [&](const Tensor& A) {
+      const Tensor D = Real(0.5) * (A + A.transpose());
+      return scale * s_sum.cwiseProduct(D).sum() * dt;
+    };
+    const Real p = power(L);
     const Real e0 = vol0 * elastic_energy_density<Model, Real>(material, s0);
     const Real e1 = vol1 * elastic_energy_density<Model, Real>(material, s1);
     StressWork<Real> w;
     w.stress = p;
     w.plastic = p - (e1 - e0);
-    w.stress_walls = Real(0.25) * (vol0 + vol1) * (s0 + s1).cwiseProduct(Dw).sum() * dt;
-    w.stress_bodies = Real(0.25) * (vol0 + vol1) * (s0 + s1).cwiseProduct(Db).sum() * dt;
+    w.stress_walls = power(Lw);
+    w.stress_bodies = power(Lb);
     return w;
   }
 };
