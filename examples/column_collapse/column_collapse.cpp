@@ -16,6 +16,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -71,6 +72,7 @@ gradient_correction = false   # option::GradientCorrection (2D, wendland_c2, dou
 scalar = "double"   # double | float
 threads = 0         # 0: all
 skin = 0.2          # neighbour-list skin, fraction of the support radius, in [0, 1]; lists are rebuilt once a particle moved skin/2
+energy_budget = true  # energy.csv and summary "energy" (docs/theory/energy.md); false: neither, and a faster step (docs/performance.md)
 [reference]
 experiment = "none"       # none | bui2008_a05 (data/validation/<name>_final_surface.csv, _failure_line.csv)
 move_threshold = 0.0015   # undeformed region: accumulated displacement below this [m]
@@ -92,6 +94,7 @@ struct Inputs {
   double t_end = 1.0;
   int frames = 20;
   double cfl = 0.6, visc_alpha = 0.1, skin = 0.2;
+  bool energy_budget = true;
   double wall_repulsion = 1.0, wall_repulsion_range = 0.75;
   std::string scalar = "double";
   std::string material_name, experiment = "none";
@@ -258,7 +261,7 @@ std::vector<double> series_row(S& s, const Inputs& in, const Points& x0) {
 /// returns its wall time.
 template <class S, class F, class Points>
 double time_loop(S& s, const Inputs& in, F& frames, sphdem::io::CsvWriter& csv, const Points& x0,
-                 sphdem::io::RunCheckpoint& ck, energy_report::Watch<S>& energy) {
+                 sphdem::io::RunCheckpoint& ck, energy_report::Watch<S>* energy) {
   constexpr int Dim = S::dim;
   sphdem::io::Progress progress(in.t_end, "column_collapse");
   const double frame_dt = in.t_end / std::max(1, in.frames);
@@ -268,14 +271,14 @@ double time_loop(S& s, const Inputs& in, F& frames, sphdem::io::CsvWriter& csv, 
     frames.checkpoint(ar);
     ar.value("loop.next_frame", next_frame);
     ar.value("loop.next_row", next_row);
-    energy.probe().checkpoint(ar);
+    if (energy) energy->probe().checkpoint(ar);
   };
   if (ck.restarting()) ck.restore(state);
   else frames.write();
   const auto t_wall0 = std::chrono::steady_clock::now();
   while (double(s.time()) < in.t_end * (1 - 1e-9)) {
     s.step(s.stable_dt());
-    energy.sample();
+    if (energy) energy->sample();
     if (double(s.time()) >= next_row) {
       csv.row(series_row<S, Dim>(s, in, x0));
       next_row += in.t_end / 200;
@@ -427,11 +430,15 @@ int simulate(const Inputs& in, sphdem::io::Scene& scene, std::chrono::steady_clo
   const auto csv = ck.csv("time_series", scene.path("time_series.csv"),
                           {"t", "runout_m", "height_m", "kinetic_J", "vmax_m_s", "dt_s", "failure_angle_deg",
                            "failure_foot_m"});
-  energy_report::Watch<S> energy(s, scene.path("energy.csv"), in.t_end);
-  const double run_s = time_loop(s, in, frames, *csv, x0, ck, energy);
+  // The budget's sweeps and reductions cost about a sixth of a 2D step; a run that does not
+  // need the balance leaves them out (the solver then compiles its budget-free sweeps).
+  std::optional<energy_report::Watch<S>> energy;
+  if (in.energy_budget) energy.emplace(s, scene.path("energy.csv"), in.t_end);
+  else std::filesystem::remove(scene.path("energy.csv"));  // an earlier run's would pass for this one's
+  const double run_s = time_loop(s, in, frames, *csv, x0, ck, energy ? &*energy : nullptr);
   io::Summary sum(scene);
   report<Kernel>(sum, scene.path("profile.csv"), s, in, x0, run_s, t_start);
-  energy_report::write_keys(sum, energy.finish());
+  if (energy) energy_report::write_keys(sum, energy->finish());
   sum.write();
   ck.finished();
   io::run_plot_script(std::string(SPHDEM_EXAMPLE_DIR) + "/plot_profile.py", scene.out_dir(), {out});
@@ -548,6 +555,7 @@ int run(int argc, char** argv) {
   in.cfl = scene.get<double>("numerics.cfl", in.cfl);
   in.visc_alpha = scene.get<double>("numerics.visc_alpha", in.visc_alpha);
   in.skin = scene.get<double>("numerics.skin", in.skin);
+  in.energy_budget = scene.get<bool>("numerics.energy_budget", in.energy_budget);
   if (!(in.skin >= 0 && in.skin <= 1)) throw std::invalid_argument("numerics.skin must be in [0, 1], got " + std::to_string(in.skin));
   in.wall_repulsion = scene.get<double>("numerics.wall_repulsion", in.wall_repulsion);
   in.wall_repulsion_range = scene.get<double>("numerics.wall_repulsion_range", in.wall_repulsion_range);
