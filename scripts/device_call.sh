@@ -1,0 +1,36 @@
+#!/usr/bin/env bash
+# One call on the GPU machine (starts are scarce): the CUDA tests, then study runs side by side
+# under MPS (scripts/device_study.sh at the paper's resolution, dx = 0.3 m). Carry
+# .carry/studies, built here as README.md "GPU" says, with the tests in .carry/studies/tests:
+#   cp build/release/tests/core/sphdem_cuda_tests build/release/tests/dem/sphdem_dem_cuda_tests \
+#      build/release/tests/soil/sphdem_soil_cuda_collapse .carry/studies/tests/
+# env: TESTS (1: run them first), PAIRS ("content:seed ..."; none: tests only),
+#      PAR (runs side by side, 10), LIMIT (s for the study, 500)
+#   TESTS=1 LIMIT=470 PAR=10 PAIRS="0.05:8 0.15:7" bash scripts/device_call.sh
+set -o pipefail
+C=$PWD/.carry/studies
+export LD_LIBRARY_PATH=$C/lib:${LD_LIBRARY_PATH:-}
+out=${OUT:-/tmp}
+nvidia-smi --query-gpu=name,memory.total,driver_version --format=csv,noheader
+run_test() {  # name, timeout, command...
+  local name=$1 lim=$2
+  shift 2
+  local t0=$SECONDS
+  timeout "$lim" "$@" > "$out/$name.log" 2>&1
+  echo "== $name: rc $? in $((SECONDS - t0)) s"
+  tail -n 4 "$out/$name.log"
+}
+if [ "${TESTS:-1}" = 1 ]; then
+  run_test cuda_tests 60 "$C/tests/sphdem_cuda_tests"
+  run_test dem_cuda_tests 90 "$C/tests/sphdem_dem_cuda_tests"
+  run_test collapse_3d 90 "$C/tests/sphdem_soil_cuda_collapse" 0.01 0.5 1 0
+  run_test collapse_3d_gc 90 "$C/tests/sphdem_soil_cuda_collapse" 0.01 0.5 1 1
+fi
+[ -n "${PAIRS:-}" ] || exit 0
+# The card's load once a minute, to see whether the runs fill it.
+(while sleep 60; do nvidia-smi --query-gpu=utilization.gpu,memory.used --format=csv,noheader; done) &
+monitor=$!
+STUDY_PAIRS="$PAIRS" STUDY_MPS=1 STUDY_TIME_LIMIT=${LIMIT:-500} STUDY_MIN_LEFT=200 \
+  bash scripts/device_study.sh "${PAR:-10}" 1 --set resolution.dx=0.3 2>&1 | tee "$out/study.log"
+kill "$monitor" 2> /dev/null
+ls -la "$out"
