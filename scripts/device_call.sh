@@ -11,20 +11,11 @@ set -o pipefail
 C=$PWD/.carry/studies
 export LD_LIBRARY_PATH=$C/lib:${LD_LIBRARY_PATH:-}
 out=${OUT:-/tmp}
-nvidia-smi --query-gpu=name,memory.total,driver_version --format=csv,noheader
-run_test() {  # name, timeout, command...
-  local name=$1 lim=$2
-  shift 2
-  local t0=$SECONDS
-  timeout "$lim" "$@" > "$out/$name.log" 2>&1
-  echo "== $name: rc $? in $((SECONDS - t0)) s"
-  tail -n 4 "$out/$name.log"
-}
+# The unit checks through device_tests.sh, without its 1e6-particle run (a short call).
 if [ "${TESTS:-1}" = 1 ]; then
-  run_test cuda_tests 60 "$C/tests/sphdem_cuda_tests"
-  run_test dem_cuda_tests 90 "$C/tests/sphdem_dem_cuda_tests"
-  run_test collapse_3d 90 "$C/tests/sphdem_soil_cuda_collapse" 0.01 0.5 1 0
-  run_test collapse_3d_gc 90 "$C/tests/sphdem_soil_cuda_collapse" 0.01 0.5 1 1
+  TESTS_DIR=$C/tests TESTS_LIB=$C/lib TESTS_1E6=0 bash scripts/device_tests.sh
+else
+  nvidia-smi -L
 fi
 [ -n "${PAIRS:-}" ] || exit 0
 # The card's load once a minute, to see whether the runs fill it.
