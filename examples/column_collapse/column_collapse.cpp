@@ -431,7 +431,7 @@ int simulate(const Inputs& in, sphdem::io::Scene& scene, std::chrono::steady_clo
                           {"t", "runout_m", "height_m", "kinetic_J", "vmax_m_s", "dt_s", "failure_angle_deg",
                            "failure_foot_m"});
   // The budget's sweeps and reductions cost about a sixth of a 2D step; a run that does not
-  // need the balance leaves them out (the solver then compiles its budget-free sweeps).
+  // need the balance leaves them out (the solver then runs its budget-free sweeps).
   std::optional<energy_report::Watch<S>> energy;
   if (in.energy_budget) energy.emplace(s, scene.path("energy.csv"), in.t_end);
   else std::filesystem::remove(scene.path("energy.csv"));  // an earlier run's would pass for this one's
@@ -555,8 +555,8 @@ int run(int argc, char** argv) {
   in.cfl = scene.get<double>("numerics.cfl", in.cfl);
   in.visc_alpha = scene.get<double>("numerics.visc_alpha", in.visc_alpha);
   in.skin = scene.get<double>("numerics.skin", in.skin);
-  in.energy_budget = scene.get<bool>("numerics.energy_budget", in.energy_budget);
   if (!(in.skin >= 0 && in.skin <= 1)) throw std::invalid_argument("numerics.skin must be in [0, 1], got " + std::to_string(in.skin));
+  in.energy_budget = scene.get<bool>("numerics.energy_budget", in.energy_budget);
   in.wall_repulsion = scene.get<double>("numerics.wall_repulsion", in.wall_repulsion);
   in.wall_repulsion_range = scene.get<double>("numerics.wall_repulsion_range", in.wall_repulsion_range);
   in.gradient_correction = scene.get<bool>("numerics.gradient_correction", false);

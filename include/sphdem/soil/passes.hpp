@@ -287,7 +287,7 @@ struct StressPass {
   /// Stress power over the step with the mid-step stress and volume (exact for the elastic
   /// part of a Hooke update, docs/theory/energy.md) and its part not stored elastically.
   /// The rates are in-plane (zero out of plane in 2D), so only the stress's Dim x Dim block
-  /// works: summing that block alone is a third of the 3x3 sums in 2D.
+  /// works: in 2D that block is 4 of the 9 terms of each 3x3 sum.
   SPHDEM_INLINE StressWork<Real> stress_work(const Stress<Real>& s0, const Stress<Real>& s1, const Tensor& L,
                                              const Tensor& Lw, const Tensor& Lb, Real vol0, Real vol1) const {
     const Tensor s_sum = (s0 + s1).template topLeftCorner<Dim, Dim>();
