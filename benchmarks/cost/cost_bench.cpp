@@ -5,7 +5,8 @@
 // at compile time) and with dem::HertzMindlin<> but no body added (an empty DEM at run time).
 // Each benchmark steps both solvers side by side (pair()): the ratio coupled / soil-only.
 // The "energy" pairs step the soil solver with its energy budget off and on: what the budget,
-// which every driver turns on, costs.
+// which every driver turns on, costs. The "cells" pairs step it with neighbour lists and with
+// option::CellSweep (no lists): what the lists' memory saves in time.
 // Run: nice -n 5 sphdem_cost_bench --benchmark_repetitions=3 [--threads=2]; see
 // docs/performance.md and ratios.py.
 #include <benchmark/benchmark.h>
@@ -39,6 +40,9 @@ using namespace sphdem;
 
 template <class Exec, int Dim>
 using Soil = soil::SoilSolver<kernel::WendlandC2<Dim, double>, cost::DP, Exec, double, Dim>;
+/// The same soil without stored neighbour lists (each sweep walks the cell grid).
+template <class Exec, int Dim>
+using Cells = soil::SoilSolver<kernel::WendlandC2<Dim, double>, cost::DP, Exec, double, Dim, soil::option::CellSweep>;
 template <class Exec, int Dim>
 using NoDem = Solver<kernel::WendlandC2<Dim, double>, cost::DP, dem::NoContact, Exec, double, Dim>;
 template <class Exec>
@@ -141,7 +145,9 @@ bool check_identical(const char* name) {
   const bool same = identical<Soil<Exec, 2>, Soil<Exec, 2>>(50, EnergyOn{}) &&
                     identical<Soil<Exec, 3>, Soil<Exec, 3>>(20, EnergyOn{});
   std::printf("bit-identical energy budget off vs on (%s): %s\n", name, same ? "yes" : "NO");
-  return ok && same;
+  const bool cells = identical<Soil<Exec, 2>, Cells<Exec, 2>>(50) && identical<Soil<Exec, 3>, Cells<Exec, 3>>(20);
+  std::printf("bit-identical neighbour lists vs cell sweep (%s): %s\n", name, cells ? "yes" : "NO");
+  return ok && same && cells;
 }
 
 /// One DEM step of a system with no body (what the coupled solver runs per sub-step).
@@ -172,6 +178,10 @@ void register_all(const std::string& b) {
       kSteps2);
   reg("column3d/" + b + "/energy", [](benchmark::State& st) { pair<Soil<Exec, 3>, Soil<Exec, 3>>(st, EnergyOn{}); },
       kSteps3);
+  // Neighbour lists (ratio 1) against the cell sweep without them.
+  const auto none = [](auto&) {};
+  reg("column2d/" + b + "/cells", [=](benchmark::State& st) { pair<Soil<Exec, 2>, Cells<Exec, 2>>(st, none); }, kSteps2);
+  reg("column3d/" + b + "/cells", [=](benchmark::State& st) { pair<Soil<Exec, 3>, Cells<Exec, 3>>(st, none); }, kSteps3);
 }
 }  // namespace
 

@@ -22,8 +22,8 @@ namespace {
 using namespace sphdem;
 using Exec = exec::Serial;
 
-template <class Model, class Real, int Dim>
-using Soil = soil::SoilSolver<kernel::WendlandC2<Dim, Real>, Model, Exec, Real, Dim>;
+template <class Model, class Real, int Dim, class... Opt>
+using Soil = soil::SoilSolver<kernel::WendlandC2<Dim, Real>, Model, Exec, Real, Dim, Opt...>;
 template <class Model, class Real, int Dim, class Contact>
 using Coupled = Solver<kernel::WendlandC2<Dim, Real>, Model, Contact, Exec, Real, Dim>;
 
@@ -39,11 +39,12 @@ cost::Measured measure(bool energy, bool consistent_walls = false) {
   return m;
 }
 
-template <class Model>
+template <class Model, class... Opt>
 void model_row(const char* name, bool energy, bool cw = false) {
   std::printf("| %s | %s", name, energy ? "on" : "off");
-  const cost::Measured r[4] = {measure<Soil<Model, float, 2>>(energy, cw), measure<Soil<Model, double, 2>>(energy, cw),
-                               measure<Soil<Model, float, 3>>(energy, cw), measure<Soil<Model, double, 3>>(energy, cw)};
+  const cost::Measured r[4] = {
+      measure<Soil<Model, float, 2, Opt...>>(energy, cw), measure<Soil<Model, double, 2, Opt...>>(energy, cw),
+      measure<Soil<Model, float, 3, Opt...>>(energy, cw), measure<Soil<Model, double, 3, Opt...>>(energy, cw)};
   for (const auto& m : r) std::printf(" | %.1f", m.storage.per_particle());
   std::printf(" |\n");
 }
@@ -82,6 +83,7 @@ int main() {
     model_row<cost::MuI>("mu(I)", e);
   }
   model_row<cost::DP>("Drucker-Prager, consistent walls", false, true);
+  model_row<cost::DP, soil::option::CellSweep>("Drucker-Prager, option::CellSweep (no lists)", false);
   breakdown();
   std::printf("\nDrucker-Prager, energy off: heap bytes of the whole solver\n\n");
   std::printf("| scene | coupled as | soil solver | coupled, no body | difference | same soil arrays |\n"

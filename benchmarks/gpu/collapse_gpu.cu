@@ -6,7 +6,9 @@
 // step of each stage, and that timed run's total (a little above the untimed ms/step). And the
 // solver's arrays by name (analysis::soil_storage: capacity x element size), bytes per soil
 // particle, against the device memory in use (the rest: Thrust's temporaries, the context).
-//   sphdem_gpu_collapse [steps=50] [millions of soil particles ...=0.1 1 4 16]
+//   SWEEP=lists|cells|both sphdem_gpu_collapse [steps=50] [millions of soil particles ...=0.1 1 4 16]
+// SWEEP (default lists): stored neighbour lists, soil::option::CellSweep (no lists: the sweeps
+// walk the cell grid; same pairs, same order), or both one after the other per size.
 // Built as sphdem_gpu_collapse (double) and sphdem_gpu_collapse_float (SPHDEM_BENCH_FLOAT).
 #include <cuda_runtime.h>
 
@@ -15,6 +17,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
+#include <string>
 #include <vector>
 
 #include "sphdem/analysis/memory.hpp"
@@ -38,8 +41,10 @@ static double used_bytes() {
   return static_cast<double>(total_b - free_b);
 }
 
+template <class... Opt>
 static void run(double millions, int steps) {
-  using S = soil::SoilSolver<kernel::WendlandC2<3, Real>, soil::DruckerPrager<>, exec::Cuda, Real, 3>;
+  using S = soil::SoilSolver<kernel::WendlandC2<3, Real>, soil::DruckerPrager<>, exec::Cuda, Real, 3, Opt...>;
+  const char* kSweep = S::has_cell_sweep ? "cells" : "lists";
   // Soil count = (0.2 / dx)(0.1 / dx)(0.05 / dx) = 1e-3 / dx^3.
   const double dx = std::cbrt(1e-3 / (millions * 1e6));
   const double mem0 = used_bytes();
@@ -68,12 +73,12 @@ static void run(double millions, int steps) {
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const double ns = static_cast<double>(x0.size()), na = static_cast<double>(s.size());
   const long rebuilds0 = s.rebuilds();
-  std::printf("%-6s soil %9.0f  all %9.0f  dx %.3g mm  %5.2f ms/step  %.3g soil particle-steps/s  %.3g all  "
+  std::printf("%-6s %s soil %9.0f  all %9.0f  dx %.3g mm  %5.2f ms/step  %.3g soil particle-steps/s  %.3g all  "
               "%.0f bytes/particle (%.0f per soil)  setup %.1f s\n",
-              kScalar, ns, na, dx * 1e3, 1e3 * wall / steps, steps * ns / wall, steps * na / wall, mem / na, mem / ns,
+              kScalar, kSweep, ns, na, dx * 1e3, 1e3 * wall / steps, steps * ns / wall, steps * na / wall, mem / na, mem / ns,
               build_s);
   const auto st = analysis::soil_storage(s);
-  std::printf("%-6s soil %9.0f  arrays, B per soil particle:", kScalar, ns);
+  std::printf("%-6s %s soil %9.0f  arrays, B per soil particle:", kScalar, kSweep, ns);
   for (const auto& f : st.fields)
     if (f.bytes > 0) std::printf("  %s %.1f", f.name.c_str() + 5, double(f.bytes) / ns);  // less "soil."
   std::printf("  | counted %.0f of %.0f in use; %.1f list entries per particle\n", double(st.total()) / ns, mem / ns,
@@ -82,8 +87,8 @@ static void run(double millions, int steps) {
   auto timer = soil::make_stage_timer([] { cudaDeviceSynchronize(); });
   for (int k = 0; k < steps; ++k) s.step(s.stable_dt(), [](S&) {}, typename S::NoGradientTerm{}, timer);
   const double per = 1e3 / static_cast<double>(timer.steps());
-  std::printf("%-6s soil %9.0f  by stage, ms/step over %ld timed steps (%ld list builds):", kScalar, ns, timer.steps(),
-              s.rebuilds() - rebuilds0);
+  std::printf("%-6s %s soil %9.0f  by stage, ms/step over %ld timed steps (%ld list builds):", kScalar, kSweep, ns,
+              timer.steps(), s.rebuilds() - rebuilds0);
   for (int st = 0; st < soil::kStageCount; ++st) {
     const auto stage = static_cast<soil::Stage>(st);
     if (timer.seconds(stage) > 0) std::printf("  %s %.3f", soil::stage_name(stage), per * timer.seconds(stage));
@@ -100,13 +105,26 @@ int main(int argc, char** argv) {
   cudaDeviceProp prop{};
   cudaGetDeviceProperties(&prop, 0);
   std::printf("device %s, %.1f GiB; %d timed steps per size\n", prop.name, prop.totalGlobalMem / 1073741824.0, steps);
-  for (double m : sizes) {
-    try {
-      run(m, steps);
-    } catch (const std::exception& e) {
-      std::printf("%s: %.3g M soil particles failed: %s\n", kScalar, m, e.what());
-      return 1;
-    }
+  const char* env = std::getenv("SWEEP");
+  const std::string sweep = env ? env : "lists";
+  if (sweep != "lists" && sweep != "cells" && sweep != "both") {
+    std::fprintf(stderr, "SWEEP must be lists, cells or both, got '%s'\n", sweep.c_str());
+    return 2;
   }
-  return 0;
+  int failed = 0;
+  // A size that fails one way (16 M overflows the lists' 32-bit offsets) still runs the other.
+  auto attempt = [&](const char* name, double m, auto&& fn) {
+    try {
+      fn();
+    } catch (const std::exception& e) {
+      std::printf("%s %s: %.3g M soil particles failed: %s\n", kScalar, name, m, e.what());
+      std::fflush(stdout);
+      ++failed;
+    }
+  };
+  for (double m : sizes) {
+    if (sweep != "cells") attempt("lists", m, [&] { run<>(m, steps); });
+    if (sweep != "lists") attempt("cells", m, [&] { run<soil::option::CellSweep>(m, steps); });
+  }
+  return failed > 0 ? 1 : 0;
 }

@@ -1,11 +1,15 @@
 // 3D column collapse (Bui 2008 geometry, set 1 material, free-slip side walls)
 // on exec::Cuda and exec::Serial; prints both runouts and fails (exit 1) when
 // they differ by more than 1 % (issue 3). Built with nvcc in CI, run on the GPU
-// machine: sphdem_soil_cuda_collapse [dx=0.01] [t_end=0.5] [compare=1] [gradient_correction=0]
+// machine: sphdem_soil_cuda_collapse [dx=0.01] [t_end=0.5] [compare=1] [gradient_correction=0] [cells=0]
+// cells = 1: instead, the run on exec::Cuda with neighbour lists against the one with
+// soil::option::CellSweep (same pairs, same order): fails when a position differs by > 1e-12 m.
 #include <chrono>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <vector>
 
 #include "sphdem/exec/cuda.hpp"
 #include "sphdem/exec/serial.hpp"
@@ -15,7 +19,8 @@
 using namespace sphdem;
 
 template <class Exec, class... Options>
-double run(double dx, double t_end, long& steps, double& wall, int& n_soil, int& n_all) {
+double run(double dx, double t_end, long& steps, double& wall, int& n_soil, int& n_all,
+           std::vector<Vec<double, 3>>* positions = nullptr) {
   using S = soil::SoilSolver<kernel::WendlandC2<3, double>, soil::DruckerPrager<>, Exec, double, 3, Options...>;
   typename S::Params p;
   p.material.young = 0.84e6;
@@ -35,6 +40,7 @@ double run(double dx, double t_end, long& steps, double& wall, int& n_soil, int&
   while (s.time() < t_end) s.step(s.stable_dt());
   wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   auto x = Exec::to_host(s.x());
+  if (positions) positions->assign(x.begin(), x.end());
   x.resize(x0.size());
   steps = s.steps();
   n_soil = static_cast<int>(x0.size());
@@ -51,6 +57,23 @@ int main(int argc, char** argv) {
   long steps = 0;
   double wall = 0;
   int ns = 0, na = 0;
+  if (argc > 5 && std::atoi(argv[5]) != 0) {
+    std::vector<Vec<double, 3>> xl, xc;
+    const double rl = run<exec::Cuda>(dx, t_end, steps, wall, ns, na, &xl);
+    std::printf("cuda lists: runout %.5f m  steps %ld  wall %.2f s  %d particles\n", rl, steps, wall, na);
+    const double rc = run<exec::Cuda, soil::option::CellSweep>(dx, t_end, steps, wall, ns, na, &xc);
+    std::printf("cuda cells: runout %.5f m  steps %ld  wall %.2f s\n", rc, steps, wall);
+    double worst = xl.size() == xc.size() ? 0 : 1e300;
+    long differ = 0;
+    for (std::size_t i = 0; i < xl.size() && i < xc.size(); ++i) {
+      const double d = (xl[i] - xc[i]).norm();
+      worst = std::max(worst, d);
+      differ += d > 0;
+    }
+    std::printf("lists vs cell sweep: %ld positions differ, largest %.3g m (target <= 1e-12): %s\n", differ, worst,
+                worst <= 1e-12 ? "PASS" : "FAIL");
+    return worst <= 1e-12 ? 0 : 1;
+  }
   if (gc) std::printf("option::GradientCorrection on\n");
   const double rc = gc ? run<exec::Cuda, GC>(dx, t_end, steps, wall, ns, na) : run<exec::Cuda>(dx, t_end, steps, wall, ns, na);
   std::printf("cuda:   runout %.5f m  steps %ld  wall %.2f s  %d soil / %d particles  %.3g soil particle-steps/s\n", rc,

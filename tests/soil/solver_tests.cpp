@@ -401,3 +401,44 @@ TEST_CASE("the energy budget leaves the step's bits alone (momentum and stress s
   check_budget_reads_only<Art>(false);
   check_budget_reads_only<Art>(true);
 }
+
+namespace {
+/// Positions, velocities, densities and stresses equal to the bit.
+template <class A, class B>
+void check_same_bits(const A& a, const B& b) {
+  REQUIRE(a.size() == b.size());
+  int differ = 0;
+  for (Index i = 0; i < a.size(); ++i)
+    differ += !(a.x()[i] == b.x()[i] && a.v()[i] == b.v()[i] && a.rho()[i] == b.rho()[i] &&
+                a.stress()[i] == b.stress()[i]);
+  CHECK(differ == 0);
+}
+
+template <class Exec, class... Opt>
+void check_cell_sweep(bool consistent_walls) {
+  using Lists = Solver2<Exec, soil::DruckerPrager<>, Opt...>;
+  using Cells = Solver2<Exec, soil::DruckerPrager<>, Opt..., soil::option::CellSweep>;
+  static_assert(Cells::has_cell_sweep && !Lists::has_cell_sweep);
+  const int steps = 400;
+  auto a = small_collapse<Lists>(steps, 0.01, 1, consistent_walls);
+  auto b = small_collapse<Cells>(steps, 0.01, 1, consistent_walls);
+  // Several list builds, so the test covers sweeps on a grid that particles have left.
+  CHECK(a.rebuilds() >= 3);
+  CHECK(b.rebuilds() == a.rebuilds());
+  check_same_bits(a, b);
+  CHECK(a.neighbor_list().bytes() > 0);
+  CHECK(b.neighbor_list().bytes() == 0);
+}
+}  // namespace
+
+// The cell sweep keeps exactly the candidates a list build keeps, in the same order, so every
+// sum is the list sweep's: equal bits after a collapse with several rebuilds, no list memory.
+TEST_CASE("option::CellSweep gives the list sweep's bits and holds no lists") {
+  check_cell_sweep<exec::Serial>(false);
+  check_cell_sweep<exec::Serial>(true);
+  check_cell_sweep<exec::Serial, soil::option::ArtificialStress, soil::option::Xsph, soil::option::DensityDiffusion,
+                   soil::option::GradientCorrection>(false);
+#if defined(SPHDEM_HAVE_TBB)
+  check_cell_sweep<exec::Tbb>(false);
+#endif
+}

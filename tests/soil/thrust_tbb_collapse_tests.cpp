@@ -13,10 +13,10 @@
 using namespace sphdem;
 
 namespace {
-template <class Exec, int Dim>
+template <class Exec, int Dim, class... Opt>
 std::vector<Vec<double, Dim>> run(int steps, double& runout, double& moved) {
   using S = soil::SoilSolver<kernel::WendlandC2<Dim, double>, soil::DruckerPrager<soil::softening::Exponential>, Exec,
-                             double, Dim, soil::option::Xsph>;
+                             double, Dim, soil::option::Xsph, Opt...>;
   typename S::Params p;
   p.material.young = 0.84e6;
   p.material.poisson = 0.3;
@@ -61,4 +61,18 @@ TEST_CASE("Thrust-on-TBB and Tbb soil solvers agree (2D and 3D collapse)") {
   for (std::size_t i = 0; i < c.size(); ++i) diff3 = std::max(diff3, (c[i] - d[i]).norm());
   CHECK(diff3 <= 1e-10);
   CHECK(r3a == doctest::Approx(r3b).epsilon(1e-9));
+}
+
+// The cell sweep's device path: the same pairs in the same order as the lists, so the same bits.
+TEST_CASE("Thrust-on-TBB: option::CellSweep gives the lists' bits (2D and 3D collapse)") {
+  double ra = 0, rb = 0, moved = 0;
+  const auto a = run<exec::Thrust, 2>(150, ra, moved);
+  const auto b = run<exec::Thrust, 2, soil::option::CellSweep>(150, rb, moved);
+  REQUIRE(a.size() == b.size());
+  CHECK(std::equal(a.begin(), a.end(), b.begin()));
+  CHECK(moved > 2e-4);
+  const auto c = run<exec::Thrust, 3>(50, ra, moved);
+  const auto d = run<exec::Thrust, 3, soil::option::CellSweep>(50, rb, moved);
+  REQUIRE(c.size() == d.size());
+  CHECK(std::equal(c.begin(), c.end(), d.begin()));
 }

@@ -5,8 +5,9 @@
 /// A pass is a small functor `pass(i, pairs)` run for every particle i on a backend; it asks
 /// `pairs.for_each(i, x_i, f)` for its neighbors and gets each pair inside the support as a
 /// PairGeometry (x_ij, r, W, grad_i W); `pairs.template for_each<false>` leaves W out for a
-/// pass that reads only grad W. Sources: a neighbor list (NeighborListView) or a cell
-/// grid (GridPairs). The physics lives in the terms (sph/terms/), never in the loop.
+/// pass that reads only grad W. Sources: a neighbor list (ListPairs), the grid the lists
+/// come from without the lists (CellPairs), or a cell grid of another set (GridPairs). The
+/// physics lives in the terms (sph/terms/), never in the loop.
 #include <cmath>
 #include <limits>
 #include <type_traits>
@@ -76,6 +77,36 @@ struct ListPairs {
       if (r2 >= cut2) continue;
       f(detail::pair_geometry<WithValue>(j, xij, r2, kh));
     }
+  }
+  SPHDEM_INLINE Real kernel_value(Real r) const { return Kernel::value(r, h); }
+};
+
+/// Pairs straight from the cell grid the lists are built from, without stored lists: i's
+/// candidates around its build position, kept as NeighborList::build keeps them (build-time
+/// distance < radius, j != i, `accept(i, j)`), in the grid's order, then cut at the support.
+/// So the pairs and their order are ListPairs' over lists built on that grid: the same sums.
+template <class Kernel, class Real, int Dim, class Accept>
+struct CellPairs {
+  CellGridView<Real, Dim> grid{};
+  const Vec<Real, Dim>* x = nullptr;        ///< positions now
+  const Vec<Real, Dim>* x_build = nullptr;  ///< positions the grid was built on
+  Real h = 0, support2 = 0, radius2 = 0;    ///< radius: the lists' (support (1 + skin))
+  Accept accept{};
+
+  template <bool WithValue = true, class F>
+  SPHDEM_INLINE void for_each(Index i, const Vec<Real, Dim>& xi, F&& f) const {
+    const kernel::At<Kernel, Real> kh(h);
+    const Vec<Real, Dim>* const xs = x;
+    const Vec<Real, Dim> xb = x_build[i];
+    const Real cut2 = support2, build2 = radius2;
+    grid.for_each_candidate(xb, [&](Index j, const Vec<Real, Dim>& xjb) {
+      // The list build's test, on the same numbers (sorted_x holds the build positions).
+      if (!((xb - xjb).squaredNorm() < build2) || j == i || !accept(i, j)) return;
+      const Vec<Real, Dim> xij = xi - xs[j];
+      const Real r2 = xij.squaredNorm();
+      if (r2 >= cut2) return;
+      f(detail::pair_geometry<WithValue>(j, xij, r2, kh));
+    });
   }
   SPHDEM_INLINE Real kernel_value(Real r) const { return Kernel::value(r, h); }
 };

@@ -39,6 +39,13 @@ struct DensityDiffusion {};
 /// is ill-conditioned (det M <= 0.2, a thin neighborhood) keep the plain gradient.
 struct GradientCorrection {};
 
+/// \brief No stored neighbour lists: every sweep walks the cell grid the lists would be built
+/// from, keeping the candidates a list build keeps (the same pairs, in the same order, so the
+/// same sums to the bit). Saves the lists' memory (about 740 B per soil particle in 3D) for
+/// about 6x more distance tests per pair (27 cells of edge (1 + skin) 2h around the ball of
+/// radius (1 + skin) 2h). docs/performance.md measures the trade.
+struct CellSweep {};
+
 namespace detail {
 template <class T, class... Ts>
 inline constexpr bool contains = (std::is_same_v<T, Ts> || ...);
@@ -51,7 +58,7 @@ struct is_momentum_term<T, std::enable_if_t<T::momentum_term>> : std::true_type 
 template <class T>
 inline constexpr bool is_builtin =
     std::is_same_v<T, ArtificialStress> || std::is_same_v<T, Xsph> || std::is_same_v<T, DensityDiffusion> ||
-    std::is_same_v<T, GradientCorrection>;
+    std::is_same_v<T, GradientCorrection> || std::is_same_v<T, CellSweep>;
 
 template <class T>
 inline constexpr bool is_option = is_builtin<T> || is_momentum_term<T>::value;

@@ -137,8 +137,9 @@ struct MomentumPass {
     Real mmax = 0;
     // The budget's copies: recomputed beside acc so acc's arithmetic is unchanged.
     Point av = Point::Zero(), ar = Point::Zero(), aa = Point::Zero(), ao = Point::Zero(), aw = Point::Zero();
-    // W only where a term reads it; WallStress's wall pairs get it on their own (few pairs).
-    constexpr bool with_w = ArtStress || sizeof...(Options) > 0;
+    // W only where a term reads it (the built-in tags add no momentum term); WallStress's wall
+    // pairs get it on their own (few pairs).
+    constexpr bool with_w = ArtStress || (option::detail::is_momentum_term<Options>::value || ...);
     pairs.template for_each<with_w>(i, x[i], [&](const auto& g0) {
       const Record<Real, Dim>& rj = rec[g0.j];
       const bool wall_j = rj.kind != kSoil;

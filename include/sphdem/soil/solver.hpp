@@ -47,7 +47,8 @@ namespace sphdem::soil {
 /// \tparam Exec a backend: exec::Serial, exec::Tbb, exec::Thrust, exec::Cuda.
 /// \tparam Dim 2 (plane strain, sigma_zz tracked) or 3.
 /// \tparam Options any of option::ArtificialStress, option::Xsph, option::DensityDiffusion,
-///         option::GradientCorrection, or a user momentum term (soil/options.hpp).
+///         option::GradientCorrection, option::CellSweep (no stored neighbour lists), or a
+///         user momentum term (soil/options.hpp).
 ///
 /// Particles are soil (integrated) or fixed walls (ParticleKind). One step is two
 /// neighbor sweeps (symplectic Euler, docs/theory/soil.md): momentum at t_n ->
@@ -63,7 +64,7 @@ class SoilSolver {
   static_assert(exec::BackendCheck<Exec>::value, "SoilSolver: Exec is not a backend (see the requirement above)");
   static_assert((option::detail::is_option<Options> && ...),
                 "SoilSolver: every Option must be soil::option::ArtificialStress, Xsph, DensityDiffusion, "
-                "GradientCorrection or a type with `static constexpr bool momentum_term = true`");
+                "GradientCorrection, CellSweep or a type with `static constexpr bool momentum_term = true`");
   static_assert(option::detail::Unique<Options...>::value, "SoilSolver: an option is given twice");
 
  public:
@@ -85,6 +86,7 @@ class SoilSolver {
   static constexpr bool has_xsph = option::detail::contains<option::Xsph, Options...>;
   static constexpr bool has_density_diffusion = option::detail::contains<option::DensityDiffusion, Options...>;
   static constexpr bool has_gradient_correction = option::detail::contains<option::GradientCorrection, Options...>;
+  static constexpr bool has_cell_sweep = option::detail::contains<option::CellSweep, Options...>;
   static constexpr bool needs_plastic_strain = Constitutive::needs_plastic_strain;
 
   explicit SoilSolver(const Params& p) : params_(p) {
@@ -274,7 +276,17 @@ class SoilSolver {
 
  private:
   using ListPairs = neighbor::ListPairs<Kernel, Real, Dim>;
-  ListPairs pairs() const { return {neighbors_.view(), Exec::ptr(pt_.x), h_, support_ * support_}; }
+  using CellPairs = neighbor::CellPairs<Kernel, Real, Dim, detail::SoilListFilter>;
+  Real list_radius() const { return support_ * (Real(1) + params_.skin); }
+  auto pairs() const {
+    if constexpr (has_cell_sweep) {
+      const Real r = list_radius();
+      return CellPairs{grid_.view(), Exec::ptr(pt_.x), Exec::ptr(pt_.x_build), h_, support_ * support_, r * r,
+                       detail::SoilListFilter{Exec::ptr(pt_.kind)}};
+    } else {
+      return ListPairs{neighbors_.view(), Exec::ptr(pt_.x), h_, support_ * support_};
+    }
+  }
   /// Loop order of the sweeps: the grid's cell order.
   const Index* order() const { return Exec::ptr(grid_.sorted_ids()); }
   template <class Pass>
@@ -381,7 +393,8 @@ class SoilSolver {
   }
 
   /// Rebuilds the grid and the neighbor lists (radius support (1 + skin)) when due.
-  /// Soil particles list every particle in range, walls only soil particles.
+  /// Soil particles list every particle in range, walls only soil particles (CellSweep: the
+  /// sweeps apply the same filter on the grid).
   void prepare_neighbors() {
     if (!rebuild_) return;
     rebuild_ = false;
@@ -389,10 +402,12 @@ class SoilSolver {
     build_lists(pt_.x);
     pt_.x_build = pt_.x;
   }
+  /// The grid, and the lists unless the sweeps walk the grid (option::CellSweep).
   void build_lists(const vector<Point>& at) {
-    const Real radius = support_ * (Real(1) + params_.skin);
+    const Real radius = list_radius();
     grid_.build(at, radius);
-    neighbors_.build(grid_.view(), at, radius, detail::SoilListFilter{Exec::ptr(pt_.kind)});
+    if constexpr (!has_cell_sweep)
+      neighbors_.build(grid_.view(), at, radius, detail::SoilListFilter{Exec::ptr(pt_.kind)});
   }
 
   template <class NormalOf>
