@@ -4,8 +4,10 @@
 # .carry/studies, built here as README.md "GPU" says, with the tests in .carry/studies/tests:
 #   cp build/release/tests/core/sphdem_cuda_tests build/release/tests/dem/sphdem_dem_cuda_tests \
 #      build/release/tests/soil/sphdem_soil_cuda_collapse .carry/studies/tests/
-# env: TESTS (1: run them first), PAIRS ("content:seed ..."; none: tests only),
-#      PAR (runs side by side, 10), LIMIT (s for the study, 500)
+# env: TESTS (1: run them first), BENCH (sizes in millions for benchmarks/gpu/run.sh after
+#      the tests, lists and cells, exec::Cuda and exec::CudaAsync; binaries in .carry/studies/gpu),
+#      PAIRS ("content:seed ..."; none: no study), PAR (runs side by side, 10),
+#      LIMIT (s for the study, 500)
 #   TESTS=1 LIMIT=470 PAR=10 PAIRS="0.05:8 0.15:7" bash scripts/device_call.sh
 set -o pipefail
 C=$PWD/.carry/studies
@@ -16,6 +18,10 @@ if [ "${TESTS:-1}" = 1 ]; then
   TESTS_DIR=$C/tests TESTS_LIB=$C/lib TESTS_1E6=0 bash scripts/device_tests.sh
 else
   nvidia-smi -L
+fi
+if [ -n "${BENCH:-}" ]; then
+  BIN=$C/gpu LIB=$C/lib STEPS=${BENCH_STEPS:-10} SIZES="$BENCH" SWEEP=both BACKEND=both LIMIT=${BENCH_LIMIT:-150} \
+    bash benchmarks/gpu/run.sh
 fi
 [ -n "${PAIRS:-}" ] || exit 0
 # The card's load once a minute, to see whether the runs fill it.

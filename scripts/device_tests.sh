@@ -3,8 +3,9 @@
 # checks that CI can only compile. Each result line goes to stdout; logs land in $OUT.
 #   sphdem_dem_cuda_tests        DEM, coupling and soil_gradient: CUDA against Serial
 #   sphdem_soil_cuda_collapse    3D Bui collapse, CUDA against Serial (1 %), with and without
-#                                gradient correction; lists against option::CellSweep on
-#                                CUDA (1e-12 m); then 1e6 soil particles on CUDA alone
+#                                gradient correction; lists against option::CellSweep and
+#                                exec::Cuda against exec::CudaAsync (1e-12 m); then 1e6 soil
+#                                particles on CUDA alone
 #   sphdem_cuda_tests            core CUDA checks, where the binary was carried too
 # env: TESTS_DIR (the binaries, default .carry/soil), TESTS_LIB (libcudart, default TESTS_DIR),
 #      TESTS_1E6 (1; 0 leaves out the 1e6-particle run, for a short call)
@@ -26,5 +27,6 @@ run dem_cuda_tests 120 "$C/sphdem_dem_cuda_tests"
 run collapse_3d 120 "$C/sphdem_soil_cuda_collapse" 0.01 0.5 1 0
 run collapse_3d_gc 120 "$C/sphdem_soil_cuda_collapse" 0.01 0.5 1 1
 run collapse_3d_cells 120 "$C/sphdem_soil_cuda_collapse" 0.01 0.5 0 0 1
+run collapse_3d_async 120 "$C/sphdem_soil_cuda_collapse" 0.01 0.5 0 0 2
 [ "${TESTS_1E6:-1}" = 1 ] && run collapse_1e6 150 "$C/sphdem_soil_cuda_collapse" 0.001 0.01 0 0
 true

@@ -6,9 +6,11 @@
 // step of each stage, and that timed run's total (a little above the untimed ms/step). And the
 // solver's arrays by name (analysis::soil_storage: capacity x element size), bytes per soil
 // particle, against the device memory in use (the rest: Thrust's temporaries, the context).
-//   SWEEP=lists|cells|both sphdem_gpu_collapse [steps=50] [millions of soil particles ...=0.1 1 4 16]
+//   SWEEP=lists|cells|both BACKEND=cuda|cuda-async|both sphdem_gpu_collapse [steps=50] [millions ...=0.1 1 4 16]
 // SWEEP (default lists): stored neighbour lists, soil::option::CellSweep (no lists: the sweeps
 // walk the cell grid; same pairs, same order), or both one after the other per size.
+// BACKEND (default cuda): exec::Cuda (the host waits after each launch), exec::CudaAsync (no
+// wait; reductions' temporaries reused), or both.
 // Built as sphdem_gpu_collapse (double) and sphdem_gpu_collapse_float (SPHDEM_BENCH_FLOAT).
 #include <cuda_runtime.h>
 
@@ -41,10 +43,11 @@ static double used_bytes() {
   return static_cast<double>(total_b - free_b);
 }
 
-template <class... Opt>
+template <class Exec, class... Opt>
 static void run(double millions, int steps) {
-  using S = soil::SoilSolver<kernel::WendlandC2<3, Real>, soil::DruckerPrager<>, exec::Cuda, Real, 3, Opt...>;
-  const char* kSweep = S::has_cell_sweep ? "cells" : "lists";
+  using S = soil::SoilSolver<kernel::WendlandC2<3, Real>, soil::DruckerPrager<>, Exec, Real, 3, Opt...>;
+  static const std::string label = std::string(S::has_cell_sweep ? "cells" : "lists") + "/" + Exec::name;
+  const char* kSweep = label.c_str();
   // Soil count = (0.2 / dx)(0.1 / dx)(0.05 / dx) = 1e-3 / dx^3.
   const double dx = std::cbrt(1e-3 / (millions * 1e6));
   const double mem0 = used_bytes();
@@ -111,6 +114,13 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "SWEEP must be lists, cells or both, got '%s'\n", sweep.c_str());
     return 2;
   }
+  const char* benv = std::getenv("BACKEND");
+  const std::string backend = benv ? benv : "cuda";
+  if (backend != "cuda" && backend != "cuda-async" && backend != "both") {
+    std::fprintf(stderr, "BACKEND must be cuda, cuda-async or both, got '%s'\n", backend.c_str());
+    return 2;
+  }
+  const bool sync = backend != "cuda-async", async = backend != "cuda";
   int failed = 0;
   // A size that fails one way (16 M overflows the lists' 32-bit offsets) still runs the other.
   auto attempt = [&](const char* name, double m, auto&& fn) {
@@ -123,8 +133,11 @@ int main(int argc, char** argv) {
     }
   };
   for (double m : sizes) {
-    if (sweep != "cells") attempt("lists", m, [&] { run<>(m, steps); });
-    if (sweep != "lists") attempt("cells", m, [&] { run<soil::option::CellSweep>(m, steps); });
+    if (sweep != "cells" && sync) attempt("lists/cuda", m, [&] { run<exec::Cuda>(m, steps); });
+    if (sweep != "cells" && async) attempt("lists/cuda-async", m, [&] { run<exec::CudaAsync>(m, steps); });
+    if (sweep != "lists" && sync) attempt("cells/cuda", m, [&] { run<exec::Cuda, soil::option::CellSweep>(m, steps); });
+    if (sweep != "lists" && async)
+      attempt("cells/cuda-async", m, [&] { run<exec::CudaAsync, soil::option::CellSweep>(m, steps); });
   }
   return failed > 0 ? 1 : 0;
 }

@@ -1,9 +1,10 @@
 // 3D column collapse (Bui 2008 geometry, set 1 material, free-slip side walls)
 // on exec::Cuda and exec::Serial; prints both runouts and fails (exit 1) when
 // they differ by more than 1 % (issue 3). Built with nvcc in CI, run on the GPU
-// machine: sphdem_soil_cuda_collapse [dx=0.01] [t_end=0.5] [compare=1] [gradient_correction=0] [cells=0]
-// cells = 1: instead, the run on exec::Cuda with neighbour lists against the one with
-// soil::option::CellSweep (same pairs, same order): fails when a position differs by > 1e-12 m.
+// machine: sphdem_soil_cuda_collapse [dx=0.01] [t_end=0.5] [compare=1] [gradient_correction=0] [mode=0]
+// mode 1: instead, the run on exec::Cuda with neighbour lists against the one with
+// soil::option::CellSweep (same pairs, same order); mode 2: exec::Cuda against exec::CudaAsync
+// (same kernels, no wait after each): fails when a position differs by more than 1e-12 m.
 #include <chrono>
 #include <algorithm>
 #include <cmath>
@@ -57,21 +58,25 @@ int main(int argc, char** argv) {
   long steps = 0;
   double wall = 0;
   int ns = 0, na = 0;
-  if (argc > 5 && std::atoi(argv[5]) != 0) {
-    std::vector<Vec<double, 3>> xl, xc;
-    const double rl = run<exec::Cuda>(dx, t_end, steps, wall, ns, na, &xl);
-    std::printf("cuda lists: runout %.5f m  steps %ld  wall %.2f s  %d particles\n", rl, steps, wall, na);
-    const double rc = run<exec::Cuda, soil::option::CellSweep>(dx, t_end, steps, wall, ns, na, &xc);
-    std::printf("cuda cells: runout %.5f m  steps %ld  wall %.2f s\n", rc, steps, wall);
-    double worst = xl.size() == xc.size() ? 0 : 1e300;
+  const int mode = argc > 5 ? std::atoi(argv[5]) : 0;
+  if (mode == 1 || mode == 2) {
+    // 1: lists against the cell sweep; 2: exec::Cuda against exec::CudaAsync (same kernels).
+    std::vector<Vec<double, 3>> xa, xb;
+    const double ra = run<exec::Cuda>(dx, t_end, steps, wall, ns, na, &xa);
+    std::printf("cuda: runout %.5f m  steps %ld  wall %.2f s  %d particles\n", ra, steps, wall, na);
+    const double rb = mode == 1 ? run<exec::Cuda, soil::option::CellSweep>(dx, t_end, steps, wall, ns, na, &xb)
+                                : run<exec::CudaAsync>(dx, t_end, steps, wall, ns, na, &xb);
+    std::printf("%s: runout %.5f m  steps %ld  wall %.2f s\n", mode == 1 ? "cuda, cell sweep" : "cuda-async", rb, steps,
+                wall);
+    double worst = xa.size() == xb.size() ? 0 : 1e300;
     long differ = 0;
-    for (std::size_t i = 0; i < xl.size() && i < xc.size(); ++i) {
-      const double d = (xl[i] - xc[i]).norm();
+    for (std::size_t i = 0; i < xa.size() && i < xb.size(); ++i) {
+      const double d = (xa[i] - xb[i]).norm();
       worst = std::max(worst, d);
       differ += d > 0;
     }
-    std::printf("lists vs cell sweep: %ld positions differ, largest %.3g m (target <= 1e-12): %s\n", differ, worst,
-                worst <= 1e-12 ? "PASS" : "FAIL");
+    std::printf("%s: %ld positions differ, largest %.3g m (target <= 1e-12): %s\n",
+                mode == 1 ? "lists vs cell sweep" : "cuda vs cuda-async", differ, worst, worst <= 1e-12 ? "PASS" : "FAIL");
     return worst <= 1e-12 ? 0 : 1;
   }
   if (gc) std::printf("option::GradientCorrection on\n");

@@ -9,4 +9,7 @@
 namespace sphdem::exec {
 /// \brief The GPU backend: device_vector memory, loops as CUDA kernels.
 using Cuda = Thrust;
+/// \brief The same kernels with the host not waiting after each launch, and reductions'
+/// temporaries reused (exec::BasicThrust<true>): for steps of many small launches.
+using CudaAsync = ThrustAsync;
 }  // namespace sphdem::exec

@@ -13,8 +13,16 @@
 #include <thrust/scan.h>
 #include <thrust/sort.h>
 #include <thrust/transform_reduce.h>
+#if THRUST_DEVICE_SYSTEM == THRUST_DEVICE_SYSTEM_CUDA
+#include <cuda_runtime.h>
+#include <thrust/system/cuda/execution_policy.h>
+#endif
 
 #include <algorithm>
+#include <cstddef>
+#include <map>
+#include <mutex>
+#include <new>
 #include <vector>
 
 #include "sphdem/core/macros.hpp"
@@ -32,6 +40,49 @@ struct IndexTransform {
   F f;
   SPHDEM_HOST_DEVICE T operator()(int i) const { return f(i); }
 };
+#if THRUST_DEVICE_SYSTEM == THRUST_DEVICE_SYSTEM_CUDA
+/// Temporary storage for Thrust's algorithms, kept for reuse. Without it every reduction and
+/// scan pays a cudaMalloc and a cudaFree, and cudaFree waits for the whole device.
+class CachedTemporaries {
+ public:
+  using value_type = char;
+  char* allocate(std::ptrdiff_t bytes) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    const auto hit = free_.lower_bound(static_cast<std::size_t>(bytes));
+    if (hit != free_.end() && hit->first <= 2 * static_cast<std::size_t>(bytes) + 4096) {
+      char* p = hit->second;
+      used_[p] = hit->first;
+      free_.erase(hit);
+      return p;
+    }
+    void* p = nullptr;
+    if (cudaMalloc(&p, static_cast<std::size_t>(bytes)) != cudaSuccess) {
+      (void)cudaGetLastError();
+      throw std::bad_alloc();
+    }
+    used_[static_cast<char*>(p)] = static_cast<std::size_t>(bytes);
+    return static_cast<char*>(p);
+  }
+  void deallocate(char* p, std::size_t) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    const auto it = used_.find(p);
+    if (it == used_.end()) return;
+    free_.emplace(it->second, p);
+    used_.erase(it);
+  }
+
+ private:
+  std::mutex mutex_;
+  std::multimap<std::size_t, char*> free_;
+  std::map<char*, std::size_t> used_;
+};
+/// One cache per process, never destroyed: its blocks must not be freed after the CUDA
+/// context is gone at exit.
+inline CachedTemporaries& cached_temporaries() {
+  static CachedTemporaries* cache = new CachedTemporaries;
+  return *cache;
+}
+#endif
 }  // namespace detail
 
 /// \brief Loops and memory on Thrust's device system (CUDA under nvcc).
@@ -40,11 +91,19 @@ struct IndexTransform {
 /// pointers with the `thrust::device` policy rather than device_vector
 /// iterators, which keeps our calls off Thrust's device_reference path (it binds
 /// a null reference: undefined behaviour that UBSan stops on).
-struct Thrust {
+///
+/// `Async` (CUDA only; on the TBB system it changes nothing): loops are queued without
+/// waiting for the card after each one (thrust::cuda::par_nosync), and reductions and scans
+/// reuse their temporary storage. Thrust's default policy waits after every algorithm, so a
+/// step of many small launches pays a round trip each. The kernels and their order are the
+/// same: only the host's waiting changes (a reduction still waits, for its value; copies to
+/// the host wait for what was queued before them).
+template <bool Async>
+struct BasicThrust {
   template <class T>
   using vector = thrust::device_vector<T>;
 #if THRUST_DEVICE_SYSTEM == THRUST_DEVICE_SYSTEM_CUDA
-  static constexpr const char* name = "cuda";
+  static constexpr const char* name = Async ? "cuda-async" : "cuda";
   static constexpr bool on_device = true;
 #else
   static constexpr const char* name = "thrust-tbb";
@@ -54,6 +113,26 @@ struct Thrust {
   /// elements, one thread per chunk, then sum the chunks: a 1e5-particle body is not
   /// summed by one GPU thread.
   static constexpr int segment_chunk = 128;
+
+  /// The execution policy of the algorithms below.
+  static auto policy() {
+#if THRUST_DEVICE_SYSTEM == THRUST_DEVICE_SYSTEM_CUDA
+    if constexpr (Async) return thrust::cuda::par_nosync(detail::cached_temporaries());
+    else return thrust::device;
+#else
+    return thrust::device;
+#endif
+  }
+  /// The sort's: not cached, so its O(n) temporaries (one list build in many steps) are given
+  /// back at once and the memory in use stays the solver's.
+  static auto sort_policy() {
+#if THRUST_DEVICE_SYSTEM == THRUST_DEVICE_SYSTEM_CUDA
+    if constexpr (Async) return thrust::cuda::par_nosync;
+    else return thrust::device;
+#else
+    return thrust::device;
+#endif
+  }
 
   template <class T>
   static T* ptr(vector<T>& v) { return thrust::raw_pointer_cast(v.data()); }
@@ -85,7 +164,7 @@ struct Thrust {
   template <class T>
   static void fill(vector<T>& v, const T& value) {
 #if THRUST_DEVICE_SYSTEM == THRUST_DEVICE_SYSTEM_CUDA
-    thrust::fill(thrust::device, v.begin(), v.end(), value);
+    thrust::fill(policy(), v.begin(), v.end(), value);
 #else
     thrust::fill(thrust::device, ptr(v), ptr(v) + v.size(), value);
 #endif
@@ -94,14 +173,14 @@ struct Thrust {
   template <class F>
   static void for_each(std::size_t n, F f) {
     if (n == 0) return;
-    thrust::for_each(thrust::device, thrust::counting_iterator<int>(0),
+    thrust::for_each(policy(), thrust::counting_iterator<int>(0),
                      thrust::counting_iterator<int>(static_cast<int>(n)), detail::IndexInvoker<F>{f});
   }
 
   template <class T, class F, class Op>
   static T reduce(std::size_t n, T init, F f, Op op) {
     if (n == 0) return init;
-    return thrust::transform_reduce(thrust::device, thrust::counting_iterator<int>(0),
+    return thrust::transform_reduce(policy(), thrust::counting_iterator<int>(0),
                                     thrust::counting_iterator<int>(static_cast<int>(n)),
                                     detail::IndexTransform<F, T>{f}, init, op);
   }
@@ -110,7 +189,7 @@ struct Thrust {
   static void exclusive_scan(const vector<T>& in, vector<T>& out, T init) {
     out.resize(in.size());
 #if THRUST_DEVICE_SYSTEM == THRUST_DEVICE_SYSTEM_CUDA
-    thrust::exclusive_scan(thrust::device, in.begin(), in.end(), out.begin(), init);
+    thrust::exclusive_scan(policy(), in.begin(), in.end(), out.begin(), init);
 #else
     thrust::exclusive_scan(thrust::device, ptr(in), ptr(in) + in.size(), ptr(out), init);
 #endif
@@ -119,11 +198,17 @@ struct Thrust {
   template <class K, class V>
   static void sort_by_key(vector<K>& keys, vector<V>& values) {
 #if THRUST_DEVICE_SYSTEM == THRUST_DEVICE_SYSTEM_CUDA
-    thrust::stable_sort_by_key(thrust::device, keys.begin(), keys.end(), values.begin());
+    thrust::stable_sort_by_key(sort_policy(), keys.begin(), keys.end(), values.begin());
 #else
     thrust::stable_sort_by_key(thrust::device, ptr(keys), ptr(keys) + keys.size(), ptr(values));
 #endif
   }
 };
+
+
+/// The backend as it always was: the host waits for the card after every algorithm.
+using Thrust = BasicThrust<false>;
+/// Loops queued without a wait after each, temporaries reused (CUDA; same as Thrust on TBB).
+using ThrustAsync = BasicThrust<true>;
 
 }  // namespace sphdem::exec
