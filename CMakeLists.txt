@@ -11,6 +11,7 @@ option(SPHDEM_BUILD_BENCHMARKS "Build the Google Benchmark micro-benchmarks" ${P
 option(SPHDEM_ENABLE_CUDA "Build the CUDA component where nvcc is found" ON)
 option(SPHDEM_WARNINGS_AS_ERRORS "Treat compiler warnings as errors in project targets" OFF)
 option(SPHDEM_SANITIZE "Build project targets with AddressSanitizer and UBSan" OFF)
+option(SPHDEM_CUDA_ASYNC_DRIVERS "The CUDA study drivers on exec::CudaAsync (no wait after each launch) instead of exec::Cuda" OFF)
 option(SPHDEM_UNITY_TESTS "Compile each test executable as one translation unit (faster builds)" ON)
 
 # Core: header-only, needs only Eigen.

@@ -7,7 +7,8 @@
 # env: TESTS (1: run them first), BENCH (sizes in millions for benchmarks/gpu/run.sh after
 #      the tests, lists and cells, exec::Cuda and exec::CudaAsync; binaries in .carry/studies/gpu),
 #      PAIRS ("content:seed ..."; none: no study), PAR (runs side by side, 10),
-#      LIMIT (s for the study, 500)
+#      LIMIT (s for the study, 500), AB (seconds of Study 1 at 15 % seed 1, dx 0.3, run alone
+#      by bin/slope_house_cuda and then bin/slope_house_cuda_async: wall times and summaries)
 #   TESTS=1 LIMIT=470 PAR=10 PAIRS="0.05:8 0.15:7" bash scripts/device_call.sh
 set -o pipefail
 C=$PWD/.carry/studies
@@ -22,6 +23,16 @@ fi
 if [ -n "${BENCH:-}" ]; then
   BIN=$C/gpu LIB=$C/lib STEPS=${BENCH_STEPS:-10} SIZES="$BENCH" SWEEP=both BACKEND=both LIMIT=${BENCH_LIMIT:-150} \
     bash benchmarks/gpu/run.sh
+fi
+if [ -n "${AB:-}" ] && [ -x "$C/bin/slope_house_cuda_async" ]; then
+  for b in slope_house_cuda slope_house_cuda_async; do
+    t0=$SECONDS
+    timeout 150 "$C/bin/$b" --set resolution.dx=0.3 --set rocks.content=0.15 --set rocks.seed=1 \
+      --set time.end="$AB" --out "$out/ab_$b" > "$out/ab_$b.log" 2>&1
+    echo "== $b: rc $? in $((SECONDS - t0)) s"
+    grep -E '"(backend|steps|wall_s|max_speed_mps|peak_impact_load_n|house_displacement_m|energy_balance_error)"' \
+      "$out/ab_$b/summary.json" | head -12
+  done
 fi
 [ -n "${PAIRS:-}" ] || exit 0
 # The card's load once a minute, to see whether the runs fill it.

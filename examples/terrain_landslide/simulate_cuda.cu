@@ -4,6 +4,10 @@
 
 namespace terrain_landslide {
 Result simulate_study(const Model& m, const RunSettings& s, const Checkpoint& c) {
+#if defined(SPHDEM_CUDA_ASYNC_DRIVERS)
+  return simulate<sphdem::exec::CudaAsync>(m, s, c);  // CMake SPHDEM_CUDA_ASYNC_DRIVERS=ON
+#else
   return simulate<sphdem::exec::Cuda>(m, s, c);
+#endif
 }
 }  // namespace terrain_landslide
