@@ -10,7 +10,7 @@
 // SWEEP (default lists): stored neighbour lists, soil::option::CellSweep (no lists: the sweeps
 // walk the cell grid; same pairs, same order), or both one after the other per size.
 // BACKEND (default cuda): exec::Cuda (the host waits after each launch), exec::CudaAsync (no
-// wait; reductions' temporaries reused), or both.
+// wait; reductions' temporaries reused), or both; it picks the lists' runs (cells: exec::Cuda).
 // Built as sphdem_gpu_collapse (double) and sphdem_gpu_collapse_float (SPHDEM_BENCH_FLOAT).
 #include <cuda_runtime.h>
 
@@ -135,9 +135,8 @@ int main(int argc, char** argv) {
   for (double m : sizes) {
     if (sweep != "cells" && sync) attempt("lists/cuda", m, [&] { run<exec::Cuda>(m, steps); });
     if (sweep != "cells" && async) attempt("lists/cuda-async", m, [&] { run<exec::CudaAsync>(m, steps); });
-    if (sweep != "lists" && sync) attempt("cells/cuda", m, [&] { run<exec::Cuda, soil::option::CellSweep>(m, steps); });
-    if (sweep != "lists" && async)
-      attempt("cells/cuda-async", m, [&] { run<exec::CudaAsync, soil::option::CellSweep>(m, steps); });
+    // The cell sweep on exec::Cuda only: three solver types, not four, keep CI's nvcc time down.
+    if (sweep != "lists") attempt("cells/cuda", m, [&] { run<exec::Cuda, soil::option::CellSweep>(m, steps); });
   }
   return failed > 0 ? 1 : 0;
 }
