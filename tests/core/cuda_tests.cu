@@ -19,3 +19,18 @@ TEST_CASE("cuda and serial density summation agree to round-off") {
   CHECK(worst <= 1e-14);
   CHECK(std::string(exec::Cuda::name).size() > 0);
 }
+
+// exec::CudaAsync: no wait after each launch, reductions' temporaries from the cache; the same
+// kernels in the same order, so the same grid and the same density bits as exec::Cuda.
+TEST_CASE_TEMPLATE("cuda-async cell grid equals brute force", Real, float, double) {
+  suite::check_grid_equals_brute_force<exec::CudaAsync, Real, 2>();
+  suite::check_grid_equals_brute_force<exec::CudaAsync, Real, 3>();
+}
+
+TEST_CASE("cuda-async density summation equals exec::Cuda's to the bit") {
+  const auto a = suite::sample_density<exec::Cuda, kernel::WendlandC2<3, double>, double, 3>(20, 5);
+  const auto b = suite::sample_density<exec::CudaAsync, kernel::WendlandC2<3, double>, double, 3>(20, 5);
+  REQUIRE(a.size() == b.size());
+  CHECK(a == b);
+  CHECK(std::string(exec::CudaAsync::name) == "cuda-async");
+}

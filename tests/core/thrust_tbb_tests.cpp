@@ -19,3 +19,11 @@ TEST_CASE("thrust and serial density summation agree to round-off") {
   CHECK(worst <= 1e-14);
   CHECK(std::string(exec::Thrust::name).size() > 0);
 }
+
+// BasicThrust<true>: on the TBB system the same calls as exec::Thrust (the CUDA build times it).
+TEST_CASE("thrust async cell grid equals brute force, density as exec::Thrust") {
+  suite::check_grid_equals_brute_force<exec::ThrustAsync, double, 3>();
+  const auto a = suite::sample_density<exec::Thrust, kernel::WendlandC2<3, double>, double, 3>(20, 5);
+  const auto b = suite::sample_density<exec::ThrustAsync, kernel::WendlandC2<3, double>, double, 3>(20, 5);
+  CHECK(a == b);
+}
