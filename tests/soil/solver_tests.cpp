@@ -370,6 +370,17 @@ TEST_CASE("deposit_front finds the H0/5 front of a wedge independently of dx") {
 }
 
 namespace {
+/// Positions, velocities, densities and stresses equal to the bit.
+template <class A, class B>
+void check_same_bits(const A& a, const B& b) {
+  REQUIRE(a.size() == b.size());
+  int differ = 0;
+  for (Index i = 0; i < a.size(); ++i)
+    differ += !(a.x()[i] == b.x()[i] && a.v()[i] == b.v()[i] && a.rho()[i] == b.rho()[i] &&
+                a.stress()[i] == b.stress()[i]);
+  CHECK(differ == 0);
+}
+
 /// Positions, velocities, densities and stresses after `steps` steps with the energy budget
 /// off and on must be the same bits: the budget's sweeps (Track) only add to its own arrays.
 template <class S>
@@ -382,12 +393,7 @@ void check_budget_reads_only(bool consistent_walls) {
   };
   const S off = run(false);
   const S on = run(true);
-  REQUIRE(off.size() == on.size());
-  int differ = 0;
-  for (Index i = 0; i < off.size(); ++i)
-    differ += !(off.x()[i] == on.x()[i] && off.v()[i] == on.v()[i] && off.rho()[i] == on.rho()[i] &&
-                off.stress()[i] == on.stress()[i]);
-  CHECK(differ == 0);
+  check_same_bits(off, on);
   // And the budget did run: the soil fell, so gravity worked.
   CHECK(on.energy_channels().gravity_work > 0);
 }
@@ -403,17 +409,6 @@ TEST_CASE("the energy budget leaves the step's bits alone (momentum and stress s
 }
 
 namespace {
-/// Positions, velocities, densities and stresses equal to the bit.
-template <class A, class B>
-void check_same_bits(const A& a, const B& b) {
-  REQUIRE(a.size() == b.size());
-  int differ = 0;
-  for (Index i = 0; i < a.size(); ++i)
-    differ += !(a.x()[i] == b.x()[i] && a.v()[i] == b.v()[i] && a.rho()[i] == b.rho()[i] &&
-                a.stress()[i] == b.stress()[i]);
-  CHECK(differ == 0);
-}
-
 template <class Exec, class... Opt>
 void check_cell_sweep(bool consistent_walls) {
   using Lists = Solver2<Exec, soil::DruckerPrager<>, Opt...>;

@@ -15,19 +15,6 @@
 
 namespace sphdem::neighbor {
 
-namespace detail {
-/// Candidates of i within radius that `accept(i, j)` keeps, in the grid's candidate order.
-template <class Real, int Dim, class Accept, class F>
-SPHDEM_INLINE void listed_candidates(const CellGridView<Real, Dim>& grid, const Vec<Real, Dim>* x, Index i,
-                                     Real r2max, const Accept& accept, F&& f) {
-  const Vec<Real, Dim> xi = x[i];
-  grid.for_each_candidate(xi, [&](Index j) {
-    if (j == i || !accept(i, j)) return;
-    if ((xi - x[j]).squaredNorm() < r2max) f(j);
-  });
-}
-}  // namespace detail
-
 /// \brief Neighbor lists of every particle within `radius` (self excluded), on backend Exec.
 template <class Exec, class Real, int Dim>
 class NeighborList {
@@ -52,7 +39,7 @@ class NeighborList {
     const Real r2max = radius * radius;
     Exec::for_each(n, SPHDEM_LAMBDA(int i) {
       Index c = 0;
-      detail::listed_candidates(grid, px, i, r2max, accept, [&](Index) { ++c; });
+      detail::listed_candidates(grid, Index(i), px[i], r2max, accept, [&](Index) { ++c; });
       cnt[i] = c;
     });
     offset_.resize(n + 1);
@@ -73,7 +60,7 @@ class NeighborList {
     Index* nbp = Exec::ptr(index_);
     Exec::for_each(n, SPHDEM_LAMBDA(int i) {
       Index k = po[i];
-      detail::listed_candidates(grid, px, i, r2max, accept, [&](Index j) { nbp[k++] = j; });
+      detail::listed_candidates(grid, Index(i), px[i], r2max, accept, [&](Index j) { nbp[k++] = j; });
     });
   }
 

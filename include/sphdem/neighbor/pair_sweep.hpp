@@ -46,6 +46,19 @@ SPHDEM_INLINE PairGeometry<Real, Dim> pair_geometry(Index j, const Vec<Real, Dim
   p.gw = xij * p.fw;
   return p;
 }
+
+/// f(j) for every candidate j of particle i that a neighbour list of radius^2 r2max keeps:
+/// j != i, `accept(i, j)`, and the grid's positions (those it was built on, xi among them)
+/// closer than the radius. The one test of NeighborList::build and CellPairs, so both keep
+/// the same pairs in the grid's order.
+template <class Real, int Dim, class Accept, class F>
+SPHDEM_INLINE void listed_candidates(const CellGridView<Real, Dim>& grid, Index i, const Vec<Real, Dim>& xi,
+                                     Real r2max, const Accept& accept, F&& f) {
+  grid.for_each_candidate(xi, [&](Index j, const Vec<Real, Dim>& xj) {
+    if (j == i || !accept(i, j)) return;
+    if ((xi - xj).squaredNorm() < r2max) f(j);
+  });
+}
 }  // namespace detail
 
 /// Compressed neighbor lists: particle i's neighbors are index[offset[i] .. offset[i + 1]).
@@ -82,8 +95,8 @@ struct ListPairs {
 };
 
 /// Pairs straight from the cell grid the lists are built from, without stored lists: i's
-/// candidates around its build position, kept as NeighborList::build keeps them (build-time
-/// distance < radius, j != i, `accept(i, j)`), in the grid's order, then cut at the support.
+/// candidates around its build position, kept by NeighborList::build's own test
+/// (detail::listed_candidates), in the grid's order, then cut at the support.
 /// So the pairs and their order are ListPairs' over lists built on that grid: the same sums.
 template <class Kernel, class Real, int Dim, class Accept>
 struct CellPairs {
@@ -97,11 +110,8 @@ struct CellPairs {
   SPHDEM_INLINE void for_each(Index i, const Vec<Real, Dim>& xi, F&& f) const {
     const kernel::At<Kernel, Real> kh(h);
     const Vec<Real, Dim>* const xs = x;
-    const Vec<Real, Dim> xb = x_build[i];
-    const Real cut2 = support2, build2 = radius2;
-    grid.for_each_candidate(xb, [&](Index j, const Vec<Real, Dim>& xjb) {
-      // The list build's test, on the same numbers (sorted_x holds the build positions).
-      if (!((xb - xjb).squaredNorm() < build2) || j == i || !accept(i, j)) return;
+    const Real cut2 = support2;
+    detail::listed_candidates(grid, i, x_build[i], radius2, accept, [&](Index j) {
       const Vec<Real, Dim> xij = xi - xs[j];
       const Real r2 = xij.squaredNorm();
       if (r2 >= cut2) return;
