@@ -8,9 +8,9 @@ row of the same content and seed. Writes DIR/peaks.csv, DIR/summary.json (per co
 sample standard deviation, median, quartiles, range; the spread's percentile bootstrap as
 slope_house_study computes it: seeds resampled within each content, 4000 resamples, the
 least-squares slope of the standard deviation against content) and, where matplotlib
-imports, DIR/peak_force_boxplot.png (means marked), DIR/peak_spread_trend.png (the spread per
-content with its interval) and DIR/impact_force_histories.png (Fig. 9: the load history of
-every folder run that kept its impact_force.csv; CSV rows have no history, and the figure's
+imports, DIR/peak_force_boxplot.png (means marked), and with slope_house_study's own
+plot_study.py DIR/peak_spread_trend.png and DIR/impact_force_histories.png (Fig. 9: the load
+history of every folder run that kept its impact_force.csv; CSV rows have none, and the
 panels say how many of each content's runs they draw). Prints the docs/results.md table.
 The bootstrap's random numbers are Python's (seed 20260), not the C++ driver's, so its
 interval bounds differ from slope_house_study's in the last digit or so on the same runs.
@@ -26,7 +26,7 @@ import sys
 
 FIELDS = ["content", "seed", "rocks", "peak_impact_load_n", "peak_impact_load_time_s", "impact_load_last1s_n",
           "runout_m", "house_displacement_m", "peak_impact_load_soil_n", "peak_impact_load_rock_n", "dx", "time_end",
-          "source"]
+          "source", "dir"]
 
 
 def quantile(v, q):
@@ -47,7 +47,7 @@ def read_prior(path):
     rows = {}
     with open(path) as f:
         for r in csv.DictReader(line for line in f if not line.startswith("#")):
-            row = {k: (float(r[k]) if r.get(k) not in (None, "") else None) for k in FIELDS if k in r}
+            row = {k: (float(r[k]) if r.get(k) not in (None, "") else None) for k in FIELDS if k in r and k != "dir"}
             row["seed"] = int(row["seed"])
             row["source"] = os.path.basename(path)
             rows[(round(row["content"], 4), row["seed"])] = row
@@ -67,23 +67,9 @@ def read_runs(folder):
         row = {k: s.get(k) for k in FIELDS}
         row.update(content=c, seed=seed, source=os.path.dirname(f), dx=s["inputs"]["resolution.dx"],
                    time_end=s["inputs"]["time.end"])
-        row["history"] = os.path.join(os.path.dirname(f), "impact_force.csv")
+        row["dir"] = os.path.dirname(f)
         rows[(c, seed)] = row
     return rows
-
-
-def read_history(path):
-    """Time and load magnitude (total, soil part, rock part) in kN from slope_house's impact_force.csv."""
-    if not os.path.exists(path):
-        return None
-    t, load, soil, rock = [], [], [], []
-    with open(path) as f:
-        for r in csv.DictReader(f):
-            t.append(float(r["t"]))
-            load.append(float(r["load_f"]) / 1e3)
-            soil.append(float(r.get("load_soil_f") or "nan") / 1e3)
-            rock.append(float(r.get("load_rock_f") or "nan") / 1e3)
-    return t, load, soil, rock
 
 
 def bootstrap(per, resamples=4000):
@@ -137,7 +123,7 @@ def main():
             sys.exit("runs differ in %s: %s" % (key, "; ".join("%s: %s" % (v, ", ".join(w[:3])) for v, w in seen.items())))
     os.makedirs(a.out, exist_ok=True)
     with open(os.path.join(a.out, "peaks.csv"), "w", newline="") as f:
-        w = csv.DictWriter(f, FIELDS, extrasaction="ignore")
+        w = csv.DictWriter(f, FIELDS)
         w.writeheader()
         for key in sorted(rows):
             w.writerow(rows[key])
@@ -201,47 +187,10 @@ def main():
     fig.savefig(os.path.join(a.out, "peak_force_boxplot.png"), dpi=120)
     plt.close(fig)
 
-    if trend.get("contents"):
-        fig, ax = plt.subplots(figsize=(6, 4))
-        cs = [100 * c["content"] for c in trend["contents"]]
-        sd = [c["std_peak_n"] / 1e3 for c in trend["contents"]]
-        lo = [s - c["std_peak_ci95_n"][0] / 1e3 for s, c in zip(sd, trend["contents"])]
-        hi = [c["std_peak_ci95_n"][1] / 1e3 - s for s, c in zip(sd, trend["contents"])]
-        ax.errorbar(cs, sd, yerr=[lo, hi], fmt="o", capsize=4, label="std over seeds, 95 % bootstrap")
-        b = trend["slope_n_per_unit_content"] / 1e3
-        mc, ms = sum(c["content"] for c in trend["contents"]) / len(cs), sum(sd) / len(sd)
-        xs = [min(cs), max(cs)]
-        ax.plot(xs, [ms + b * (x / 100 - mc) for x in xs], "k--",
-                label="least squares: %+.0f kN per 10 %% [%+.0f, %+.0f]" % (
-                    b / 10, trend["slope_ci95_n_per_unit_content"][0] / 1e4, trend["slope_ci95_n_per_unit_content"][1] / 1e4))
-        ax.set_xlabel("rock content [%]")
-        ax.set_ylabel("spread of the peak load [kN]")
-        ax.legend(fontsize=8)
-        fig.tight_layout()
-        fig.savefig(os.path.join(a.out, "peak_spread_trend.png"), dpi=120)
-        plt.close(fig)
-
-    histories = {}
-    for (c, seed), r in sorted(rows.items()):
-        h = read_history(r["history"]) if r.get("history") else None
-        if h:
-            histories.setdefault(c, []).append((seed, h))
-    if histories:
-        contents = sorted(per)
-        fig, axes = plt.subplots(1, len(contents), figsize=(3.6 * len(contents), 3.4), sharey=True, squeeze=False)
-        for ax, c in zip(axes[0], contents):
-            for seed, (t, load, soil, rock) in histories.get(c, []):
-                line, = ax.plot(t, load, lw=0.9, label="seed %d" % seed)
-                if any(x > 0 for x in rock):
-                    ax.plot(t, rock, lw=0.7, ls=":", color=line.get_color(), label="seed %d: rock contacts" % seed)
-            ax.set_title("%.0f %%: %d of %d runs drawn" % (100 * c, len(histories.get(c, [])), len(per[c])), fontsize=9)
-            ax.set_xlabel("t [s]")
-            if histories.get(c):
-                ax.legend(fontsize=6)
-        axes[0][0].set_ylabel("load on the house [kN]")
-        fig.tight_layout()
-        fig.savefig(os.path.join(a.out, "impact_force_histories.png"), dpi=120)
-        plt.close(fig)
+    sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "examples", "slope_house_study"))
+    import plot_study
+    plot_study.spread_trend_figure(trend, a.out)
+    plot_study.load_histories_figure(list(rows.values()), a.out, counts={c: len(v) for c, v in per.items()})
 
 
 if __name__ == "__main__":
