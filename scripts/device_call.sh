@@ -5,7 +5,8 @@
 #   cp build/release/tests/core/sphdem_cuda_tests build/release/tests/dem/sphdem_dem_cuda_tests \
 #      build/release/tests/soil/sphdem_soil_cuda_collapse .carry/studies/tests/
 # env: TESTS (1: run them first), BENCH (sizes in millions for benchmarks/gpu/run.sh after
-#      the tests, lists and cells, exec::Cuda and exec::CudaAsync; binaries in .carry/studies/gpu),
+#      the tests; BENCH_SWEEP, BENCH_BACKEND as run.sh's SWEEP, BACKEND (both, both); binaries in
+#      .carry/studies/gpu),
 #      PAIRS ("content:seed ..."; none: no study), PAR (runs side by side, 10),
 #      LIMIT (s for the study, 500), AB (seconds of Study 1 at 15 % seed 1, dx 0.3, run alone
 #      by bin/slope_house_cuda and then bin/slope_house_cuda_async: wall times and summaries)
@@ -21,7 +22,7 @@ else
   nvidia-smi -L
 fi
 if [ -n "${BENCH:-}" ]; then
-  BIN=$C/gpu LIB=$C/lib STEPS=${BENCH_STEPS:-10} SIZES="$BENCH" SWEEP=both BACKEND=both LIMIT=${BENCH_LIMIT:-150} \
+  BIN=$C/gpu LIB=$C/lib STEPS=${BENCH_STEPS:-10} SIZES="$BENCH" SWEEP=${BENCH_SWEEP:-both} BACKEND=${BENCH_BACKEND:-both} LIMIT=${BENCH_LIMIT:-150} \
     bash benchmarks/gpu/run.sh
 fi
 if [ -n "${AB:-}" ] && [ -x "$C/bin/slope_house_cuda_async" ]; then

@@ -28,5 +28,6 @@ run collapse_3d 120 "$C/sphdem_soil_cuda_collapse" 0.01 0.5 1 0
 run collapse_3d_gc 120 "$C/sphdem_soil_cuda_collapse" 0.01 0.5 1 1
 run collapse_3d_cells 120 "$C/sphdem_soil_cuda_collapse" 0.01 0.5 0 0 1
 run collapse_3d_async 120 "$C/sphdem_soil_cuda_collapse" 0.01 0.5 0 0 2
+run collapse_3d_lean 120 "$C/sphdem_soil_cuda_collapse" 0.01 0.5 0 0 3
 [ "${TESTS_1E6:-1}" = 1 ] && run collapse_1e6 150 "$C/sphdem_soil_cuda_collapse" 0.001 0.01 0 0
 true

@@ -84,6 +84,9 @@ int main() {
   }
   model_row<cost::DP>("Drucker-Prager, consistent walls", false, true);
   model_row<cost::DP, soil::option::CellSweep>("Drucker-Prager, option::CellSweep (no lists)", false);
+  model_row<cost::DP, soil::option::RecordOnTheFly>("Drucker-Prager, option::RecordOnTheFly (no stored records)", false);
+  model_row<cost::DP, soil::option::CellSweep, soil::option::RecordOnTheFly>(
+      "Drucker-Prager, CellSweep + RecordOnTheFly (the lean layout)", false);
   breakdown();
   std::printf("\nDrucker-Prager, energy off: heap bytes of the whole solver\n\n");
   std::printf("| scene | coupled as | soil solver | coupled, no body | difference | same soil arrays |\n"

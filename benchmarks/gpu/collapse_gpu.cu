@@ -6,9 +6,10 @@
 // step of each stage, and that timed run's total (a little above the untimed ms/step). And the
 // solver's arrays by name (analysis::soil_storage: capacity x element size), bytes per soil
 // particle, against the device memory in use (the rest: Thrust's temporaries, the context).
-//   SWEEP=lists|cells|both BACKEND=cuda|cuda-async|both sphdem_gpu_collapse [steps=50] [millions ...=0.1 1 4 16]
+//   SWEEP=lists|cells|lean|both|all BACKEND=cuda|cuda-async|both sphdem_gpu_collapse [steps=50] [millions ...=0.1 1 4 16]
 // SWEEP (default lists): stored neighbour lists, soil::option::CellSweep (no lists: the sweeps
-// walk the cell grid; same pairs, same order), or both one after the other per size.
+// walk the cell grid; same pairs, same order), lean (CellSweep and soil::option::RecordOnTheFly:
+// no lists, no stored records), both (lists and cells) or all three, one after the other per size.
 // BACKEND (default cuda): exec::Cuda (the host waits after each launch), exec::CudaAsync (no
 // wait; reductions' temporaries reused), or both; it picks the lists' runs (cells: exec::Cuda).
 // Built as sphdem_gpu_collapse (double) and sphdem_gpu_collapse_float (SPHDEM_BENCH_FLOAT).
@@ -46,7 +47,8 @@ static double used_bytes() {
 template <class Exec, class... Opt>
 static void run(double millions, int steps) {
   using S = soil::SoilSolver<kernel::WendlandC2<3, Real>, soil::DruckerPrager<>, Exec, Real, 3, Opt...>;
-  static const std::string label = std::string(S::has_cell_sweep ? "cells" : "lists") + "/" + Exec::name;
+  static const std::string label =
+      std::string(!S::stores_records ? "lean" : S::has_cell_sweep ? "cells" : "lists") + "/" + Exec::name;
   const char* kSweep = label.c_str();
   // Soil count = (0.2 / dx)(0.1 / dx)(0.05 / dx) = 1e-3 / dx^3.
   const double dx = std::cbrt(1e-3 / (millions * 1e6));
@@ -110,8 +112,8 @@ int main(int argc, char** argv) {
   std::printf("device %s, %.1f GiB; %d timed steps per size\n", prop.name, prop.totalGlobalMem / 1073741824.0, steps);
   const char* env = std::getenv("SWEEP");
   const std::string sweep = env ? env : "lists";
-  if (sweep != "lists" && sweep != "cells" && sweep != "both") {
-    std::fprintf(stderr, "SWEEP must be lists, cells or both, got '%s'\n", sweep.c_str());
+  if (sweep != "lists" && sweep != "cells" && sweep != "lean" && sweep != "both" && sweep != "all") {
+    std::fprintf(stderr, "SWEEP must be lists, cells, lean, both or all, got '%s'\n", sweep.c_str());
     return 2;
   }
   const char* benv = std::getenv("BACKEND");
@@ -133,10 +135,17 @@ int main(int argc, char** argv) {
     }
   };
   for (double m : sizes) {
-    if (sweep != "cells" && sync) attempt("lists/cuda", m, [&] { run<exec::Cuda>(m, steps); });
-    if (sweep != "cells" && async) attempt("lists/cuda-async", m, [&] { run<exec::CudaAsync>(m, steps); });
-    // The cell sweep on exec::Cuda only: three solver types, not four, keep CI's nvcc time down.
-    if (sweep != "lists") attempt("cells/cuda", m, [&] { run<exec::Cuda, soil::option::CellSweep>(m, steps); });
+    const bool lists = sweep == "lists" || sweep == "both" || sweep == "all";
+    const bool cells = sweep == "cells" || sweep == "both" || sweep == "all";
+    const bool lean = sweep == "lean" || sweep == "all";
+    if (lists && sync) attempt("lists/cuda", m, [&] { run<exec::Cuda>(m, steps); });
+    if (lists && async) attempt("lists/cuda-async", m, [&] { run<exec::CudaAsync>(m, steps); });
+    // The cell sweep and the lean layout on exec::Cuda only: four solver types, not six, keep
+    // CI's nvcc time down.
+    if (cells) attempt("cells/cuda", m, [&] { run<exec::Cuda, soil::option::CellSweep>(m, steps); });
+    if (lean)
+      attempt("lean/cuda", m,
+              [&] { run<exec::Cuda, soil::option::CellSweep, soil::option::RecordOnTheFly>(m, steps); });
   }
   return failed > 0 ? 1 : 0;
 }

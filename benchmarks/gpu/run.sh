@@ -2,7 +2,8 @@
 # On the GPU machine: the soil-step benchmark (collapse_gpu.cu) at 0.1 / 1 / 4 / 16 M soil
 # particles in double, then in float where that binary was built. Binaries in BIN (default
 # .carry/gpu/bin, built here with -DSPHDEM_BUILD_BENCHMARKS=ON and CUDA on; carry libcudart).
-# SWEEP (lists, cells or both; default lists) picks stored neighbour lists or the cell sweep,
+# SWEEP (lists, cells, lean, both or all; default lists) picks stored neighbour lists, the cell
+# sweep, or the lean layout (cell sweep, records on the fly),
 # BACKEND (cuda, cuda-async or both; default cuda) exec::Cuda or exec::CudaAsync.
 #   STEPS=30 SIZES="0.1 1 4 16" SWEEP=both BACKEND=both benchmarks/gpu/run.sh
 set -o pipefail

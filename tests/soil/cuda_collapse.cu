@@ -4,7 +4,9 @@
 // machine: sphdem_soil_cuda_collapse [dx=0.01] [t_end=0.5] [compare=1] [gradient_correction=0] [mode=0]
 // mode 1: instead, the run on exec::Cuda with neighbour lists against the one with
 // soil::option::CellSweep (same pairs, same order); mode 2: exec::Cuda against exec::CudaAsync
-// (same kernels, no wait after each): fails when a position differs by more than 1e-12 m.
+// (same kernels, no wait after each); mode 3: exec::Cuda against the lean layout
+// (soil::option::RecordOnTheFly with CellSweep: no stored records, no lists; the same sums):
+// fails when a position differs by more than 1e-12 m.
 #include <chrono>
 #include <algorithm>
 #include <cmath>
@@ -59,15 +61,19 @@ int main(int argc, char** argv) {
   double wall = 0;
   int ns = 0, na = 0;
   const int mode = argc > 5 ? std::atoi(argv[5]) : 0;
-  if (mode == 1 || mode == 2) {
-    // 1: lists against the cell sweep; 2: exec::Cuda against exec::CudaAsync (same kernels).
+  if (mode == 1 || mode == 2 || mode == 3) {
+    // 1: lists against the cell sweep; 2: exec::Cuda against exec::CudaAsync (same kernels);
+    // 3: stored records and lists against neither.
     std::vector<Vec<double, 3>> xa, xb;
     const double ra = run<exec::Cuda>(dx, t_end, steps, wall, ns, na, &xa);
     std::printf("cuda: runout %.5f m  steps %ld  wall %.2f s  %d particles\n", ra, steps, wall, na);
-    const double rb = mode == 1 ? run<exec::Cuda, soil::option::CellSweep>(dx, t_end, steps, wall, ns, na, &xb)
-                                : run<exec::CudaAsync>(dx, t_end, steps, wall, ns, na, &xb);
-    std::printf("%s: runout %.5f m  steps %ld  wall %.2f s\n", mode == 1 ? "cuda, cell sweep" : "cuda-async", rb, steps,
-                wall);
+    using Lean = soil::option::RecordOnTheFly;
+    const double rb = mode == 1   ? run<exec::Cuda, soil::option::CellSweep>(dx, t_end, steps, wall, ns, na, &xb)
+                      : mode == 2 ? run<exec::CudaAsync>(dx, t_end, steps, wall, ns, na, &xb)
+                                  : run<exec::Cuda, Lean, soil::option::CellSweep>(dx, t_end, steps, wall, ns, na, &xb);
+    const char* what[] = {"", "cuda, cell sweep", "cuda-async", "cuda, records on the fly + cell sweep"};
+    const char* pair[] = {"", "lists vs cell sweep", "cuda vs cuda-async", "stored vs on-the-fly records"};
+    std::printf("%s: runout %.5f m  steps %ld  wall %.2f s\n", what[mode], rb, steps, wall);
     double worst = xa.size() == xb.size() ? 0 : 1e300;
     long differ = 0;
     for (std::size_t i = 0; i < xa.size() && i < xb.size(); ++i) {
@@ -75,8 +81,8 @@ int main(int argc, char** argv) {
       worst = std::max(worst, d);
       differ += d > 0;
     }
-    std::printf("%s: %ld positions differ, largest %.3g m (target <= 1e-12): %s\n",
-                mode == 1 ? "lists vs cell sweep" : "cuda vs cuda-async", differ, worst, worst <= 1e-12 ? "PASS" : "FAIL");
+    std::printf("%s: %ld positions differ, largest %.3g m (target <= 1e-12): %s\n", pair[mode], differ, worst,
+                worst <= 1e-12 ? "PASS" : "FAIL");
     return worst <= 1e-12 ? 0 : 1;
   }
   if (gc) std::printf("option::GradientCorrection on\n");

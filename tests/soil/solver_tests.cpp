@@ -437,3 +437,42 @@ TEST_CASE("option::CellSweep gives the list sweep's bits and holds no lists") {
   check_cell_sweep<exec::Tbb>(false);
 #endif
 }
+
+namespace {
+template <class S>
+S collapse_with_budget(bool consistent_walls) {
+  S s = small_collapse<S>(0, 0.01, 1, consistent_walls);
+  s.enable_energy();
+  for (int k = 0; k < 300; ++k) s.step(s.stable_dt());
+  return s;
+}
+
+/// The stored records against RecordOnTheFly with CellSweep (the smallest layout): the same
+/// sums to the bit, with the energy budget on (its stress work reads the records too). (The
+/// Thrust-on-TBB suite checks RecordOnTheFly with the lists; one type each keeps CI's build short.)
+template <class Exec, class... Opt>
+void check_records_on_the_fly(bool consistent_walls) {
+  using Stored = Solver2<Exec, soil::DruckerPrager<>, Opt...>;
+  using Lean = Solver2<Exec, soil::DruckerPrager<>, Opt..., soil::option::RecordOnTheFly, soil::option::CellSweep>;
+  static_assert(Stored::stores_records && !Lean::stores_records);
+  const auto a = collapse_with_budget<Stored>(consistent_walls);
+  const auto b = collapse_with_budget<Lean>(consistent_walls);
+  CHECK(a.rebuilds() >= 2);
+  check_same_bits(a, b);
+  const auto &ea = a.energy_channels(), &eb = b.energy_channels();
+  CHECK(ea.plastic == eb.plastic);
+  CHECK(ea.viscosity == eb.viscosity);
+  CHECK(ea.stress_work_constitutive == eb.stress_work_constitutive);
+  CHECK(ea.stress_work_constitutive_walls == eb.stress_work_constitutive_walls);
+  CHECK(ea.plastic != 0.0);  // the budget ran and the soil yielded
+}
+}  // namespace
+
+// Each pair rebuilds its neighbour's record with the record pass's own arithmetic, so nothing
+// changes but the memory: equal bits after a collapse with rebuilds, plain and with every option.
+TEST_CASE("option::RecordOnTheFly gives the stored records' bits") {
+  check_records_on_the_fly<exec::Serial>(false);
+  check_records_on_the_fly<exec::Serial>(true);
+  check_records_on_the_fly<exec::Serial, soil::option::ArtificialStress, soil::option::Xsph,
+                           soil::option::DensityDiffusion, soil::option::GradientCorrection>(false);
+}

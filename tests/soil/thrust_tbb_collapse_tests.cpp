@@ -76,3 +76,48 @@ TEST_CASE("Thrust-on-TBB: option::CellSweep gives the lists' bits (2D and 3D col
   REQUIRE(c.size() == d.size());
   CHECK(std::equal(c.begin(), c.end(), d.begin()));
 }
+
+// No stored records on the device path, alone and with the cell sweep (the smallest layout).
+TEST_CASE("Thrust-on-TBB: option::RecordOnTheFly gives the stored records' bits (2D lists, 3D cells)") {
+  double ra = 0, rb = 0, moved = 0;
+  const auto a = run<exec::Thrust, 2>(150, ra, moved);
+  const auto b = run<exec::Thrust, 2, soil::option::RecordOnTheFly>(150, rb, moved);
+  REQUIRE(a.size() == b.size());
+  CHECK(std::equal(a.begin(), a.end(), b.begin()));
+  CHECK(moved > 2e-4);
+  const auto d = run<exec::Thrust, 3>(50, ra, moved);
+  const auto e = run<exec::Thrust, 3, soil::option::RecordOnTheFly, soil::option::CellSweep>(50, rb, moved);
+  REQUIRE(d.size() == e.size());
+  CHECK(std::equal(d.begin(), d.end(), e.begin()));
+}
+
+// The scene comes in several appends (soil, then each wall): the device arrays must end at their
+// size, with no growth slack (it was a third of x, v, stress... on the card at 1 M soil particles).
+TEST_CASE("Thrust-on-TBB: the particle arrays hold no growth slack after a column is built") {
+  // The type run<exec::Thrust, 3> steps: no solver instantiated for this case alone.
+  using S = soil::SoilSolver<kernel::WendlandC2<3, double>, soil::DruckerPrager<soil::softening::Exponential>,
+                             exec::Thrust, double, 3, soil::option::Xsph>;
+  typename S::Params p;
+  p.material.young = 0.84e6;
+  p.material.poisson = 0.3;
+  p.material.friction_deg = 19.8;
+  p.density = 2650;
+  p.dx = 0.02;
+  S s(p);
+  soil::ColumnGeometry<double> g;
+  g.dx = p.dx;
+  g.width = 0.1;
+  g.height = 0.06;
+  g.depth = 0.04;
+  g.floor_length = 0.2;
+  soil::build_column(s, g);
+  const std::size_t n = s.size();
+  REQUIRE(n > s.soil_count());  // walls were appended after the soil
+  CHECK(s.x().capacity() == n);
+  CHECK(s.v().capacity() == n);
+  CHECK(s.stress().capacity() == n);
+  CHECK(s.kind().capacity() == n);
+  CHECK(s.mass().capacity() == n);
+  CHECK(s.rho().capacity() == n);
+  CHECK(s.normal().capacity() == n);
+}

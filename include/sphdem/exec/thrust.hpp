@@ -153,7 +153,10 @@ struct BasicThrust {
   }
   template <class T>
   static void from_host(vector<T>& dst, const std::vector<T>& src) {
-    dst.resize(src.size());
+    // Growing, allocate exactly: resize() would keep up to as much again as slack (the solvers'
+    // appends come one kind of particle at a time: a third of x, v, stress... was slack).
+    if (src.size() > dst.capacity()) dst = vector<T>(src.size());
+    else dst.resize(src.size());
 #if THRUST_DEVICE_SYSTEM == THRUST_DEVICE_SYSTEM_CUDA
     thrust::copy(src.begin(), src.end(), dst.begin());
 #else

@@ -46,6 +46,14 @@ struct GradientCorrection {};
 /// radius (1 + skin) 2h). docs/performance.md measures the trade.
 struct CellSweep {};
 
+/// \brief No stored momentum records: each pair rebuilds its neighbour's record (sigma / rho^2,
+/// velocity, mass, density, volume, kind) from the particle arrays, with the record pass's own
+/// arithmetic, so every sum keeps its bits. Saves the records (16 words a particle: 64 B in 3D
+/// float, 128 B in double) for one word (the density at t_n), at the price of rebuilding a
+/// record for every pair (a division and Dim^2 products) from five arrays instead of one.
+/// With CellSweep it is the smallest layout (docs/performance.md measures both).
+struct RecordOnTheFly {};
+
 namespace detail {
 template <class T, class... Ts>
 inline constexpr bool contains = (std::is_same_v<T, Ts> || ...);
@@ -58,7 +66,7 @@ struct is_momentum_term<T, std::enable_if_t<T::momentum_term>> : std::true_type 
 template <class T>
 inline constexpr bool is_builtin =
     std::is_same_v<T, ArtificialStress> || std::is_same_v<T, Xsph> || std::is_same_v<T, DensityDiffusion> ||
-    std::is_same_v<T, GradientCorrection> || std::is_same_v<T, CellSweep>;
+    std::is_same_v<T, GradientCorrection> || std::is_same_v<T, CellSweep> || std::is_same_v<T, RecordOnTheFly>;
 
 template <class T>
 inline constexpr bool is_option = is_builtin<T> || is_momentum_term<T>::value;

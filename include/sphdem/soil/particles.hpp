@@ -13,6 +13,7 @@
 #include "sphdem/core/types.hpp"
 #include "sphdem/soil/boundary.hpp"
 #include "sphdem/soil/constitutive.hpp"
+#include "sphdem/soil/records.hpp"
 #include "sphdem/soil/stress.hpp"
 #include "sphdem/sph/terms/record.hpp"
 
@@ -20,8 +21,9 @@ namespace sphdem::soil::detail {
 
 /// \brief The backend vectors of SoilSolver's particles (soil and walls), one entry a particle.
 /// `Kappa`, `Xsph`, `ArtStress`: whether the model keeps plastic strain, and the XSPH and
-/// artificial-stress options are on; a field nobody needs is an Empty.
-template <class Exec, class Real, int Dim, bool Kappa, bool Xsph, bool ArtStress>
+/// artificial-stress options are on; `StoredRecord`: records stored (else only their density,
+/// option::RecordOnTheFly). A field nobody needs is an Empty.
+template <class Exec, class Real, int Dim, bool Kappa, bool Xsph, bool ArtStress, bool StoredRecord = true>
 struct SoilParticles {
   using Point = Vec<Real, Dim>;
   using Tensor = Mat<Real, Dim>;
@@ -40,7 +42,8 @@ struct SoilParticles {
   vector<Point> accel, x_build;
   vector<Point> vg;  ///< velocity seen by the gradient: soil v, walls the ghost velocity
   vector<Real> mu_max;
-  vector<Record> rec;
+  std::conditional_t<StoredRecord, vector<Record>, Empty> rec;
+  std::conditional_t<StoredRecord, Empty, vector<Real>> rho_n;  ///< RecordOnTheFly: rho at t_n (walls: extrapolated)
   /// The consistent walls' traction (passes.hpp's RecordPass); empty while they are off, so a
   /// scene without them neither stores nor reads it (keep_wall_traction).
   vector<Point> tw;
@@ -67,6 +70,11 @@ struct SoilParticles {
     else return nullptr;
   }
   Point* tw_ptr() { return tw.empty() ? nullptr : Exec::ptr(tw); }
+  /// Where the sweeps read the records (soil/records.hpp).
+  RecordSource<Real, Dim, StoredRecord> records() {
+    if constexpr (StoredRecord) return {Exec::ptr(rec)};
+    else return {Exec::ptr(stress), Exec::ptr(v), Exec::ptr(vg), Exec::ptr(mass), Exec::ptr(kind), Exec::ptr(rho_n)};
+  }
 
   /// Allocates tw (zeroed, one entry a particle) when `on`, frees it when not.
   void keep_wall_traction(bool on) {
@@ -130,7 +138,8 @@ struct SoilParticles {
     ar.template vec<Exec>(p + ".vg", vg, true);
     ar.template vec<Exec>(p + ".accel", accel, true);
     ar.template vec<Exec>(p + ".mu_max", mu_max, true);
-    ar.template vec<Exec>(p + ".rec", rec, true);
+    if constexpr (StoredRecord) ar.template vec<Exec>(p + ".rec", rec, true);
+    else ar.template vec<Exec>(p + ".rho_n", rho_n, true);
     ar.template vec<Exec>(p + ".tw", tw);  // empty while consistent walls are off
     if constexpr (Kappa) ar.template vec<Exec>(p + ".kappa", kappa, true);
     if constexpr (Xsph) ar.template vec<Exec>(p + ".xsph", xsph, true);
@@ -183,7 +192,11 @@ struct SoilParticles {
     exact(accel);
     exact(vg);
     exact(mu_max);
-    exact(rec);
+    if constexpr (StoredRecord) exact(rec);
+    else {
+      exact(rho_n);
+      Exec::fill(rho_n, Real(0));
+    }
     if constexpr (Xsph) {
       exact(xsph);
       Exec::fill(xsph, Point(Point::Zero()));

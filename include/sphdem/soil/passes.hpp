@@ -15,6 +15,7 @@
 #include "sphdem/soil/constitutive_concept.hpp"
 #include "sphdem/soil/energy.hpp"
 #include "sphdem/soil/options.hpp"
+#include "sphdem/soil/records.hpp"
 #include "sphdem/soil/stress.hpp"
 #include "sphdem/soil/time_step.hpp"
 #include "sphdem/sph/terms/artificial_stress.hpp"
@@ -27,15 +28,15 @@ namespace sphdem::soil::detail {
 
 /// Pass 1: every particle's record; walls get the Shepard-extrapolated soil stress and density
 /// (with the body-force correction), mirrored for free slip. Walls list soil neighbors only.
-template <class Real, int Dim, bool ArtStress>
+/// `Records`: a RecordSource (records.hpp), which keeps the record or only its density.
+template <class Real, int Dim, bool ArtStress, class Records>
 struct RecordPass {
   using Point = Vec<Real, Dim>;
-  using Record = sph::terms::Record<Real, Dim>;
   const Point *x, *v, *vg, *normal;
   const Real *rho, *m;
   const int* kind;
   Stress<Real>* stress;
-  Record* rec;
+  Records records;
   Mat<Real, Dim>* art;  ///< R of the artificial stress (ArtStress only)
   Point* tw;            ///< consistent walls: -A^T t_b / sum_j W_bj of each wall b; else null
   Point g;
@@ -88,18 +89,12 @@ struct RecordPass {
   }
 
   SPHDEM_INLINE void write(Index i, const Stress<Real>& s, const Point& vi, Real rhoi, int k) const {
-    Record r;
-    const Real inv2 = Real(1) / (rhoi * rhoi);
-    r.s = s.template topLeftCorner<Dim, Dim>() * inv2;
-    r.v = vi;
-    r.m = m[i];
-    r.rho = rhoi;
-    r.vol = m[i] / rhoi;
-    r.kind = k;
-    if constexpr (ArtStress)
+    if constexpr (ArtStress) {
+      const Real inv2 = Real(1) / (rhoi * rhoi);
       art[i] = sph::terms::ArtificialStress::particle_tensor<Real, Dim>(s.template topLeftCorner<Dim, Dim>(), art_eps,
                                                                         inv2);
-    rec[i] = r;
+    }
+    records.store(i, s, vi, m[i], rhoi, k);
   }
 };
 
@@ -107,12 +102,12 @@ struct RecordPass {
 /// artificial stress (option), the wall repulsion and user momentum options; mu_max for dt.
 /// Track (the energy budget on): each term's acceleration into `split` as well. A template
 /// argument, not a run-time flag, so the sweep without the budget carries none of its work.
-template <class Real, int Dim, bool ArtStress, bool Track, class... Options>
+template <class Real, int Dim, class Records, bool ArtStress, bool Track, class... Options>
 struct MomentumPass {
   using Point = Vec<Real, Dim>;
   using Tensor = Mat<Real, Dim>;
   const Point* x;
-  const sph::terms::Record<Real, Dim>* rec;
+  Records records;
   const int* kind;
   const Tensor* art;
   Point* accel;
@@ -132,7 +127,7 @@ struct MomentumPass {
       mu_max[i] = Real(0);
       return;
     }
-    const Record<Real, Dim> ri = rec[i];
+    const Record<Real, Dim> ri = records.get(i);
     Point acc = Point::Zero();
     Real mmax = 0;
     // The budget's copies: recomputed beside acc so acc's arithmetic is unchanged.
@@ -141,7 +136,7 @@ struct MomentumPass {
     // pairs get it on their own (few pairs).
     constexpr bool with_w = ArtStress || (option::detail::is_momentum_term<Options>::value || ...);
     pairs.template for_each<with_w>(i, x[i], [&](const auto& g0) {
-      const Record<Real, Dim>& rj = rec[g0.j];
+      const Record<Real, Dim> rj = records.get(g0.j);
       const bool wall_j = rj.kind != kSoil;
       // Consistent walls: their stress enters through WallStress, not the pair tensor.
       const bool adjoint = wall_j && tw != nullptr;
@@ -218,13 +213,13 @@ struct WallVelocityPass {
 /// Pass 4: velocity gradient and continuity at the new state (plus an outside gradient term,
 /// density diffusion, XSPH), then the constitutive update of stress (and kappa).
 /// Track (the energy budget on): the update's stress work into `work` as well.
-template <class Model, class Real, int Dim, class GradientTerm, bool Xsph, bool Diffusion, bool Correction,
-          bool Track>
+template <class Model, class Real, int Dim, class Records, class GradientTerm, bool Xsph, bool Diffusion,
+          bool Correction, bool Track>
 struct StressPass {
   using Point = Vec<Real, Dim>;
   using Tensor = Mat<Real, Dim>;
   const Point *x, *v, *vg;
-  const sph::terms::Record<Real, Dim>* rec;
+  Records records;
   const int* kind;
   Real* rho;
   Stress<Real>* stress;
@@ -242,26 +237,26 @@ struct StressPass {
     if (kind[i] != kSoil) return;
     const Point xi = x[i];  // the drifted position
     const Point vi = v[i];
-    const Real rhoi = rec[i].rho;  // rho at t_n: neighbors read rec, not rho
+    const Real rhoi = records.rho(i);  // rho at t_n: neighbors read the records, not rho
     Tensor L = Tensor::Zero();
     Tensor M = Tensor::Zero();  // kernel-gradient moment (Correction)
     Tensor Lw = Tensor::Zero();  // the wall pairs' part of L (energy budget)
     Real drho = 0;
     Point xs = Point::Zero();
     pairs.template for_each<Xsph>(i, xi, [&](const auto& g) {
-      const Record<Real, Dim>& rj = rec[g.j];
-      const bool soil_j = rj.kind == kSoil;
+      const bool soil_j = records.kind(g.j) == kSoil;
+      const Real mj = records.m(g.j), volj = records.vol(g.j);
       const Point vij = vi - vg[g.j];  // soil: v; walls: the ghost velocity
       // Continuity with the wall's own (zero) velocity; the gradient with the ghost velocity.
-      Continuity::add(drho, rj.m, soil_j ? vij : vi, g.gw);
-      VelocityGradient::add(L, rj.vol, vij, g.gw);
+      Continuity::add(drho, mj, soil_j ? vij : vi, g.gw);
+      VelocityGradient::add(L, volj, vij, g.gw);
       if constexpr (Track)
-        if (!soil_j) VelocityGradient::add(Lw, rj.vol, vij, g.gw);
-      if constexpr (Correction) GradientCorrection::add_moment(M, rj.vol, g.xij, g.gw);
+        if (!soil_j) VelocityGradient::add(Lw, volj, vij, g.gw);
+      if constexpr (Correction) GradientCorrection::add_moment(M, volj, g.xij, g.gw);
       if constexpr (Diffusion)
-        if (soil_j) DensityDiffusion::add(diffusion, drho, rhoi, rj.rho, g.fw, rj.vol);
+        if (soil_j) DensityDiffusion::add(diffusion, drho, rhoi, records.rho(g.j), g.fw, volj);
       if constexpr (Xsph)
-        if (soil_j) Xsph::add(xs, rj.m, rhoi, rj.rho, g.w, vij);
+        if (soil_j) Xsph::add(xs, mj, rhoi, records.rho(g.j), g.w, vij);
     });
     // The bodies' part of L summed on its own, then added: the budget reads it without a second
     // sweep over the bodies, and L has the same arithmetic with the budget on or off.
@@ -281,7 +276,7 @@ struct StressPass {
     Model::update(material, st, L3, dt);
     if constexpr (Model::needs_plastic_strain) kappa[i] = st.kappa;
     if constexpr (Track)
-      work[i] = stress_work(stress[i], st.stress, L, Lw, Lb, rec[i].vol, rec[i].m / rho[i]);
+      work[i] = stress_work(stress[i], st.stress, L, Lw, Lb, records.vol(i), records.m(i) / rho[i]);
     stress[i] = st.stress;
   }
 

@@ -47,8 +47,9 @@ namespace sphdem::soil {
 /// \tparam Exec a backend: exec::Serial, exec::Tbb, exec::Thrust, exec::Cuda.
 /// \tparam Dim 2 (plane strain, sigma_zz tracked) or 3.
 /// \tparam Options any of option::ArtificialStress, option::Xsph, option::DensityDiffusion,
-///         option::GradientCorrection, option::CellSweep (no stored neighbour lists), or a
-///         user momentum term (soil/options.hpp).
+///         option::GradientCorrection, option::CellSweep (no stored neighbour lists),
+///         option::RecordOnTheFly (no stored momentum records), or a user momentum term
+///         (soil/options.hpp).
 ///
 /// Particles are soil (integrated) or fixed walls (ParticleKind). One step is two
 /// neighbor sweeps (symplectic Euler, docs/theory/soil.md): momentum at t_n ->
@@ -64,7 +65,7 @@ class SoilSolver {
   static_assert(exec::BackendCheck<Exec>::value, "SoilSolver: Exec is not a backend (see the requirement above)");
   static_assert((option::detail::is_option<Options> && ...),
                 "SoilSolver: every Option must be soil::option::ArtificialStress, Xsph, DensityDiffusion, "
-                "GradientCorrection, CellSweep or a type with `static constexpr bool momentum_term = true`");
+                "GradientCorrection, CellSweep, RecordOnTheFly or a type with `static constexpr bool momentum_term = true`");
   static_assert(option::detail::Unique<Options...>::value, "SoilSolver: an option is given twice");
 
  public:
@@ -87,6 +88,7 @@ class SoilSolver {
   static constexpr bool has_density_diffusion = option::detail::contains<option::DensityDiffusion, Options...>;
   static constexpr bool has_gradient_correction = option::detail::contains<option::GradientCorrection, Options...>;
   static constexpr bool has_cell_sweep = option::detail::contains<option::CellSweep, Options...>;
+  static constexpr bool stores_records = !option::detail::contains<option::RecordOnTheFly, Options...>;
   static constexpr bool needs_plastic_strain = Constitutive::needs_plastic_strain;
 
   explicit SoilSolver(const Params& p) : params_(p) {
@@ -275,6 +277,7 @@ class SoilSolver {
   }
 
  private:
+  using Records = detail::RecordSource<Real, Dim, stores_records>;
   using ListPairs = neighbor::ListPairs<Kernel, Real, Dim>;
   using CellPairs = neighbor::CellPairs<Kernel, Real, Dim, detail::SoilListFilter>;
   Real list_radius() const { return support_ * (Real(1) + params_.skin); }
@@ -309,16 +312,16 @@ class SoilSolver {
     Tensor* pR = pt_.art_ptr();
     pt_.keep_wall_traction(params_.consistent_walls);  // params() may have switched them
     Point* tw = pt_.tw_ptr();
-    sweep(detail::RecordPass<Real, Dim, has_artificial_stress>{
+    sweep(detail::RecordPass<Real, Dim, has_artificial_stress, Records>{
         Exec::ptr(pt_.x), Exec::ptr(pt_.v), Exec::ptr(pt_.vg), Exec::ptr(pt_.normal), Exec::ptr(pt_.rho),
-        Exec::ptr(pt_.mass), Exec::ptr(pt_.kind), Exec::ptr(pt_.stress), Exec::ptr(pt_.rec), pR, tw, g,
+        Exec::ptr(pt_.mass), Exec::ptr(pt_.kind), Exec::ptr(pt_.stress), pt_.records(), pR, tw, g,
         params_.density, params_.art_stress_eps});
     timer.enter(Stage::momentum);
     using Visc = sph::terms::MonaghanViscosity;
     const Real r0 = params_.wall_repulsion_range * params_.dx;
     with_budget([&](auto track) {
-      sweep(detail::MomentumPass<Real, Dim, has_artificial_stress, decltype(track)::value, Options...>{
-          Exec::ptr(pt_.x), Exec::ptr(pt_.rec), Exec::ptr(pt_.kind), pR, Exec::ptr(pt_.accel), Exec::ptr(pt_.mu_max),
+      sweep(detail::MomentumPass<Real, Dim, Records, has_artificial_stress, decltype(track)::value, Options...>{
+          Exec::ptr(pt_.x), pt_.records(), Exec::ptr(pt_.kind), pR, Exec::ptr(pt_.accel), Exec::ptr(pt_.mu_max),
           g, Visc::make(params_.visc_alpha, params_.visc_beta, c_, h_),
           {params_.art_stress_eps, params_.art_stress_n, Real(1) / Kernel::value(params_.dx, h_)},
           {params_.wall_repulsion, r0 * r0, c_}, energy_.split(), tw});
@@ -376,9 +379,9 @@ class SoilSolver {
   template <class GradientTerm>
   void update_stress(Real dt, const GradientTerm& term) {
     with_budget([&](auto track) {
-      using Pass = detail::StressPass<Constitutive, Real, Dim, GradientTerm, has_xsph, has_density_diffusion,
+      using Pass = detail::StressPass<Constitutive, Real, Dim, Records, GradientTerm, has_xsph, has_density_diffusion,
                                       has_gradient_correction, decltype(track)::value>;
-      sweep(Pass{Exec::ptr(pt_.x), Exec::ptr(pt_.v), Exec::ptr(pt_.vg), Exec::ptr(pt_.rec), Exec::ptr(pt_.kind),
+      sweep(Pass{Exec::ptr(pt_.x), Exec::ptr(pt_.v), Exec::ptr(pt_.vg), pt_.records(), Exec::ptr(pt_.kind),
                  Exec::ptr(pt_.rho), Exec::ptr(pt_.stress), pt_.kappa_ptr(), pt_.xsph_ptr(), params_.material, term,
                  {Real(2) * params_.diffusion_delta * h_ * c_}, params_.xsph_eps, params_.dx, params_.density, dt,
                  energy_.work()});
@@ -451,7 +454,7 @@ class SoilSolver {
   bool ghost_dirty_ = true;
 
   /// The particles' fields, work arrays and optional fields (soil/particles.hpp).
-  detail::SoilParticles<Exec, Real, Dim, needs_plastic_strain, has_xsph, has_artificial_stress> pt_;
+  detail::SoilParticles<Exec, Real, Dim, needs_plastic_strain, has_xsph, has_artificial_stress, stores_records> pt_;
   neighbor::NeighborList<Exec, Real, Dim> neighbors_;
   Grid grid_;
   detail::EnergyBudget<Exec, Real, Dim> energy_;

@@ -10,9 +10,10 @@ namespace sphdem::sph::terms {
 /// One particle's record (soil or wall; walls carry their extrapolated state): what a pair
 /// reads of its neighbour j, and nothing more. Positions are not in it (the pair geometry has
 /// x_ij), nor is the consistent walls' traction (SoilParticles::tw, allocated only while they are
-/// on): in 3D double it is 128 bytes, one cache line of the card.
+/// on): in 3D double it is 128 bytes, one cache line of the card; in 3D float 64. Aligned to 16
+/// bytes so the card reads it in 16-byte loads (soil/records.hpp), not field by field.
 template <class Real, int Dim>
-struct Record {
+struct alignas(16) Record {
   Mat<Real, Dim> s;    ///< sigma / rho^2 (in-plane block)
   Vec<Real, Dim> v;    ///< velocity; walls: the ghost velocity of the slip condition
   Real m;              ///< mass
