@@ -136,7 +136,11 @@ struct MomentumPass {
     // pairs get it on their own (few pairs).
     constexpr bool with_w = ArtStress || (option::detail::is_momentum_term<Options>::value || ...);
     pairs.template for_each<with_w>(i, x[i], [&](const auto& g0) {
-      const Record<Real, Dim> rj = records.get(g0.j);
+#if defined(__CUDA_ARCH__)
+      const Record<Real, Dim> rj = records.get(g0.j);  // 16-byte loads
+#else
+      const auto& rj = records.host_ref(g0.j);  // stored: a reference; on the fly: a kept temporary
+#endif
       const bool wall_j = rj.kind != kSoil;
       // Consistent walls: their stress enters through WallStress, not the pair tensor.
       const bool adjoint = wall_j && tw != nullptr;

@@ -75,6 +75,8 @@ struct RecordSource<Real, Dim, true> {
     rec[i] = make_record<Real, Dim>(s, v, m, rho, kind);
   }
   SPHDEM_INLINE Record get(Index j) const { return load_wide(rec + j); }
+  /// The host's read: no copy (a copy a pair cost the 2D TBB step 3-4 %).
+  SPHDEM_INLINE const Record& host_ref(Index j) const { return rec[j]; }
   SPHDEM_INLINE Real rho(Index j) const { return rec[j].rho; }
   SPHDEM_INLINE Real m(Index j) const { return rec[j].m; }
   SPHDEM_INLINE Real vol(Index j) const { return rec[j].vol; }
@@ -99,6 +101,7 @@ struct RecordSource<Real, Dim, false> {
     const int k = kinds[j];
     return make_record<Real, Dim>(stress[j], k == kSoil ? v[j] : vg[j], mass[j], rho_n[j], k);
   }
+  SPHDEM_INLINE Record host_ref(Index j) const { return get(j); }
   SPHDEM_INLINE Real rho(Index j) const { return rho_n[j]; }
   SPHDEM_INLINE Real m(Index j) const { return mass[j]; }
   SPHDEM_INLINE Real vol(Index j) const { return mass[j] / rho_n[j]; }
