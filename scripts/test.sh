@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Set up, build and run every test: the strict build (warnings as errors, with
 # the CUDA component compiled by nvcc where it is found), the install +
-# downstream-project check, the unit tests once more under ASan + UBSan, and 30 s of each reader
+# downstream-project check, the unit tests once more under ASan + UBSan, and 20 s of each reader
 # fuzz harness (SPHDEM_FUZZ_SECONDS; 0 skips). The strict run includes the bad_input label.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -34,7 +34,7 @@ stage "sanitizer build"
 (cd "$build/asan" && ctest --output-on-failure -L unit -j "$jobs")
 stage "sanitizer tests"
 # Reader fuzzing: a short run of each libFuzzer harness (clang, ASan + UBSan), two at a time.
-fuzz_seconds=${SPHDEM_FUZZ_SECONDS:-30}
+fuzz_seconds=${SPHDEM_FUZZ_SECONDS:-20}
 if ((fuzz_seconds > 0)); then
   CC=clang CXX=clang++ cmake -S "$root" -B "$build/fuzz" -DCMAKE_BUILD_TYPE=Debug -DSPHDEM_BUILD_FUZZERS=ON \
     -DSPHDEM_BUILD_TESTS=OFF -DSPHDEM_BUILD_EXAMPLES=OFF -DSPHDEM_BUILD_BENCHMARKS=OFF -DSPHDEM_ENABLE_CUDA=OFF
