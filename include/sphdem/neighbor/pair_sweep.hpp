@@ -100,6 +100,7 @@ struct ListPairs {
 /// So the pairs and their order are ListPairs' over lists built on that grid: the same sums.
 template <class Kernel, class Real, int Dim, class Accept>
 struct CellPairs {
+  static constexpr bool walks_grid = true;
   CellGridView<Real, Dim> grid{};
   const Vec<Real, Dim>* x = nullptr;        ///< positions now
   const Vec<Real, Dim>* x_build = nullptr;  ///< positions the grid was built on

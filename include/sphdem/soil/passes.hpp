@@ -137,10 +137,11 @@ struct MomentumPass {
     constexpr bool with_w = ArtStress || (option::detail::is_momentum_term<Options>::value || ...);
     pairs.template for_each<with_w>(i, x[i], [&](const auto& g0) {
 #if defined(__CUDA_ARCH__)
-      const Record<Real, Dim> rj = records.get(g0.j);  // 16-byte loads
+      constexpr bool wide = !walks_grid<Pairs>::value;  // the card with lists: 16-byte loads
 #else
-      const auto& rj = records.host_ref(g0.j);  // stored: a reference; on the fly: a kept temporary
+      constexpr bool wide = false;
 #endif
+      const auto& rj = records.template read<wide>(g0.j);  // a reference, or a kept temporary
       const bool wall_j = rj.kind != kSoil;
       // Consistent walls: their stress enters through WallStress, not the pair tensor.
       const bool adjoint = wall_j && tw != nullptr;

@@ -66,6 +66,12 @@ SPHDEM_INLINE T load_wide(const T* p) {
 template <class Real, int Dim, bool Stored>
 struct RecordSource;
 
+/// Whether a pair source walks the cell grid (neighbor::CellPairs) rather than lists.
+template <class Pairs, class = void>
+struct walks_grid : std::false_type {};
+template <class Pairs>
+struct walks_grid<Pairs, std::void_t<decltype(Pairs::walks_grid)>> : std::bool_constant<Pairs::walks_grid> {};
+
 /// The records the record pass stores: one read of 16 words a pair.
 template <class Real, int Dim>
 struct RecordSource<Real, Dim, true> {
@@ -75,8 +81,14 @@ struct RecordSource<Real, Dim, true> {
     rec[i] = make_record<Real, Dim>(s, v, m, rho, kind);
   }
   SPHDEM_INLINE Record get(Index j) const { return load_wide(rec + j); }
-  /// The host's read: no copy (a copy a pair cost the 2D TBB step 3-4 %).
-  SPHDEM_INLINE const Record& host_ref(Index j) const { return rec[j]; }
+  /// A pair's read: a copy in 16-byte loads (Wide), else a reference (the host: a copy a pair
+  /// cost the 2D TBB step 3-4 %; the card's cell sweep: a whole record in registers across its
+  /// longer loop cost more than the loads save).
+  template <bool Wide>
+  SPHDEM_INLINE decltype(auto) read(Index j) const {
+    if constexpr (Wide) return load_wide(rec + j);
+    else return static_cast<const Record&>(rec[j]);
+  }
   SPHDEM_INLINE Real rho(Index j) const { return rec[j].rho; }
   SPHDEM_INLINE Real m(Index j) const { return rec[j].m; }
   SPHDEM_INLINE Real vol(Index j) const { return rec[j].vol; }
@@ -101,7 +113,10 @@ struct RecordSource<Real, Dim, false> {
     const int k = kinds[j];
     return make_record<Real, Dim>(stress[j], k == kSoil ? v[j] : vg[j], mass[j], rho_n[j], k);
   }
-  SPHDEM_INLINE Record host_ref(Index j) const { return get(j); }
+  template <bool>
+  SPHDEM_INLINE Record read(Index j) const {
+    return get(j);
+  }
   SPHDEM_INLINE Real rho(Index j) const { return rho_n[j]; }
   SPHDEM_INLINE Real m(Index j) const { return mass[j]; }
   SPHDEM_INLINE Real vol(Index j) const { return mass[j] / rho_n[j]; }
