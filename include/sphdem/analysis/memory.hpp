@@ -55,6 +55,7 @@ namespace detail {
 /// A saving archive (io/checkpoint.hpp's interface) that records the bytes of each vector.
 struct ByteCounter {
   static constexpr bool saving = true;
+  static constexpr bool counts_scratch = true;  ///< also the arrays a checkpoint leaves out
   Storage* out = nullptr;
   template <class T>
   void value(const std::string&, T&) {}

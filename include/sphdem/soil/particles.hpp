@@ -19,6 +19,12 @@
 
 namespace sphdem::soil::detail {
 
+/// Whether an archive counts bytes (analysis/memory.hpp) rather than saving or restoring.
+template <class Ar, class = void>
+struct counts_scratch : std::false_type {};
+template <class Ar>
+struct counts_scratch<Ar, std::void_t<decltype(Ar::counts_scratch)>> : std::bool_constant<Ar::counts_scratch> {};
+
 /// \brief The backend vectors of SoilSolver's particles (soil and walls), one entry a particle.
 /// `Kappa`, `Xsph`, `ArtStress`: whether the model keeps plastic strain, and the XSPH and
 /// artificial-stress options are on; `StoredRecord`: records stored (else only their density,
@@ -38,7 +44,8 @@ struct SoilParticles {
   vector<StressT> stress;
   vector<int> kind;
   std::conditional_t<Kappa, vector<Real>, Empty> kappa;
-  // Work of the sweeps (a checkpoint keeps them too: the next step starts from them).
+  // Work of the sweeps (a checkpoint keeps them too, the next step starts from them; not the
+  // records, which each step rebuilds before reading).
   vector<Point> accel, x_build;
   vector<Point> vg;  ///< velocity seen by the gradient: soil v, walls the ghost velocity
   vector<Real> mu_max;
@@ -138,8 +145,13 @@ struct SoilParticles {
     ar.template vec<Exec>(p + ".vg", vg, true);
     ar.template vec<Exec>(p + ".accel", accel, true);
     ar.template vec<Exec>(p + ".mu_max", mu_max, true);
-    if constexpr (StoredRecord) ar.template vec<Exec>(p + ".rec", rec, true);
-    else ar.template vec<Exec>(p + ".rho_n", rho_n, true);
+    // Every step's record pass rebuilds the records (or their density) before anything reads
+    // them, so a checkpoint leaves them out, and their padding bytes with them; a byte count
+    // (analysis/memory.hpp) keeps them.
+    if constexpr (counts_scratch<Ar>::value) {
+      if constexpr (StoredRecord) ar.template vec<Exec>(p + ".rec", rec, true);
+      else ar.template vec<Exec>(p + ".rho_n", rho_n, true);
+    }
     ar.template vec<Exec>(p + ".tw", tw);  // empty while consistent walls are off
     if constexpr (Kappa) ar.template vec<Exec>(p + ".kappa", kappa, true);
     if constexpr (Xsph) ar.template vec<Exec>(p + ".xsph", xsph, true);
