@@ -14,9 +14,11 @@ using namespace sphdem;
 
 namespace {
 template <class Exec, int Dim, class... Opt>
-std::vector<Vec<double, Dim>> run(int steps, double& runout, double& moved) {
-  using S = soil::SoilSolver<kernel::WendlandC2<Dim, double>, soil::DruckerPrager<soil::softening::Exponential>, Exec,
-                             double, Dim, soil::option::Xsph, Opt...>;
+using Solver = soil::SoilSolver<kernel::WendlandC2<Dim, double>, soil::DruckerPrager<soil::softening::Exponential>,
+                                Exec, double, Dim, soil::option::Xsph, Opt...>;
+
+template <class S>
+S make_solver(int dim) {
   typename S::Params p;
   p.material.young = 0.84e6;
   p.material.poisson = 0.3;
@@ -24,20 +26,30 @@ std::vector<Vec<double, Dim>> run(int steps, double& runout, double& moved) {
   p.material.cohesion = 100;
   p.material.softening = {0.0, 15.0, 10.0, 10.0};
   p.density = 2650;
-  p.dx = Dim == 2 ? 0.01 : 0.02;
-  S s(p);
+  p.dx = dim == 2 ? 0.01 : 0.02;
+  return S(p);
+}
+
+soil::ColumnGeometry<double> small_column(int dim) {
   soil::ColumnGeometry<double> g;  // small, so the sanitizer build runs it in seconds
-  g.dx = p.dx;
+  g.dx = dim == 2 ? 0.01 : 0.02;
   g.width = 0.1;
-  g.height = Dim == 2 ? 0.05 : 0.06;
+  g.height = dim == 2 ? 0.05 : 0.06;
   g.depth = 0.04;
   g.floor_length = 0.2;
+  return g;
+}
+
+template <class Exec, int Dim, class... Opt>
+std::vector<Vec<double, Dim>> run(int steps, double& runout, double& moved) {
+  auto s = make_solver<Solver<Exec, Dim, Opt...>>(Dim);
+  const auto g = small_column(Dim);
   const auto x0 = soil::build_column(s, g);
   soil::set_geostatic_stress(s, [&](const auto&) { return g.height; }, 0.5);
   for (int k = 0; k < steps; ++k) s.step(s.stable_dt());
   auto x = Exec::to_host(s.x());
   x.resize(x0.size());
-  runout = soil::ColumnObservables<double, Dim>::measure(x, p.dx).runout;
+  runout = soil::ColumnObservables<double, Dim>::measure(x, g.dx).runout;
   moved = 0;
   for (std::size_t i = 0; i < x.size(); ++i) moved = std::max(moved, (x[i] - x0[i]).norm());
   return x;
@@ -95,22 +107,8 @@ TEST_CASE("Thrust-on-TBB: option::RecordOnTheFly gives the stored records' bits 
 // size, with no growth slack (it was a third of x, v, stress... on the card at 1 M soil particles).
 TEST_CASE("Thrust-on-TBB: the particle arrays hold no growth slack after a column is built") {
   // The type run<exec::Thrust, 3> steps: no solver instantiated for this case alone.
-  using S = soil::SoilSolver<kernel::WendlandC2<3, double>, soil::DruckerPrager<soil::softening::Exponential>,
-                             exec::Thrust, double, 3, soil::option::Xsph>;
-  typename S::Params p;
-  p.material.young = 0.84e6;
-  p.material.poisson = 0.3;
-  p.material.friction_deg = 19.8;
-  p.density = 2650;
-  p.dx = 0.02;
-  S s(p);
-  soil::ColumnGeometry<double> g;
-  g.dx = p.dx;
-  g.width = 0.1;
-  g.height = 0.06;
-  g.depth = 0.04;
-  g.floor_length = 0.2;
-  soil::build_column(s, g);
+  auto s = make_solver<Solver<exec::Thrust, 3>>(3);
+  soil::build_column(s, small_column(3));
   const std::size_t n = s.size();
   REQUIRE(n > s.soil_count());  // walls were appended after the soil
   CHECK(s.x().capacity() == n);
