@@ -67,10 +67,11 @@ int main(int argc, char** argv) {
     std::vector<Vec<double, 3>> xa, xb;
     const double ra = run<exec::Cuda>(dx, t_end, steps, wall, ns, na, &xa);
     std::printf("cuda: runout %.5f m  steps %ld  wall %.2f s  %d particles\n", ra, steps, wall, na);
-    using Lean = soil::option::RecordOnTheFly;
-    const double rb = mode == 1   ? run<exec::Cuda, soil::option::CellSweep>(dx, t_end, steps, wall, ns, na, &xb)
+    using Cells = soil::option::CellSweep;
+    using Fly = soil::option::RecordOnTheFly;
+    const double rb = mode == 1   ? run<exec::Cuda, Cells>(dx, t_end, steps, wall, ns, na, &xb)
                       : mode == 2 ? run<exec::CudaAsync>(dx, t_end, steps, wall, ns, na, &xb)
-                                  : run<exec::Cuda, Lean, soil::option::CellSweep>(dx, t_end, steps, wall, ns, na, &xb);
+                                  : run<exec::Cuda, Fly, Cells>(dx, t_end, steps, wall, ns, na, &xb);
     const char* what[] = {"", "cuda, cell sweep", "cuda-async", "cuda, records on the fly + cell sweep"};
     const char* pair[] = {"", "lists vs cell sweep", "cuda vs cuda-async", "stored vs on-the-fly records"};
     std::printf("%s: runout %.5f m  steps %ld  wall %.2f s\n", what[mode], rb, steps, wall);

@@ -55,6 +55,15 @@ S small_collapse(int steps, double dx = 0.01, double wall_repulsion = 1, bool co
   for (int k = 0; k < steps; ++k) s.step(s.stable_dt());
   return s;
 }
+
+/// small_collapse's column, `steps` steps from rest, with the energy budget on from the start or off.
+template <class S>
+S collapse_steps(int steps, bool energy, bool consistent_walls) {
+  S s = small_collapse<S>(0, 0.01, 1, consistent_walls);
+  if (energy) s.enable_energy();
+  for (int k = 0; k < steps; ++k) s.step(s.stable_dt());
+  return s;
+}
 }  // namespace
 
 TEST_CASE("step refuses a dt above the stable limit, naming both numbers") {
@@ -385,14 +394,8 @@ void check_same_bits(const A& a, const B& b) {
 /// off and on must be the same bits: the budget's sweeps (Track) only add to its own arrays.
 template <class S>
 void check_budget_reads_only(bool consistent_walls) {
-  auto run = [&](bool energy) {
-    S s = small_collapse<S>(0, 0.01, 1, consistent_walls);
-    if (energy) s.enable_energy();
-    for (int k = 0; k < 80; ++k) s.step(s.stable_dt());
-    return s;
-  };
-  const S off = run(false);
-  const S on = run(true);
+  const S off = collapse_steps<S>(80, false, consistent_walls);
+  const S on = collapse_steps<S>(80, true, consistent_walls);
   check_same_bits(off, on);
   // And the budget did run: the soil fell, so gravity worked.
   CHECK(on.energy_channels().gravity_work > 0);
@@ -439,14 +442,6 @@ TEST_CASE("option::CellSweep gives the list sweep's bits and holds no lists") {
 }
 
 namespace {
-template <class S>
-S collapse_with_budget(bool consistent_walls) {
-  S s = small_collapse<S>(0, 0.01, 1, consistent_walls);
-  s.enable_energy();
-  for (int k = 0; k < 300; ++k) s.step(s.stable_dt());
-  return s;
-}
-
 /// The stored records against RecordOnTheFly with CellSweep (the smallest layout): the same
 /// sums to the bit, with the energy budget on (its stress work reads the records too). (The
 /// Thrust-on-TBB suite checks RecordOnTheFly with the lists; one type each keeps CI's build short.)
@@ -455,8 +450,8 @@ void check_records_on_the_fly(bool consistent_walls) {
   using Stored = Solver2<Exec, soil::DruckerPrager<>, Opt...>;
   using Lean = Solver2<Exec, soil::DruckerPrager<>, Opt..., soil::option::RecordOnTheFly, soil::option::CellSweep>;
   static_assert(Stored::stores_records && !Lean::stores_records);
-  const auto a = collapse_with_budget<Stored>(consistent_walls);
-  const auto b = collapse_with_budget<Lean>(consistent_walls);
+  const auto a = collapse_steps<Stored>(300, true, consistent_walls);
+  const auto b = collapse_steps<Lean>(300, true, consistent_walls);
   CHECK(a.rebuilds() >= 2);
   check_same_bits(a, b);
   const auto &ea = a.energy_channels(), &eb = b.energy_channels();

@@ -86,7 +86,7 @@ struct RecordSource<Real, Dim, true> {
   /// longer loop cost more than the loads save).
   template <bool Wide>
   SPHDEM_INLINE decltype(auto) read(Index j) const {
-    if constexpr (Wide) return load_wide(rec + j);
+    if constexpr (Wide) return get(j);
     else return static_cast<const Record&>(rec[j]);
   }
   SPHDEM_INLINE Real rho(Index j) const { return rec[j].rho; }
