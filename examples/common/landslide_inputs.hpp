@@ -76,6 +76,7 @@ inline RunSettings run_settings(const io::Scene& s, const SoilDefaults& d, doubl
   // The bodies held while settling jolt for ~0.1 s when released: no impact, left out of the
   // per-step and running-mean peaks (the interval peak, peak_impact_force_n, keeps them).
   r.force_peaks_from = s.get<double>("output.force_peaks_from", 0.5);
+  r.stage_timing = s.get<bool>("output.stage_timing", false);
   r.soil = soil_params(s, d, dx);
   r.contact = contact_settings(s, reference_speed_default);
   r.coupling = coupling_settings(s, soil_gradient_default);
@@ -117,6 +118,13 @@ inline void write_run_keys(io::Summary& summary, const RunStats& r) {
   summary["wall_s"] = r.loop_wall_s;
   summary["settle_wall_s"] = r.settle_wall_s;
   summary["particle_steps_per_s"] = r.loop_wall_s > 0 ? static_cast<double>(r.particles) * r.steps / r.loop_wall_s : 0.0;
+  summary["dem_grid_builds"] = r.dem_grid_builds;
+  summary["dem_substep_redos"] = r.dem_substep_redos;
+  if (r.stages.on) {
+    auto& split = summary["stage_ms_per_step"];
+    split = nlohmann::json::object();
+    for (const auto& [name, ms] : r.stages.ms_per_step) split[name] = ms;
+  }
   energy_report::write_keys(summary, r.energy);
 }
 

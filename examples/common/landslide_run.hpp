@@ -59,9 +59,16 @@ long settle(S& sim, double t_settle, double xi, Hold&& hold, io::RunCheckpoint* 
 /// With `ck`, a checkpoint is written at the step boundary when due (io/checkpoint.hpp): the
 /// solver, the frames, the loop's counters and `state(ar)`, the driver's observers; when
 /// restarting, all of these are restored first and the loop goes on from there.
+///
+/// With `split`, every step runs under a soil::StageTimer that waits for the card at each
+/// stage's end; the loop's ms per step by stage land in *split (`observers`: on_step, frames,
+/// checkpoints and progress).
 template <class S, class OnStep, class Checkpoint, class State>
 long run_loop(S& sim, io::ParticleFrames<S>& out, const std::string& label, double t_end, int frames,
-              OnStep&& on_step, Checkpoint&& checkpoint, double& wall_s, io::RunCheckpoint* ck, State&& state) {
+              OnStep&& on_step, Checkpoint&& checkpoint, double& wall_s, io::RunCheckpoint* ck, State&& state,
+              StageSplit* split = nullptr) {
+  using Exec = typename S::exec_type;
+  auto timer = soil::make_stage_timer([] { exec::wait_for<Exec>(); });
   const auto start = std::chrono::steady_clock::now();
   auto& soil = sim.soil();
   double t0 = soil.time();
@@ -79,7 +86,12 @@ long run_loop(S& sim, io::ParticleFrames<S>& out, const std::string& label, doub
   if (ck && ck->restarting()) ck->restore(all);
   while (soil.time() - t0 < t_end * (1 - 1e-9)) {
     const double dt = std::min<double>(sim.stable_dt(), t0 + t_end - soil.time());
-    sim.step(dt);
+    if (split) {
+      sim.step(dt, typename S::NoDemObserver{}, timer);
+      timer.enter(soil::Stage::observers);
+    } else {
+      sim.step(dt);
+    }
     ++steps;
     const double t = soil.time() - t0;
     const double speed = on_step(t, steps);
@@ -94,7 +106,18 @@ long run_loop(S& sim, io::ParticleFrames<S>& out, const std::string& label, doub
     if (ck) ck->step_boundary(all);
   }
   progress.update(t_end, steps, true);
+  timer.stop();
   wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (split) {
+    split->on = true;
+    split->steps = timer.steps();
+    split->ms_per_step.clear();
+    for (int k = 0; k < soil::kStageCount; ++k) {
+      const auto stage = static_cast<soil::Stage>(k);
+      if (timer.steps() > 0 && timer.seconds(stage) > 0)
+        split->ms_per_step.emplace_back(soil::stage_name(stage), 1e3 * timer.seconds(stage) / double(timer.steps()));
+    }
+  }
   return steps;
 }
 
@@ -120,6 +143,8 @@ RunStats run_stats(S& sim, long steps, long settle_steps, double t_end, double l
   r.simulated_s = t_end;
   r.loop_wall_s = loop_wall_s;
   r.backend = S::exec_type::name;
+  r.dem_grid_builds = sim.dem().grid_builds();
+  r.dem_substep_redos = sim.dem().substep_redos();
   return r;
 }
 

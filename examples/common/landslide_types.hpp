@@ -4,6 +4,8 @@
 // toml++ here: nvcc compiles this for the CUDA drivers.
 #include <stdexcept>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "deposit.hpp"
 #include "energy_report.hpp"
@@ -72,6 +74,7 @@ struct RunSettings {
   std::string out_dir;
   io::CheckpointSettings checkpoint;  ///< checkpoint.interval_s, --restart (io/checkpoint.hpp)
   energy_report::Gates gates;         ///< checks.*: the physical checks of every run
+  bool stage_timing = false;          ///< output.stage_timing (StageSplit)
 };
 
 /// The net-force (M dV/dt) peaks of one building beside the output interval's mean: the
@@ -83,6 +86,14 @@ struct StepPeaks {
 };
 
 /// Sizes, steps and backend of a run, for summary.json.
+/// output.stage_timing: the time loop's wall time per step by stage (soil/stage_timer.hpp),
+/// the card waited for at each stage's end (so a timed loop runs slower than an untimed one).
+struct StageSplit {
+  bool on = false;
+  long steps = 0;
+  std::vector<std::pair<std::string, double>> ms_per_step;  ///< stages that took time, in step order
+};
+
 struct RunStats {
   long particles = 0, soil_particles = 0, boundary_particles = 0, dem_particles = 0;
   long steps = 0, settle_steps = 0;
@@ -91,6 +102,8 @@ struct RunStats {
   double settle_wall_s = 0;  ///< wall time of the settling
   std::string backend;
   energy_report::Numbers energy;  ///< the time loop's energy budget
+  StageSplit stages;              ///< output.stage_timing
+  long dem_grid_builds = 0, dem_substep_redos = 0;  ///< the free bodies' contact grid; passes run twice
 };
 
 }  // namespace landslide

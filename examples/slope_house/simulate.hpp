@@ -164,6 +164,7 @@ Result simulate(const Model& m, const RunSettings& s, const Checkpoint& checkpoi
   Observers<S> obs(sim, m, s, z_floor, bodies0[m.house_id].x.template cast<double>(), ck);
   energy_report::Watch<S> energy(sim, (std::filesystem::path(s.out_dir) / "energy.csv").string(), s.t_end);
   double wall = 0;
+  StageSplit split;
   const long steps = run_loop(
       sim, out, "slope_house", s.t_end, s.frames, [&](double t, long step) {
         energy.sample();
@@ -173,9 +174,10 @@ Result simulate(const Model& m, const RunSettings& s, const Checkpoint& checkpoi
         obs.checkpoint(ar);
         energy.probe().checkpoint(ar);
         ar.value("settle_steps", settle_steps);
-      });
+      }, s.stage_timing ? &split : nullptr);
   Result r = obs.finish();
   r.stats = run_stats(sim, steps, settle_steps, s.t_end, wall);
+  r.stats.stages = split;
   r.stats.settle_wall_s = settle_wall;
   r.stats.energy = energy.finish();
   ck.finished();

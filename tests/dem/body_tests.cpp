@@ -8,6 +8,7 @@
 #include "sphdem/dem/primitives.hpp"
 #include "sphdem/dem/rigid_body_system.hpp"
 #include "sphdem/exec/serial.hpp"
+#include "substep_suite.hpp"
 
 using namespace sphdem;
 
@@ -116,4 +117,22 @@ TEST_CASE("body input errors name the body and the field") {
   CHECK_THROWS_WITH_AS(b.validate(), doctest::Contains("poisson"), std::invalid_argument);
   CHECK_THROWS_AS(dem::single_sphere(Eigen::Vector3d::Zero(), -1.0, 2000.0), std::invalid_argument);
   CHECK_THROWS_AS(dem::PlanarWall<double>::make(Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()), std::invalid_argument);
+}
+
+TEST_CASE("speculative sub-steps: the bits of plain ones, passes that found the grid stale run again") {
+  const auto plain = substep::tumble<exec::Serial>(substep::Mode::plain);
+  const auto spec = substep::tumble<exec::Serial>(substep::Mode::speculative);
+  const auto early = substep::tumble<exec::Serial>(substep::Mode::speculative_early);
+  MESSAGE("grid builds: plain ", plain.grid_builds, ", speculative ", spec.grid_builds, " (", spec.redos,
+          " passes run twice), with early rebuilds ", early.grid_builds, " (", early.redos, " run twice); offset ",
+          substep::largest_offset(plain, early), " m");
+  CHECK(plain.redos == 0);
+  CHECK(spec.redos > 0);  // the scene exercises the roll-back
+  CHECK(spec.grid_builds == plain.grid_builds);
+  CHECK(substep::same_bits(spec, plain));
+  // Early rebuilds change when the grid is built (the order contacts are summed in), not which
+  // contacts act: the same motion to rounding, and fewer passes run twice.
+  CHECK(early.redos < spec.redos);
+  CHECK(substep::largest_offset(plain, early) < 1e-9);
+  CHECK(early.damping == doctest::Approx(plain.damping).epsilon(1e-9));
 }

@@ -6,6 +6,7 @@
 #include "load_checks.hpp"
 #include "sphdem/exec/serial.hpp"
 #include "sphdem/exec/thrust.hpp"
+#include "substep_suite.hpp"
 
 using namespace sphdem;
 using Law = dem::HertzMindlin<dem::damping::Tsuji>;
@@ -37,4 +38,15 @@ TEST_CASE("thrust: a building's load (soil + rock contacts) equals the applied p
   load::check_pushed_house<exec::Thrust>();
   load::check_lone_house<exec::Thrust>();
   load::check_fixed_house<exec::Thrust>();
+}
+
+TEST_CASE("thrust: speculative sub-steps (the stale flag raised from TBB threads) give the bits of plain ones") {
+  const auto plain = substep::tumble<exec::Thrust>(substep::Mode::plain);
+  const auto spec = substep::tumble<exec::Thrust>(substep::Mode::speculative);
+  CHECK(spec.redos > 0);
+  CHECK(spec.grid_builds == plain.grid_builds);
+  CHECK(substep::same_bits(spec, plain));
+  // And the serial backend's motion (the same sums, in another order of threads: to rounding).
+  const auto serial = substep::tumble<exec::Serial>(substep::Mode::speculative_early);
+  CHECK(substep::largest_offset(serial, plain) < 1e-9);
 }

@@ -81,30 +81,64 @@ class Solver {
   long steps() const { return soil_.steps(); }
 
   void step(Real dt) {
-    step(dt, [](auto&) {});
+    step(dt, NoDemObserver{});
   }
 
   /// One step; `on_dem_step(dem())` runs after every DEM sub-step (e.g. an ImpactRecorder's
-  /// sample, or a peak-force probe). Not called without DEM.
+  /// sample, or a peak-force probe). Not called without DEM. Without an observer the sub-steps
+  /// run speculatively (dem::RigidBodySystem::run_substeps: the host waits for the card once a
+  /// step, not once a sub-step); an observer sees every sub-step as it happens, so with one they
+  /// run one by one.
   template <class OnDemStep>
   void step(Real dt, OnDemStep&& on_dem_step) {
+    soil::NoStageTimer none;
+    step(dt, on_dem_step, none);
+  }
+
+  /// The same step observed by `timer` (soil/stage_timer.hpp): the soil's stages, then
+  /// Stage::dem for the DEM sub-steps and Stage::energy for the coupling work's sum.
+  template <class OnDemStep, class Timer>
+  void step(Real dt, OnDemStep&& on_dem_step, Timer& timer) {
     if constexpr (has_dem) {
       auto& dem = dem_;
       auto& cpl = coupling_;
-      soil_.step(dt, [&dem, &cpl](Soil& s) { cpl.apply(s, dem); }, cpl.gradient_term());
+      SoilStages<Timer> soil_stages{timer};
+      soil_.step(dt, [&dem, &cpl](Soil& s) { cpl.apply(s, dem); }, cpl.gradient_term(), soil_stages);
+      timer.enter(soil::Stage::dem);
       const int n = dem_substeps(dt);
-      for (int k = 0; k < n; ++k) {
-        const double p0 = energy_on_ ? coupling_power_on_bodies() : 0.0;
-        dem_.step(dt / static_cast<Real>(n));
-        // Trapezoid over the sub-step with the coupling force held (docs/theory/energy.md).
-        if (energy_on_) coupling_work_bodies_ += 0.5 * (p0 + coupling_power_on_bodies()) * double(dt) / n;
-        on_dem_step(dem_);
+      // The coupling's work on the bodies over the step, the trapezoid of every sub-step with
+      // the force held (docs/theory/energy.md): dt / n * sum_k F_k . (v_k^0 / 2 + v_k^1 + ...
+      // + v_k^n / 2), the weighted velocities summed on the device as the sub-steps go.
+      auto after = [&](int k) {
+        if (energy_on_) add_weighted_velocity(k == 0 || k == n ? 0.5 : 1.0, k == 0);
+        if constexpr (!std::is_same_v<std::decay_t<OnDemStep>, NoDemObserver>)
+          if (k > 0) on_dem_step(dem_);
+      };
+      if constexpr (std::is_same_v<std::decay_t<OnDemStep>, NoDemObserver>) {
+        dem_.run_substeps(dt, n, after);
+      } else {
+        after(0);
+        for (int k = 1; k <= n; ++k) {
+          dem_.step(dt / static_cast<Real>(n));
+          after(k);
+        }
       }
+      if (energy_on_) {
+        timer.enter(soil::Stage::energy);
+        coupling_work_bodies_ += held_force_dot_weighted_velocity() * double(dt) / n;
+      }
+      timer.leave();
     } else {
       (void)on_dem_step;
-      soil_.step(dt);
+      soil_.step(dt, [](Soil&) {}, typename Soil::NoGradientTerm{}, timer);
     }
   }
+
+  /// The observer of a step that has none.
+  struct NoDemObserver {
+    template <class D>
+    void operator()(D&) const {}
+  };
 
   /// Saves or restores the soil, the bodies and the DEM sub-step (io/checkpoint.hpp). The
   /// coupling carries nothing from one step to the next (its grid and stresses are rebuilt in
@@ -128,6 +162,32 @@ class Solver {
   /// checkpoint may set it). The coupling's work on the soil is the soil's external_work.
   double coupling_work_on_bodies() const { return coupling_work_bodies_; }
   double& coupling_work_on_bodies() { return coupling_work_bodies_; }
+
+  /// w_k = weight v_k (first) or w_k += weight v_k, on every DEM particle, in double.
+  void add_weighted_velocity(double weight, bool first) {
+    if constexpr (has_dem) {
+      const Index n = dem_.n_particles();
+      weighted_v_.resize(n);
+      const auto* v = Exec::ptr(dem_.v());
+      Vec<double, 3>* w = Exec::ptr(weighted_v_);
+      Exec::for_each(n, SPHDEM_LAMBDA(int k) {
+        const Vec<double, 3> vk = v[k].template cast<double>();
+        w[k] = first ? Vec<double, 3>(weight * vk) : Vec<double, 3>(w[k] + weight * vk);
+      });
+    }
+  }
+  /// sum_k F_k . w_k with the held coupling forces F (one reduction).
+  double held_force_dot_weighted_velocity() {
+    if constexpr (has_dem) {
+      const Index n = dem_.n_particles();
+      if (n == 0) return 0.0;
+      const auto* f = Exec::ptr(dem_.external_force());
+      const Vec<double, 3>* w = Exec::ptr(weighted_v_);
+      return Exec::reduce(n, 0.0, SPHDEM_LAMBDA(int k) { return f[k].template cast<double>().dot(w[k]); }, exec::Plus{});
+    } else {
+      return 0.0;
+    }
+  }
 
   /// Power of the held coupling forces on the DEM particles, sum F_k . v_k [W] (device reduction).
   double coupling_power_on_bodies() {
@@ -164,8 +224,17 @@ class Solver {
     }
   }
 
+  /// The soil's stages of a coupled step: its end is not the step's (the DEM sub-steps follow).
+  template <class Timer>
+  struct SoilStages {
+    Timer& timer;
+    void enter(soil::Stage s) { timer.enter(s); }
+    void leave() {}
+  };
+
   Soil soil_;
   Dem dem_;
+  typename Exec::template vector<Vec<double, 3>> weighted_v_;  // scratch of one step
   Coupling coupling_{};
   Real dem_dt_ = 0;
   bool energy_on_ = false;

@@ -155,9 +155,69 @@ class RigidBodySystem {
 
   /// n sub-steps of dt / n (external forces held over all of them).
   void substeps(Real dt, int n) {
-    if (n < 1) throw std::invalid_argument("RigidBodySystem::substeps: n must be >= 1, got " + std::to_string(n));
-    for (int s = 0; s < n; ++s) step(dt / static_cast<Real>(n));
+    run_substeps(dt, n, [](int) {});
   }
+
+  /// n sub-steps of dt / n with the external forces held; `after(k)` runs on the host before the
+  /// first (k = 0) and after each (k = 1..n). It may only queue device work: a pass may run twice.
+  ///
+  /// Speculative (the default, set_speculative_substeps; with n > 1 and the free bodies' grid
+  /// built): each sub-step checks the grid's skin on the device and the host reads the checks
+  /// once, at the end, instead of waiting for the card at every sub-step. When a sub-step found
+  /// the grid stale, the state saved before the first is restored and the pass runs again with
+  /// the host's check at each sub-step, as step() does: the results are those of plain steps.
+  /// After a pass the grid is rebuilt early when the largest displacement since its build, grown
+  /// again as much as in this pass (twice over), would pass the skin (fewer passes run twice).
+  template <class After>
+  void run_substeps(Real dt, int n, After&& after) {
+    if (n < 1) throw std::invalid_argument("RigidBodySystem::substeps: n must be >= 1, got " + std::to_string(n));
+    if (!(dt > Real(0))) throw std::invalid_argument("RigidBodySystem::substeps: dt must be > 0");
+    prepare();
+    const Real h = dt / static_cast<Real>(n);
+    if (speculative_ && n > 1 && moving_built_ && !moving_ids_.empty() && !static_stale_) {
+      save_state();
+      Exec::fill(stale_flag_, 0);
+      speculating_ = true;
+      after(0);
+      for (int k = 1; k <= n; ++k) {
+        step(h);
+        after(k);
+      }
+      speculating_ = false;
+      const Real d2 = displacement2_or_stale();
+      if (d2 <= skin() * skin()) {
+        const Real d = std::sqrt(d2);
+        if (early_rebuild_ && d + 2 * std::max(Real(0), d - pass_start_displacement_) > skin()) {
+          gather(moving_ids_, moving_x_);
+          moving_grid_.build(moving_x_, contact_cell() + skin());
+          ++grid_builds_;
+          pass_start_displacement_ = 0;
+        } else {
+          pass_start_displacement_ = d;
+        }
+        return;
+      }
+      restore_state();
+      ++redos_;
+    }
+    after(0);
+    for (int k = 1; k <= n; ++k) {
+      step(h);
+      after(k);
+    }
+    pass_start_displacement_ = 0;  // unknown after a plain pass: taken as just built (rebuilds sooner)
+  }
+
+  /// Speculative sub-steps (run_substeps); on by default. `early_rebuild`: rebuild the free
+  /// bodies' grid after a pass whose displacement would pass the skin in the next (on by
+  /// default; off, the passes give the bits of plain steps).
+  void set_speculative_substeps(bool on, bool early_rebuild = true) {
+    speculative_ = on;
+    early_rebuild_ = early_rebuild;
+  }
+  bool speculative_substeps() const { return speculative_; }
+  /// Speculative passes restored and run again so far (a sub-step found the grid stale).
+  long substep_redos() const { return redos_; }
 
   // The device loops below are public because extended lambdas may not live in private members.
 
@@ -258,6 +318,17 @@ class RigidBodySystem {
   /// since the last build (one reduction; the only host round trip of a step without rebuild).
   void refresh_moving_grid() {
     const Index nm = static_cast<Index>(moving_ids_.size());
+    if (speculating_) {  // checked on the device; the pass reads it at its end (run_substeps)
+      const V3* px = Exec::ptr(x_);
+      const V3* px0 = Exec::ptr(moving_x_);
+      const Index* mid = Exec::ptr(moving_ids_);
+      int* flag = Exec::ptr(stale_flag_);
+      const Real s2 = skin() * skin();
+      Exec::for_each(nm, SPHDEM_LAMBDA(int m) {
+        if (!((px[mid[m]] - px0[m]).squaredNorm() <= s2)) raise_flag(flag);
+      });
+      return;
+    }
     if (moving_built_ && nm > 0) {
       const V3* px = Exec::ptr(x_);
       const V3* px0 = Exec::ptr(moving_x_);
@@ -270,6 +341,64 @@ class RigidBodySystem {
     moving_grid_.build(moving_x_, contact_cell() + skin());
     moving_built_ = true;
     ++grid_builds_;
+    pass_start_displacement_ = 0;
+  }
+
+  /// The largest squared displacement of a free body's particle since the grid's build, or
+  /// infinity when a speculative sub-step raised the stale flag (one reduction).
+  Real displacement2_or_stale() const {
+    const V3* px = Exec::ptr(x_);
+    const V3* px0 = Exec::ptr(moving_x_);
+    const Index* mid = Exec::ptr(moving_ids_);
+    const int* flag = Exec::ptr(stale_flag_);
+    return Exec::reduce(moving_ids_.size(), Real(0), SPHDEM_LAMBDA(int m) {
+      return flag[0] != 0 ? std::numeric_limits<Real>::infinity() : (px[mid[m]] - px0[m]).squaredNorm();
+    }, exec::Max{});
+  }
+  /// Sets *flag to 1 (every writer writes the same value; atomic on the host's threads).
+  SPHDEM_HOST_DEVICE static void raise_flag(int* flag) {
+#if defined(__CUDA_ARCH__)
+    *flag = 1;
+#else
+    __atomic_store_n(flag, 1, __ATOMIC_RELAXED);
+#endif
+  }
+  /// to = from, as a device loop (no wait for the card).
+  template <class T>
+  static void copy_into(const vector<T>& from, vector<T>& to) {
+    to.resize(from.size());
+    const T* src = Exec::ptr(from);
+    T* dst = Exec::ptr(to);
+    Exec::for_each(from.size(), SPHDEM_LAMBDA(int i) { dst[i] = src[i]; });
+  }
+  /// What a step reads that a pass of sub-steps changes (run_substeps): the bodies, the
+  /// springs read next, the dissipation sums and counters. Particle positions and velocities
+  /// follow from the bodies; forces, the other springs and elastic energies are rewritten by
+  /// the first sweep before anything reads them.
+  void save_state() {
+    copy_into(bodies_, saved_.bodies);
+    copy_into(slot_id_[cur_], saved_.slot_id);
+    copy_into(slot_spring_[cur_], saved_.slot_spring);
+    copy_into(damping_power_, saved_.damping_power);
+    copy_into(damping_sum_, saved_.damping_sum);
+    copy_into(friction_sum_, saved_.friction_sum);
+    copy_into(overflow_, saved_.overflow);
+    saved_.cur = cur_;
+    saved_.time = time_;
+    saved_.steps = steps_;
+  }
+  void restore_state() {
+    cur_ = saved_.cur;
+    time_ = saved_.time;
+    steps_ = saved_.steps;
+    copy_into(saved_.bodies, bodies_);
+    copy_into(saved_.slot_id, slot_id_[cur_]);
+    copy_into(saved_.slot_spring, slot_spring_[cur_]);
+    copy_into(saved_.damping_power, damping_power_);
+    copy_into(saved_.damping_sum, damping_sum_);
+    copy_into(saved_.friction_sum, friction_sum_);
+    copy_into(saved_.overflow, overflow_);
+    update_particles(false);
   }
 
   /// Contact forces and torques (about the body's com) on every particle of a body whose
@@ -492,6 +621,8 @@ class RigidBodySystem {
     ar.value(p + ".moving_built", moving_built_);
     ar.value(p + ".static_stale", static_stale_);
     ar.value(p + ".grid_builds", grid_builds_);
+    ar.value(p + ".pass_start_displacement", pass_start_displacement_);
+    ar.value(p + ".substep_redos", redos_);
     ar.template vec<Exec>(p + ".damping_power", damping_power_, true);
     ar.template vec<Exec>(p + ".damping_sum", damping_sum_, true);
     ar.template vec<Exec>(p + ".friction_sum", friction_sum_, true);
@@ -693,6 +824,20 @@ class RigidBodySystem {
   // chunks [body_chunk[b], body_chunk[b + 1]) (none when its load is not summed).
   vector<Index> chunk_lo_, chunk_hi_, chunk_body_, body_chunk_;
   vector<V3> chunk_f_, chunk_t_;
+  // Speculative sub-steps (run_substeps): the state before a pass, the device's stale flag.
+  struct Saved {
+    vector<Body> bodies;
+    vector<Index> slot_id, overflow;
+    vector<V3> slot_spring;
+    vector<Real> damping_power, damping_sum, friction_sum;
+    int cur = 0;
+    Real time = 0;
+    long steps = 0;
+  } saved_;
+  vector<int> stale_flag_ = vector<int>(1, 0);
+  bool speculative_ = true, early_rebuild_ = true, speculating_ = false;
+  Real pass_start_displacement_ = 0;
+  long redos_ = 0;
 };
 
 }  // namespace sphdem::dem

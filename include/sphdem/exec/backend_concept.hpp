@@ -19,6 +19,8 @@
 ///     template <class K, class V> static void sort_by_key(vector<K>&, vector<V>&);
 ///   };
 /// \endcode
+/// Optional: `static void wait()`, returning once the loops queued so far have run (a device
+/// backend that queues work; exec::wait_for calls it where it exists).
 /// The check uses `int` elements, `std::uint32_t`/`std::uint64_t` keys and `Index` values (the
 /// cell grid's), and probe functors that are declared only (nothing runs).
 #include <cstddef>
@@ -102,6 +104,18 @@ inline constexpr bool is_backend_v =
     detail::has<detail::fill_t, E>() && sphdem::detail::is_detected_v<detail::for_each_t, E> &&
     sphdem::detail::is_detected_convertible_v<int, detail::reduce_t, E> && detail::has<detail::scan_t, E>() &&
     detail::sorts<E>();
+
+namespace detail {
+template <class E>
+using wait_t = decltype(E::wait());
+}  // namespace detail
+
+/// Waits for the backend's queued loops (E::wait(), where E has it; host backends run them
+/// before returning). For timing a stage, not for correctness: copies to the host wait anyway.
+template <class E>
+void wait_for() {
+  if constexpr (sphdem::detail::is_detected_v<detail::wait_t, E>) E::wait();
+}
 
 /// \brief Instantiating `BackendCheck<E>::value` reports, one `static_assert` per missing
 /// piece, what the backend E lacks.

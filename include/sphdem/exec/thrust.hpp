@@ -134,6 +134,13 @@ struct BasicThrust {
 #endif
   }
 
+  /// Returns once everything queued on the card has run (exec::wait_for).
+  static void wait() {
+#if THRUST_DEVICE_SYSTEM == THRUST_DEVICE_SYSTEM_CUDA
+    cudaDeviceSynchronize();
+#endif
+  }
+
   template <class T>
   static T* ptr(vector<T>& v) { return thrust::raw_pointer_cast(v.data()); }
   template <class T>

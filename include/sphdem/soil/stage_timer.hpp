@@ -22,12 +22,15 @@ enum class Stage : int {
   skin_check,     ///< the largest displacement since the last list build (a reduction)
   stress,         ///< the stress sweep: continuity, velocity gradient, constitutive update
   energy,         ///< the energy budget's reductions (only while it is on)
+  dem,            ///< the coupled solver's DEM sub-steps (coupling::Solver; the coupling itself is `external`)
+  observers,      ///< the caller's work between steps (recorders, energy probes, output), where it enters this
 };
-inline constexpr int kStageCount = 10;
+inline constexpr int kStageCount = 12;
 
 inline const char* stage_name(Stage s) {
   constexpr const char* names[kStageCount] = {"neighbors", "wall_velocity", "records",    "momentum", "external",
-                                              "time_step", "kick_drift",    "skin_check", "stress",   "energy"};
+                                              "time_step", "kick_drift",    "skin_check", "stress",   "energy",
+                                              "dem",       "observers"};
   return names[static_cast<int>(s)];
 }
 
@@ -35,6 +38,7 @@ inline const char* stage_name(Stage s) {
 struct NoStageTimer {
   void enter(Stage) {}
   void leave() {}
+  void stop() {}
 };
 
 /// Host wall time per stage, summed over the steps it observes. `sync()` runs before each clock
@@ -50,9 +54,13 @@ class StageTimer {
     current_ = static_cast<int>(s);
   }
   void leave() {
+    stop();
+    ++steps_;
+  }
+  /// Ends the current stage without counting a step (e.g. after the last step's observers).
+  void stop() {
     mark();
     current_ = -1;
-    ++steps_;
   }
   /// Seconds charged to `s` so far, and the steps observed.
   double seconds(Stage s) const { return seconds_[static_cast<std::size_t>(s)]; }
