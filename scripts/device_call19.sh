@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
-# The nineteenth session's first card call (kit .carry/studies, 85823b2's code): the lean
-# layout's check after the __fmul_rn fix, the CUDA tests, every layout at 4 M with the cell
-# sweep reading records by reference, then the kernels of Study 1's coupled step (ncu, kernel
-# durations only, a window of launches while settling).
+# The nineteenth session's card call. Kit .carry/studies: tests/ and gpu/ of 85823b2's code,
+# bin/slope_house_cuda_old (8a4bd89: a host wait at every DEM sub-step), bin/slope_house_cuda
+# (speculative sub-steps). The lean layout's check after the __fmul_rn fix, the CUDA tests,
+# Study 1 (15 %, seed 1) old against new for 1 s, the new one's split by stage, every soil
+# layout at 4 M, then the new Study 1 for its 10 s.
 set -o pipefail
 C=$PWD/.carry/studies
 export LD_LIBRARY_PATH=$C/lib:${LD_LIBRARY_PATH:-}
@@ -13,15 +14,23 @@ run() {  # name, timeout, command...
   local t0=$SECONDS
   timeout "$lim" "$@" > "$out/$name.log" 2>&1
   echo "== $name: rc $? in $((SECONDS - t0)) s"
-  tail -n "${TAIL:-3}" "$out/$name.log" | cut -c1-220
+  tail -n "${TAIL:-3}" "$out/$name.log" | cut -c1-240
+}
+keys() { grep -E '"(backend|steps|wall_s|settle_wall_s|max_speed_mps|peak_impact_load_n|energy_balance_error|dem_grid_builds|dem_substep_redos|runout_m)"' "$1/summary.json" | head -12 | tr -s ' \n' ' '; echo; }
+s1() {  # name, binary, t_end, extra --set...
+  local name=$1 bin=$2 tend=$3; shift 3
+  run "$name" "${LIM:-200}" "$C/bin/$bin" --set resolution.dx=0.3 --set rocks.content=0.15 --set rocks.seed=1 \
+    --set time.end="$tend" --set output.frames=10 "$@" --out "$out/$name"
+  keys "$out/$name"
+  grep -A14 stage_ms "$out/$name/summary.json" 2>/dev/null | tr -s ' \n' ' '; echo
+  rm -rf "$out/$name"/*.vtu "$out/$name"/frames 2>/dev/null
 }
 run collapse_3d_lean 120 "$C/tests/sphdem_soil_cuda_collapse" 0.01 0.5 0 0 3
 run cuda_tests 120 "$C/tests/sphdem_cuda_tests"
 run dem_cuda_tests 120 "$C/tests/sphdem_dem_cuda_tests"
-TAIL=8 run float_all4 150 env SWEEP=all BACKEND=cuda "$C/gpu/sphdem_gpu_collapse_float" 10 4
-TAIL=8 run double_all4 150 env SWEEP=all BACKEND=cuda "$C/gpu/sphdem_gpu_collapse" 10 4
-t0=$SECONDS
-timeout 200 ncu --metrics gpu__time_duration.sum --csv --print-units base --launch-skip 30000 --launch-count 1200 \
-  --log-file "$out/ncu_s1.csv" "$C/bin/slope_house_cuda" --set resolution.dx=0.3 --set rocks.content=0.15 \
-  --set rocks.seed=1 --set time.end=0.01 --out /tmp/s1 > "$out/ncu_s1.log" 2>&1
-echo "== ncu_s1: rc $? in $((SECONDS - t0)) s"; tail -n 2 "$out/ncu_s1.log" | cut -c1-200
+s1 s1_old slope_house_cuda_old 1
+s1 s1_new slope_house_cuda 1
+s1 s1_new_split slope_house_cuda 1 --set output.stage_timing=true
+TAIL=8 run float_all4 120 env SWEEP=all BACKEND=cuda "$C/gpu/sphdem_gpu_collapse_float" 10 4
+TAIL=8 run double_all4 120 env SWEEP=all BACKEND=cuda "$C/gpu/sphdem_gpu_collapse" 10 4
+LIM=230 s1 s1_new_10s slope_house_cuda 10

@@ -142,12 +142,12 @@ class RigidBodySystem {
   void step(Real dt) {
     if (!(dt > Real(0))) throw std::invalid_argument("RigidBodySystem::step: dt must be > 0");
     prepare();
-    reduce_external();
-    kick_drift(dt);
+    // Seven loops: each body loop sums its chunks and kicks in one (the same sums as
+    // reduce_external / reduce_contacts, then kick_drift / kick).
+    external_then_kick_drift(dt);
     update_particles(true);
     compute_contacts(dt);
-    reduce_contacts();
-    kick(dt);
+    contacts_then_kick(dt);
     update_particles(false);
     time_ += dt;
     ++steps_;
@@ -235,17 +235,25 @@ class RigidBodySystem {
 
   /// First half kick with the stored forces, then the drift of position and orientation.
   void kick_drift(Real dt) {
-    half_kicks(dt, SPHDEM_LAMBDA(Body & s, const V3& f, const V3& t) {
-      s.x += s.v * dt;
-      // Orientation: exp(omega_mid dt) q, omega_mid at the half-rotated orientation (2nd order).
-      const V3 w0 = angular_velocity(s.q, s.inv_inertia_body, s.l);
-      const Quat<Real> qh = normalized(rotation_from_vector<Real>(w0 * (dt / 2)) * s.q);
-      const V3 wh = angular_velocity(qh, s.inv_inertia_body, s.l);
-      s.q = normalized(rotation_from_vector<Real>(wh * dt) * s.q);
-      // Predicted end-of-step velocities for the velocity-dependent contact forces.
-      s.v_sweep = s.v + f * (s.inv_mass * dt / 2);
-      s.omega_sweep = angular_velocity(s.q, s.inv_inertia_body, V3(s.l + t * (dt / 2)));
-    });
+    half_kicks(dt, SPHDEM_LAMBDA(Body & s, const V3& f, const V3& t) { drift(s, f, t, dt); });
+  }
+  /// The drift of a free body after its first half kick (forces f, torques t).
+  SPHDEM_HOST_DEVICE static void drift(Body& s, const V3& f, const V3& t, Real dt) {
+    s.x += s.v * dt;
+    // Orientation: exp(omega_mid dt) q, omega_mid at the half-rotated orientation (2nd order).
+    const V3 w0 = angular_velocity(s.q, s.inv_inertia_body, s.l);
+    const Quat<Real> qh = normalized(rotation_from_vector<Real>(w0 * (dt / 2)) * s.q);
+    const V3 wh = angular_velocity(qh, s.inv_inertia_body, s.l);
+    s.q = normalized(rotation_from_vector<Real>(wh * dt) * s.q);
+    // Predicted end-of-step velocities for the velocity-dependent contact forces.
+    s.v_sweep = s.v + f * (s.inv_mass * dt / 2);
+    s.omega_sweep = angular_velocity(s.q, s.inv_inertia_body, V3(s.l + t * (dt / 2)));
+  }
+  /// The end of a free body's second half kick.
+  SPHDEM_HOST_DEVICE static void finish_kick(Body& s) {
+    s.omega = angular_velocity(s.q, s.inv_inertia_body, s.l);
+    s.v_sweep = s.v;
+    s.omega_sweep = s.omega;
   }
 
   /// Half a kick of one body with its current forces f (gravity included) and torques t: the
@@ -271,11 +279,84 @@ class RigidBodySystem {
 
   /// Second half kick with the new forces.
   void kick(Real dt) {
-    half_kicks(dt, SPHDEM_LAMBDA(Body & s, const V3&, const V3&) {
-      s.omega = angular_velocity(s.q, s.inv_inertia_body, s.l);
-      s.v_sweep = s.v;
-      s.omega_sweep = s.omega;
+    half_kicks(dt, SPHDEM_LAMBDA(Body & s, const V3&, const V3&) { finish_kick(s); });
+  }
+
+  /// reduce_external then kick_drift, the body sums and the kick in one loop over the bodies.
+  void external_then_kick_drift(Real dt) {
+    const V3* pe = Exec::ptr(ext_);
+    const V3* px = Exec::ptr(x_);
+    sum_chunks(SPHDEM_LAMBDA(Index k, const Body& s, V3& f, V3& t) {
+      f += pe[k];
+      t += (px[k] - s.x).cross(pe[k]);
     });
+    Body* pb = Exec::ptr(bodies_);
+    const Index* bc = Exec::ptr(body_chunk_);
+    const V3* cf = Exec::ptr(chunk_f_);
+    const V3* ct = Exec::ptr(chunk_t_);
+    const V3 g = gravity_;
+    Exec::for_each(bodies_.size(), SPHDEM_LAMBDA(int b) {
+      Body& s = pb[b];
+      if (bc[b] != bc[b + 1]) chunk_sum(cf, ct, bc[b], bc[b + 1], s.f_ext, s.t_ext);
+      V3 f, t;
+      if (half_kick(s, g, dt, f, t)) drift(s, f, t, dt);
+    });
+  }
+
+  /// reduce_contacts then kick: a building's part from free bodies summed in the same chunk
+  /// loop (chunk_free_), the body sums and the kick in one loop over the bodies.
+  void contacts_then_kick(Real dt) {
+    const V3* pf = Exec::ptr(force_);
+    const V3* pt = Exec::ptr(torque_);
+    const V3* pff = has_building_ ? Exec::ptr(free_force_) : nullptr;
+    const Index* lo = Exec::ptr(chunk_lo_);
+    const Index* hi = Exec::ptr(chunk_hi_);
+    const Index* cb = Exec::ptr(chunk_body_);
+    const Body* pbc = Exec::ptr(bodies_);
+    V3* cf = Exec::ptr(chunk_f_);
+    V3* ct = Exec::ptr(chunk_t_);
+    V3* cff = has_building_ ? Exec::ptr(chunk_free_) : nullptr;
+    Exec::for_each(chunk_lo_.size(), SPHDEM_LAMBDA(int c) {
+      V3 f = V3::Zero(), t = V3::Zero();
+      for (Index k = lo[c]; k < hi[c]; ++k) {
+        f += pf[k];
+        t += pt[k];
+      }
+      cf[c] = f;
+      ct[c] = t;
+      if (cff != nullptr) {
+        V3 ff = V3::Zero();
+        if (pbc[cb[c]].building)
+          for (Index k = lo[c]; k < hi[c]; ++k) ff += pff[k];
+        cff[c] = ff;
+      }
+    });
+    Body* pb = Exec::ptr(bodies_);
+    const Index* bc = Exec::ptr(body_chunk_);
+    const V3 g = gravity_;
+    Exec::for_each(bodies_.size(), SPHDEM_LAMBDA(int b) {
+      Body& s = pb[b];
+      if (bc[b] != bc[b + 1]) {
+        chunk_sum(cf, ct, bc[b], bc[b + 1], s.f_contact, s.t_contact);
+        if (cff != nullptr && s.building) {
+          V3 ff = V3::Zero();
+          for (Index c = bc[b]; c < bc[b + 1]; ++c) ff += cff[c];
+          s.f_free = ff;
+        }
+      }
+      V3 f, t;
+      if (half_kick(s, g, dt, f, t)) finish_kick(s);
+    });
+  }
+  /// f, t = the sums of the chunks [c0, c1), in chunk order (sum_bodies' order).
+  SPHDEM_HOST_DEVICE static void chunk_sum(const V3* cf, const V3* ct, Index c0, Index c1, V3& f, V3& t) {
+    V3 fs = V3::Zero(), ts = V3::Zero();
+    for (Index c = c0; c < c1; ++c) {
+      fs += cf[c];
+      ts += ct[c];
+    }
+    f = fs;
+    t = ts;
   }
 
   /// Particle positions from the body pose; velocities from the sweep or the final state.
@@ -288,12 +369,20 @@ class RigidBodySystem {
     V3* pv = Exec::ptr(v_);
     const bool all = static_stale_;
     const Index* mid = Exec::ptr(moving_ids_);
+    // A speculative pass checks the skin here, at the positions the sweep then uses (the check
+    // refresh_moving_grid makes on the host otherwise): moving_x_ is indexed like moving_ids_.
+    const bool check = speculating_ && sweep_velocity && !all;
+    const V3* px0 = Exec::ptr(moving_x_);
+    int* flag = Exec::ptr(stale_flag_);
+    const Real s2 = skin() * skin();
     Exec::for_each(all ? x_.size() : moving_ids_.size(), SPHDEM_LAMBDA(int m) {
       const Index k = all ? Index(m) : mid[m];
       const Body& s = pb[body_of[k]];
       const V3 r = to_matrix(s.q) * off[k];
-      px[k] = s.x + r;
+      const V3 xk = s.x + r;
+      px[k] = xk;
       pv[k] = (sweep_velocity ? s.v_sweep : s.v) + (sweep_velocity ? s.omega_sweep : s.omega).cross(r);
+      if (check && !((xk - px0[m]).squaredNorm() <= s2)) raise_flag(flag);
     });
     if (all) {
       gather(static_ids_, static_x_);
@@ -318,17 +407,7 @@ class RigidBodySystem {
   /// since the last build (one reduction; the only host round trip of a step without rebuild).
   void refresh_moving_grid() {
     const Index nm = static_cast<Index>(moving_ids_.size());
-    if (speculating_) {  // checked on the device; the pass reads it at its end (run_substeps)
-      const V3* px = Exec::ptr(x_);
-      const V3* px0 = Exec::ptr(moving_x_);
-      const Index* mid = Exec::ptr(moving_ids_);
-      int* flag = Exec::ptr(stale_flag_);
-      const Real s2 = skin() * skin();
-      Exec::for_each(nm, SPHDEM_LAMBDA(int m) {
-        if (!((px[mid[m]] - px0[m]).squaredNorm() <= s2)) raise_flag(flag);
-      });
-      return;
-    }
+    if (speculating_) return;  // checked by update_particles on the device, read at the pass's end
     if (moving_built_ && nm > 0) {
       const V3* px = Exec::ptr(x_);
       const V3* px0 = Exec::ptr(moving_x_);
@@ -785,6 +864,7 @@ class RigidBodySystem {
     Exec::from_host(body_chunk_, bchunk);
     Exec::from_host(chunk_f_, std::vector<V3>(lo.size(), V3::Zero()));
     Exec::from_host(chunk_t_, std::vector<V3>(lo.size(), V3::Zero()));
+    Exec::from_host(chunk_free_, has_building_ ? std::vector<V3>(lo.size(), V3::Zero()) : std::vector<V3>());
   }
 
   Params params_;
@@ -824,6 +904,7 @@ class RigidBodySystem {
   // chunks [body_chunk[b], body_chunk[b + 1]) (none when its load is not summed).
   vector<Index> chunk_lo_, chunk_hi_, chunk_body_, body_chunk_;
   vector<V3> chunk_f_, chunk_t_;
+  vector<V3> chunk_free_;  // a building's chunk sums from free bodies (empty without one)
   // Speculative sub-steps (run_substeps): the state before a pass, the device's stale flag.
   struct Saved {
     vector<Body> bodies;
