@@ -277,6 +277,7 @@ void report(io::Summary& summary, const Model& m, const model::MixtureModel& M, 
   write_peaks(summary, "peak_impact_load_rock", r.load_rock);
   summary["force_mean_window_s"] = in.run.force_mean_window;
   summary["force_peaks_from_s"] = in.run.force_peaks_from;
+  summary["stage_timing"] = in.run.stage_timing;  // output.stage_timing: stage_ms_per_step below
   summary["runout_at_thickness_m"] = r.front_thick - slope.toe_x;
   summary["deposit_thickness_m"] = in.run.deposit.thickness;
   summary["deposit_radius_m"] = in.run.deposit.radius;

@@ -308,6 +308,7 @@ void report(io::Summary& summary, const Model& m, const Inputs& in, const Result
   summary["deposit_radius_m"] = in.run.deposit.radius;
   summary["force_mean_window_s"] = in.run.force_mean_window;
   summary["force_peaks_from_s"] = in.run.force_peaks_from;
+  summary["stage_timing"] = in.run.stage_timing;  // output.stage_timing: stage_ms_per_step below
   summary["front_initial_m"] = r.front0;
   summary["front_final_m"] = r.front1;
   summary["max_speed_mps"] = r.max_speed;  // soil on the terrain and rocks
