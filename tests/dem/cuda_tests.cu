@@ -5,6 +5,7 @@
 #include "energy_suite.hpp"
 #include "hertz_suite.hpp"
 #include "load_checks.hpp"
+#include "substep_suite.hpp"
 #include "sphdem/exec/cuda.hpp"
 #include "sphdem/exec/serial.hpp"
 
@@ -70,4 +71,20 @@ TEST_CASE("cuda: a building's load (soil + rock contacts) equals the applied pus
   load::check_pushed_house<exec::Cuda>();
   load::check_lone_house<exec::Cuda>();
   load::check_fixed_house<exec::Cuda>();
+}
+
+TEST_CASE("cuda: speculative sub-steps give the bits of plain ones on the card, and the serial motion") {
+  const auto plain = substep::tumble<exec::Cuda>(substep::Mode::plain);
+  const auto spec = substep::tumble<exec::Cuda>(substep::Mode::speculative);
+  const auto early = substep::tumble<exec::CudaAsync>(substep::Mode::speculative_early);
+  const auto serial = substep::tumble<exec::Serial>(substep::Mode::plain);
+  MESSAGE("grid builds ", plain.grid_builds, " / ", spec.grid_builds, " (", spec.redos, " run twice) / early ",
+          early.grid_builds, " (", early.redos, "); offset from serial ", substep::largest_offset(serial, plain), " m");
+  CHECK(spec.redos > 0);
+  CHECK(spec.grid_builds == plain.grid_builds);
+  CHECK(substep::same_bits(spec, plain));
+  // The card fuses multiply-adds the host does not: the same motion to a micron after 3 000
+  // sub-steps of colliding boxes (0.1 m), rounding grown through the collisions.
+  CHECK(substep::largest_offset(serial, plain) < 1e-6);
+  CHECK(substep::largest_offset(serial, early) < 1e-6);
 }
