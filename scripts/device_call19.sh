@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# The nineteenth session's card call. Kit .carry/studies: tests/ and gpu/ of 85823b2's code,
+# The nineteenth session's card call. Kit .carry/studies: tests/ and gpu/ of 85823b2's code
+# (tests/sphdem_dem_cuda_tests of 3262a89+, with the speculative sub-steps' card test),
 # bin/slope_house_cuda_old (8a4bd89: a host wait at every DEM sub-step), bin/slope_house_cuda
 # (speculative sub-steps). The lean layout's check after the __fmul_rn fix, the CUDA tests,
 # Study 1 (15 %, seed 1) old against new for 1 s, the new one's split by stage, every soil
@@ -25,12 +26,12 @@ s1() {  # name, binary, t_end, extra --set...
   grep -A14 stage_ms "$out/$name/summary.json" 2>/dev/null | tr -s ' \n' ' '; echo
   rm -rf "$out/$name"/*.vtu "$out/$name"/frames 2>/dev/null
 }
-run collapse_3d_lean 120 "$C/tests/sphdem_soil_cuda_collapse" 0.01 0.5 0 0 3
-run cuda_tests 120 "$C/tests/sphdem_cuda_tests"
 run dem_cuda_tests 120 "$C/tests/sphdem_dem_cuda_tests"
 s1 s1_old slope_house_cuda_old 1
 s1 s1_new slope_house_cuda 1
 s1 s1_new_split slope_house_cuda 1 --set output.stage_timing=true
-TAIL=8 run float_all4 120 env SWEEP=all BACKEND=cuda "$C/gpu/sphdem_gpu_collapse_float" 10 4
-TAIL=8 run double_all4 120 env SWEEP=all BACKEND=cuda "$C/gpu/sphdem_gpu_collapse" 10 4
-LIM=230 s1 s1_new_10s slope_house_cuda 10
+LIM=200 s1 s1_new_10s slope_house_cuda 10
+run collapse_3d_lean 120 "$C/tests/sphdem_soil_cuda_collapse" 0.01 0.5 0 0 3
+run cuda_tests 120 "$C/tests/sphdem_cuda_tests"
+TAIL=8 run float_all4 100 env SWEEP=all BACKEND=cuda "$C/gpu/sphdem_gpu_collapse_float" 10 4
+TAIL=8 run double_all4 100 env SWEEP=all BACKEND=cuda "$C/gpu/sphdem_gpu_collapse" 10 4
