@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
 # The nineteenth session's card call. Kit .carry/studies: tests/ and gpu/ of 85823b2's code
 # (tests/sphdem_dem_cuda_tests of 3262a89+, with the speculative sub-steps' card test),
-# bin/slope_house_cuda_old (8a4bd89: a host wait at every DEM sub-step), bin/slope_house_cuda
-# (speculative sub-steps). The lean layout's check after the __fmul_rn fix, the CUDA tests,
-# Study 1 (15 %, seed 1) old against new for 1 s, the new one's split by stage, every soil
-# layout at 4 M, then the new Study 1 for its 10 s.
+# bin/slope_house_cuda_old (a host wait at every DEM sub-step), bin/slope_house_cuda
+# (3262a89: speculative sub-steps, the seven-loop DEM step), bin/slope_house_cuda_launch (the
+# same with exec::for_each's own kernel launch instead of Thrust's). The lean layout's check after the __fmul_rn fix, the CUDA tests,
+# Study 1 (15 %, seed 1) for 1 s on the three, the last one's split by stage and its 10 s,
+# then every soil layout at 4 M (float).
 set -o pipefail
 C=$PWD/.carry/studies
 export LD_LIBRARY_PATH=$C/lib:${LD_LIBRARY_PATH:-}
@@ -29,9 +30,9 @@ s1() {  # name, binary, t_end, extra --set...
 run dem_cuda_tests 120 "$C/tests/sphdem_dem_cuda_tests"
 s1 s1_old slope_house_cuda_old 1
 s1 s1_new slope_house_cuda 1
-s1 s1_new_split slope_house_cuda 1 --set output.stage_timing=true
-LIM=200 s1 s1_new_10s slope_house_cuda 10
+s1 s1_launch slope_house_cuda_launch 1
+s1 s1_launch_split slope_house_cuda_launch 1 --set output.stage_timing=true
+LIM=200 s1 s1_launch_10s slope_house_cuda_launch 10
 run collapse_3d_lean 120 "$C/tests/sphdem_soil_cuda_collapse" 0.01 0.5 0 0 3
 run cuda_tests 120 "$C/tests/sphdem_cuda_tests"
 TAIL=8 run float_all4 100 env SWEEP=all BACKEND=cuda "$C/gpu/sphdem_gpu_collapse_float" 10 4
-TAIL=8 run double_all4 100 env SWEEP=all BACKEND=cuda "$C/gpu/sphdem_gpu_collapse" 10 4

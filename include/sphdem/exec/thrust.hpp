@@ -15,7 +15,9 @@
 #include <thrust/transform_reduce.h>
 #if THRUST_DEVICE_SYSTEM == THRUST_DEVICE_SYSTEM_CUDA
 #include <cuda_runtime.h>
+#include <thrust/system/cuda/error.h>
 #include <thrust/system/cuda/execution_policy.h>
+#include <thrust/system_error.h>
 #endif
 
 #include <algorithm>
@@ -41,6 +43,15 @@ struct IndexTransform {
   SPHDEM_HOST_DEVICE T operator()(int i) const { return f(i); }
 };
 #if THRUST_DEVICE_SYSTEM == THRUST_DEVICE_SYSTEM_CUDA
+/// One thread per index: the launch the loops need and no more (Thrust's for_each queries the
+/// device before each launch, host time a step of many small loops pays hundreds of times).
+template <class F>
+__global__ void for_each_index(int n, F f) {
+  const int i = static_cast<int>(blockIdx.x) * static_cast<int>(blockDim.x) + static_cast<int>(threadIdx.x);
+  if (i < n) f(i);
+}
+inline constexpr int kForEachBlock = 256;
+
 /// Temporary storage for Thrust's algorithms, kept for reuse. Without it every reduction and
 /// scan pays a cudaMalloc and a cudaFree, and cudaFree waits for the whole device.
 class CachedTemporaries {
@@ -183,8 +194,17 @@ struct BasicThrust {
   template <class F>
   static void for_each(std::size_t n, F f) {
     if (n == 0) return;
+#if THRUST_DEVICE_SYSTEM == THRUST_DEVICE_SYSTEM_CUDA
+    const int count = static_cast<int>(n);
+    detail::for_each_index<<<(count + detail::kForEachBlock - 1) / detail::kForEachBlock, detail::kForEachBlock>>>(
+        count, detail::IndexInvoker<F>{f});
+    cudaError_t err = cudaGetLastError();
+    if (err == cudaSuccess && !Async) err = cudaStreamSynchronize(0);  // exec::Cuda waits, as Thrust's policy does
+    if (err != cudaSuccess) throw thrust::system_error(err, thrust::cuda_category(), "sphdem exec::for_each");
+#else
     thrust::for_each(policy(), thrust::counting_iterator<int>(0),
                      thrust::counting_iterator<int>(static_cast<int>(n)), detail::IndexInvoker<F>{f});
+#endif
   }
 
   template <class T, class F, class Op>
