@@ -12,8 +12,10 @@ build=${SPHDEM_BUILD_DIR:-$root/build/ci}
 stage() { echo "sphdem: $1 done at ${SECONDS} s"; }
 stage setup
 
+# The CUDA targets are compiled, not run, here: SASS for sm_90 only (the default also embeds
+# compute_90 PTX, for newer cards; a quarter of nvcc's time).
 cmake -S "$root" -B "$build/strict" -DCMAKE_BUILD_TYPE=Release -DSPHDEM_WARNINGS_AS_ERRORS=ON \
-  -DSPHDEM_BUILD_BENCHMARKS=ON -DCMAKE_INSTALL_PREFIX="$build/install"
+  -DSPHDEM_BUILD_BENCHMARKS=ON -DCMAKE_INSTALL_PREFIX="$build/install" -DCMAKE_CUDA_ARCHITECTURES=90-real
 cmake --build "$build/strict" -j "$jobs"
 stage "strict build"
 (cd "$build/strict" && ctest --output-on-failure -j "$jobs")
