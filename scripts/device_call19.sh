@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# The nineteenth session's card call. Kit .carry/studies: tests/ and gpu/ of 85823b2's code
-# (tests/sphdem_dem_cuda_tests of 3262a89+, with the speculative sub-steps' card test),
+# The nineteenth session's card call. Kit .carry/studies: gpu/sphdem_gpu_collapse_float of
+# 85823b2's code; tests/ and gpu/*_launch of this session's (sm_90 SASS, the strict build),
 # bin/slope_house_cuda_old (a host wait at every DEM sub-step), bin/slope_house_cuda
 # (3262a89: speculative sub-steps, the seven-loop DEM step), bin/slope_house_cuda_launch (the
 # same with exec::for_each's own kernel launch instead of Thrust's). The lean layout's check after the __fmul_rn fix, the CUDA tests,
@@ -37,4 +37,5 @@ LIM=60 s1 s1_launch_split slope_house_cuda_launch 1 --set output.stage_timing=tr
 LIM=180 s1 s1_launch_10s slope_house_cuda_launch 10
 run collapse_3d_lean 60 "$C/tests/sphdem_soil_cuda_collapse" 0.01 0.5 0 0 3
 run cuda_tests 40 "$C/tests/sphdem_cuda_tests"
+TAIL=4 run float_lists4_launch 60 env SWEEP=lists BACKEND=cuda "$C/gpu/sphdem_gpu_collapse_float_launch" 10 4
 TAIL=8 run float_all4 80 env SWEEP=all BACKEND=cuda "$C/gpu/sphdem_gpu_collapse_float" 10 4
