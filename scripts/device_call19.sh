@@ -31,11 +31,11 @@ s1() {  # name, binary, t_end, extra --set...
 }
 run dem_cuda_tests 60 "$C/tests/sphdem_dem_cuda_tests"
 LIM=60 s1 s1_old slope_house_cuda_old 1
-LIM=60 s1 s1_new slope_house_cuda 1
 LIM=60 s1 s1_launch slope_house_cuda_launch 1
 LIM=60 s1 s1_launch_split slope_house_cuda_launch 1 --set output.stage_timing=true
-LIM=180 s1 s1_launch_10s slope_house_cuda_launch 10
 run collapse_3d_lean 60 "$C/tests/sphdem_soil_cuda_collapse" 0.01 0.5 0 0 3
+LIM=60 s1 s1_new slope_house_cuda 1
 run cuda_tests 40 "$C/tests/sphdem_cuda_tests"
+LIM=180 s1 s1_launch_10s slope_house_cuda_launch 10
 TAIL=4 run float_lists4_launch 60 env SWEEP=lists BACKEND=cuda "$C/gpu/sphdem_gpu_collapse_float_launch" 10 4
 TAIL=8 run float_all4 80 env SWEEP=all BACKEND=cuda "$C/gpu/sphdem_gpu_collapse_float" 10 4
