@@ -450,34 +450,49 @@ class RigidBodySystem {
     T* dst = Exec::ptr(to);
     Exec::for_each(from.size(), SPHDEM_LAMBDA(int i) { dst[i] = src[i]; });
   }
-  /// What a step reads that a pass of sub-steps changes (run_substeps): the bodies, the
-  /// springs read next, the dissipation sums and counters. Particle positions and velocities
-  /// follow from the bodies; forces, the other springs and elastic energies are rewritten by
-  /// the first sweep before anything reads them.
-  void save_state() {
-    copy_into(bodies_, saved_.bodies);
-    copy_into(slot_id_[cur_], saved_.slot_id);
-    copy_into(slot_spring_[cur_], saved_.slot_spring);
-    copy_into(damping_power_, saved_.damping_power);
-    copy_into(damping_sum_, saved_.damping_sum);
-    copy_into(friction_sum_, saved_.friction_sum);
-    copy_into(overflow_, saved_.overflow);
-    saved_.cur = cur_;
-    saved_.time = time_;
-    saved_.steps = steps_;
+  /// The `per` entries of each swept particle (active_ids_) between a particle array and its
+  /// packed copy: saving (particle -> packed) or restoring. Only swept particles' entries
+  /// change in a sweep (a fixed terrain's 1e5 particles are not copied).
+  template <class T>
+  void copy_swept(vector<T>& particle, vector<T>& packed, int per, bool saving) {
+    const std::size_t n = active_ids_.size() * static_cast<std::size_t>(per);
+    if (saving) packed.resize(n);
+    const Index* act = Exec::ptr(active_ids_);
+    T* pa = Exec::ptr(particle);
+    T* pk = Exec::ptr(packed);
+    Exec::for_each(n, SPHDEM_LAMBDA(int e) {
+      const Index k = act[e / per] * per + e % per;
+      if (saving) pk[e] = pa[k];
+      else pa[k] = pk[e];
+    });
   }
+  /// What a step reads that a pass of sub-steps changes (run_substeps): the bodies, the swept
+  /// particles' springs read next, dissipation sums and overflow marks, the counters. Particle
+  /// positions and velocities follow from the bodies; forces, the other springs and elastic
+  /// energies are rewritten by the first sweep before anything reads them.
+  void save_state() { swap_state(true); }
   void restore_state() {
-    cur_ = saved_.cur;
-    time_ = saved_.time;
-    steps_ = saved_.steps;
-    copy_into(saved_.bodies, bodies_);
-    copy_into(saved_.slot_id, slot_id_[cur_]);
-    copy_into(saved_.slot_spring, slot_spring_[cur_]);
-    copy_into(saved_.damping_power, damping_power_);
-    copy_into(saved_.damping_sum, damping_sum_);
-    copy_into(saved_.friction_sum, friction_sum_);
-    copy_into(saved_.overflow, overflow_);
+    swap_state(false);
     update_particles(false);
+  }
+  void swap_state(bool saving) {
+    if (saving) {
+      copy_into(bodies_, saved_.bodies);
+      saved_.cur = cur_;
+      saved_.time = time_;
+      saved_.steps = steps_;
+    } else {
+      copy_into(saved_.bodies, bodies_);
+      cur_ = saved_.cur;
+      time_ = saved_.time;
+      steps_ = saved_.steps;
+    }
+    copy_swept(slot_id_[cur_], saved_.slot_id, kContactSlots, saving);
+    copy_swept(slot_spring_[cur_], saved_.slot_spring, kContactSlots, saving);
+    copy_swept(damping_power_, saved_.damping_power, 1, saving);
+    copy_swept(damping_sum_, saved_.damping_sum, 1, saving);
+    copy_swept(friction_sum_, saved_.friction_sum, 1, saving);
+    copy_swept(overflow_, saved_.overflow, 1, saving);
   }
 
   /// Contact forces and torques (about the body's com) on every particle of a body whose
