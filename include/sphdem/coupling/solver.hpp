@@ -109,20 +109,12 @@ class Solver {
       // The coupling's work on the bodies over the step, the trapezoid of every sub-step with
       // the force held (docs/theory/energy.md): dt / n * sum_k F_k . (v_k^0 / 2 + v_k^1 + ...
       // + v_k^n / 2), the weighted velocities summed on the device as the sub-steps go.
-      auto after = [&](int k) {
+      constexpr bool observed = !std::is_same_v<std::decay_t<OnDemStep>, NoDemObserver>;
+      dem_.run_substeps(dt, n, [&](int k) {
         if (energy_on_) add_weighted_velocity(k == 0 || k == n ? 0.5 : 1.0, k == 0);
-        if constexpr (!std::is_same_v<std::decay_t<OnDemStep>, NoDemObserver>)
+        if constexpr (observed)
           if (k > 0) on_dem_step(dem_);
-      };
-      if constexpr (std::is_same_v<std::decay_t<OnDemStep>, NoDemObserver>) {
-        dem_.run_substeps(dt, n, after);
-      } else {
-        after(0);
-        for (int k = 1; k <= n; ++k) {
-          dem_.step(dt / static_cast<Real>(n));
-          after(k);
-        }
-      }
+      }, !observed);
       if (energy_on_) {
         timer.enter(soil::Stage::energy);
         coupling_work_bodies_ += held_force_dot_weighted_velocity() * double(dt) / n;

@@ -142,8 +142,7 @@ class RigidBodySystem {
   void step(Real dt) {
     if (!(dt > Real(0))) throw std::invalid_argument("RigidBodySystem::step: dt must be > 0");
     prepare();
-    // Seven loops: each body loop sums its chunks and kicks in one (the same sums as
-    // reduce_external / reduce_contacts, then kick_drift / kick).
+    // Seven loops: each body loop sums its chunks and kicks in one.
     external_then_kick_drift(dt);
     update_particles(true);
     compute_contacts(dt);
@@ -168,13 +167,14 @@ class RigidBodySystem {
   /// the host's check at each sub-step, as step() does: the results are those of plain steps.
   /// After a pass the grid is rebuilt early when the largest displacement since its build, grown
   /// again as much as in this pass (twice over), would pass the skin (fewer passes run twice).
+  /// `may_speculate` false: one by one, whatever the setting (an observer that must see each).
   template <class After>
-  void run_substeps(Real dt, int n, After&& after) {
+  void run_substeps(Real dt, int n, After&& after, bool may_speculate = true) {
     if (n < 1) throw std::invalid_argument("RigidBodySystem::substeps: n must be >= 1, got " + std::to_string(n));
     if (!(dt > Real(0))) throw std::invalid_argument("RigidBodySystem::substeps: dt must be > 0");
     prepare();
     const Real h = dt / static_cast<Real>(n);
-    if (speculative_ && n > 1 && moving_built_ && !moving_ids_.empty() && !static_stale_) {
+    if (may_speculate && speculative_ && n > 1 && moving_built_ && !moving_ids_.empty() && !static_stale_) {
       save_state();
       Exec::fill(stale_flag_, 0);
       speculating_ = true;
@@ -184,17 +184,11 @@ class RigidBodySystem {
         after(k);
       }
       speculating_ = false;
-      const Real d2 = displacement2_or_stale();
+      const Real d2 = largest_displacement2(true);
       if (d2 <= skin() * skin()) {
         const Real d = std::sqrt(d2);
-        if (early_rebuild_ && d + 2 * std::max(Real(0), d - pass_start_displacement_) > skin()) {
-          gather(moving_ids_, moving_x_);
-          moving_grid_.build(moving_x_, contact_cell() + skin());
-          ++grid_builds_;
-          pass_start_displacement_ = 0;
-        } else {
-          pass_start_displacement_ = d;
-        }
+        if (early_rebuild_ && d + 2 * std::max(Real(0), d - pass_start_displacement_) > skin()) build_moving_grid();
+        else pass_start_displacement_ = d;
         return;
       }
       restore_state();
@@ -221,22 +215,6 @@ class RigidBodySystem {
 
   // The device loops below are public because extended lambdas may not live in private members.
 
-  /// Half a kick of every body (half_kick), then `then(body, f, t)` on each free one.
-  template <class Then>
-  void half_kicks(Real dt, Then then) {
-    Body* pb = Exec::ptr(bodies_);
-    const V3 g = gravity_;
-    Exec::for_each(bodies_.size(), SPHDEM_LAMBDA(int b) {
-      Body& s = pb[b];
-      V3 f, t;
-      if (half_kick(s, g, dt, f, t)) then(s, f, t);
-    });
-  }
-
-  /// First half kick with the stored forces, then the drift of position and orientation.
-  void kick_drift(Real dt) {
-    half_kicks(dt, SPHDEM_LAMBDA(Body & s, const V3& f, const V3& t) { drift(s, f, t, dt); });
-  }
   /// The drift of a free body after its first half kick (forces f, torques t).
   SPHDEM_HOST_DEVICE static void drift(Body& s, const V3& f, const V3& t, Real dt) {
     s.x += s.v * dt;
@@ -277,86 +255,35 @@ class RigidBodySystem {
     return true;
   }
 
-  /// Second half kick with the new forces.
-  void kick(Real dt) {
-    half_kicks(dt, SPHDEM_LAMBDA(Body & s, const V3&, const V3&) { finish_kick(s); });
-  }
-
-  /// reduce_external then kick_drift, the body sums and the kick in one loop over the bodies.
+  /// The external chunk sums, then in one loop over the bodies their sums (f_ext, t_ext) and
+  /// the first half kick and drift.
   void external_then_kick_drift(Real dt) {
     const V3* pe = Exec::ptr(ext_);
     const V3* px = Exec::ptr(x_);
-    sum_chunks(SPHDEM_LAMBDA(Index k, const Body& s, V3& f, V3& t) {
+    sum_chunks(false, SPHDEM_LAMBDA(Index k, const Body& s, V3& f, V3& t, V3&) {
       f += pe[k];
       t += (px[k] - s.x).cross(pe[k]);
     });
-    Body* pb = Exec::ptr(bodies_);
-    const Index* bc = Exec::ptr(body_chunk_);
-    const V3* cf = Exec::ptr(chunk_f_);
-    const V3* ct = Exec::ptr(chunk_t_);
     const V3 g = gravity_;
-    Exec::for_each(bodies_.size(), SPHDEM_LAMBDA(int b) {
-      Body& s = pb[b];
-      if (bc[b] != bc[b + 1]) chunk_sum(cf, ct, bc[b], bc[b + 1], s.f_ext, s.t_ext);
-      V3 f, t;
-      if (half_kick(s, g, dt, f, t)) drift(s, f, t, dt);
+    sum_bodies(false, SPHDEM_LAMBDA(Body & s, bool summed, const V3& f, const V3& t, const V3&) {
+      if (summed) {
+        s.f_ext = f;
+        s.t_ext = t;
+      }
+      V3 fk, tk;
+      if (half_kick(s, g, dt, fk, tk)) drift(s, fk, tk, dt);
     });
   }
 
-  /// reduce_contacts then kick: a building's part from free bodies summed in the same chunk
-  /// loop (chunk_free_), the body sums and the kick in one loop over the bodies.
+  /// The contact chunk sums, then in one loop over the bodies their sums and the second half kick.
   void contacts_then_kick(Real dt) {
-    const V3* pf = Exec::ptr(force_);
-    const V3* pt = Exec::ptr(torque_);
-    const V3* pff = has_building_ ? Exec::ptr(free_force_) : nullptr;
-    const Index* lo = Exec::ptr(chunk_lo_);
-    const Index* hi = Exec::ptr(chunk_hi_);
-    const Index* cb = Exec::ptr(chunk_body_);
-    const Body* pbc = Exec::ptr(bodies_);
-    V3* cf = Exec::ptr(chunk_f_);
-    V3* ct = Exec::ptr(chunk_t_);
-    V3* cff = has_building_ ? Exec::ptr(chunk_free_) : nullptr;
-    Exec::for_each(chunk_lo_.size(), SPHDEM_LAMBDA(int c) {
-      V3 f = V3::Zero(), t = V3::Zero();
-      for (Index k = lo[c]; k < hi[c]; ++k) {
-        f += pf[k];
-        t += pt[k];
-      }
-      cf[c] = f;
-      ct[c] = t;
-      if (cff != nullptr) {
-        V3 ff = V3::Zero();
-        if (pbc[cb[c]].building)
-          for (Index k = lo[c]; k < hi[c]; ++k) ff += pff[k];
-        cff[c] = ff;
-      }
-    });
-    Body* pb = Exec::ptr(bodies_);
-    const Index* bc = Exec::ptr(body_chunk_);
+    sum_contact_chunks();
     const V3 g = gravity_;
-    Exec::for_each(bodies_.size(), SPHDEM_LAMBDA(int b) {
-      Body& s = pb[b];
-      if (bc[b] != bc[b + 1]) {
-        chunk_sum(cf, ct, bc[b], bc[b + 1], s.f_contact, s.t_contact);
-        if (cff != nullptr && s.building) {
-          V3 ff = V3::Zero();
-          for (Index c = bc[b]; c < bc[b + 1]; ++c) ff += cff[c];
-          s.f_free = ff;
-        }
-      }
-      V3 f, t;
-      if (half_kick(s, g, dt, f, t)) finish_kick(s);
+    sum_bodies(has_building_, SPHDEM_LAMBDA(Body & s, bool summed, const V3& f, const V3& t, const V3& f_free) {
+      if (summed) store_contacts(s, f, t, f_free);
+      V3 fk, tk;
+      if (half_kick(s, g, dt, fk, tk)) finish_kick(s);
     });
-  }
-  /// f, t = the sums of the chunks [c0, c1), in chunk order (sum_bodies' order).
-  SPHDEM_HOST_DEVICE static void chunk_sum(const V3* cf, const V3* ct, Index c0, Index c1, V3& f, V3& t) {
-    V3 fs = V3::Zero(), ts = V3::Zero();
-    for (Index c = c0; c < c1; ++c) {
-      fs += cf[c];
-      ts += ct[c];
-    }
-    f = fs;
-    t = ts;
   }
 
   /// Particle positions from the body pose; velocities from the sweep or the final state.
@@ -408,14 +335,10 @@ class RigidBodySystem {
   void refresh_moving_grid() {
     const Index nm = static_cast<Index>(moving_ids_.size());
     if (speculating_) return;  // checked by update_particles on the device, read at the pass's end
-    if (moving_built_ && nm > 0) {
-      const V3* px = Exec::ptr(x_);
-      const V3* px0 = Exec::ptr(moving_x_);
-      const Index* mid = Exec::ptr(moving_ids_);
-      const Real d2 = Exec::reduce(nm, Real(0), SPHDEM_LAMBDA(int m) { return (px[mid[m]] - px0[m]).squaredNorm(); },
-                                   exec::Max{});
-      if (d2 <= skin() * skin()) return;
-    }
+    if (moving_built_ && nm > 0 && largest_displacement2(false) <= skin() * skin()) return;
+    build_moving_grid();
+  }
+  void build_moving_grid() {
     gather(moving_ids_, moving_x_);
     moving_grid_.build(moving_x_, contact_cell() + skin());
     moving_built_ = true;
@@ -424,14 +347,15 @@ class RigidBodySystem {
   }
 
   /// The largest squared displacement of a free body's particle since the grid's build, or
-  /// infinity when a speculative sub-step raised the stale flag (one reduction).
-  Real displacement2_or_stale() const {
+  /// with `or_stale` infinity when a speculative sub-step raised the stale flag (one reduction).
+  Real largest_displacement2(bool or_stale) const {
     const V3* px = Exec::ptr(x_);
     const V3* px0 = Exec::ptr(moving_x_);
     const Index* mid = Exec::ptr(moving_ids_);
-    const int* flag = Exec::ptr(stale_flag_);
+    const int* flag = or_stale ? Exec::ptr(stale_flag_) : nullptr;
     return Exec::reduce(moving_ids_.size(), Real(0), SPHDEM_LAMBDA(int m) {
-      return flag[0] != 0 ? std::numeric_limits<Real>::infinity() : (px[mid[m]] - px0[m]).squaredNorm();
+      return flag != nullptr && flag[0] != 0 ? std::numeric_limits<Real>::infinity()
+                                             : (px[mid[m]] - px0[m]).squaredNorm();
     }, exec::Max{});
   }
   /// Sets *flag to 1 (every writer writes the same value; atomic on the host's threads).
@@ -539,83 +463,73 @@ class RigidBodySystem {
     return w;
   }
 
-  /// Per-chunk partial sums (f, t) of the particles [lo, hi) of each chunk of a summed body,
-  /// in particle order; `term(k, body)` gives particle k's force and torque.
+  /// Per-chunk partial sums (f, t, and with `free_part` a building's part from free bodies) of
+  /// the particles [lo, hi) of each chunk of a summed body, in particle order;
+  /// `term(k, body, f, t, f_free)` adds particle k's.
   template <class Term>
-  void sum_chunks(Term term) {
+  void sum_chunks(bool free_part, Term term) {
     const Index* lo = Exec::ptr(chunk_lo_);
     const Index* hi = Exec::ptr(chunk_hi_);
     const Index* cb = Exec::ptr(chunk_body_);
     const Body* pb = Exec::ptr(bodies_);
     V3* cf = Exec::ptr(chunk_f_);
     V3* ct = Exec::ptr(chunk_t_);
+    V3* cff = free_part ? Exec::ptr(chunk_free_) : nullptr;
     Exec::for_each(chunk_lo_.size(), SPHDEM_LAMBDA(int c) {
       const Body& s = pb[cb[c]];
-      V3 f = V3::Zero(), t = V3::Zero();
-      for (Index k = lo[c]; k < hi[c]; ++k) term(k, s, f, t);
+      V3 f = V3::Zero(), t = V3::Zero(), ff = V3::Zero();
+      for (Index k = lo[c]; k < hi[c]; ++k) term(k, s, f, t, ff);
       cf[c] = f;
       ct[c] = t;
+      if (cff != nullptr) cff[c] = ff;
     });
   }
 
-  /// Body sums of the chunk partial sums (bodies whose load is summed; others keep theirs):
-  /// `store(body, f, t)`.
-  template <class Store>
-  void sum_bodies(Store store) {
+  /// For every body, `each(body, summed, f, t, f_free)`: the sums of its chunk sums in chunk
+  /// order (zero, and summed false, for a body whose load is not summed; f_free zero unless
+  /// `free_part`, as in sum_chunks).
+  template <class Each>
+  void sum_bodies(bool free_part, Each each) {
     Body* pb = Exec::ptr(bodies_);
     const Index* bc = Exec::ptr(body_chunk_);
     const V3* cf = Exec::ptr(chunk_f_);
     const V3* ct = Exec::ptr(chunk_t_);
+    const V3* cff = free_part ? Exec::ptr(chunk_free_) : nullptr;
     Exec::for_each(bodies_.size(), SPHDEM_LAMBDA(int b) {
-      if (bc[b] == bc[b + 1]) return;
-      V3 f = V3::Zero(), t = V3::Zero();
+      V3 f = V3::Zero(), t = V3::Zero(), ff = V3::Zero();
       for (Index c = bc[b]; c < bc[b + 1]; ++c) {
         f += cf[c];
         t += ct[c];
+        if (cff != nullptr) ff += cff[c];
       }
-      store(pb[b], f, t);
+      each(pb[b], bc[b] != bc[b + 1], f, t, ff);
     });
+  }
+
+  /// Contact chunk sums: force and torque, and a building's part from free bodies (exactly
+  /// zero with no free partner, exactly its contact force with only free ones).
+  void sum_contact_chunks() {
+    const V3* pf = Exec::ptr(force_);
+    const V3* pt = Exec::ptr(torque_);
+    const V3* pff = has_building_ ? Exec::ptr(free_force_) : nullptr;
+    sum_chunks(has_building_, SPHDEM_LAMBDA(Index k, const Body& s, V3& f, V3& t, V3& ff) {
+      f += pf[k];
+      t += pt[k];
+      if (pff != nullptr && s.building) ff += pff[k];
+    });
+  }
+  SPHDEM_HOST_DEVICE static void store_contacts(Body& s, const V3& f, const V3& t, const V3& f_free) {
+    s.f_contact = f;
+    s.t_contact = t;
+    if (s.building) s.f_free = f_free;
   }
 
   /// Body contact force and torque = sums over the body's particles (bodies whose load is
-  /// summed; others keep zero).
+  /// summed; others keep zero), without a kick: the forces a step starts from.
   void reduce_contacts() {
-    const V3* pf = Exec::ptr(force_);
-    const V3* pt = Exec::ptr(torque_);
-    sum_chunks(SPHDEM_LAMBDA(Index k, const Body&, V3& f, V3& t) {
-      f += pf[k];
-      t += pt[k];
-    });
-    sum_bodies(SPHDEM_LAMBDA(Body & s, const V3& f, const V3& t) {
-      s.f_contact = f;
-      s.t_contact = t;
-    });
-    if (has_building_) reduce_free_contacts();
-  }
-
-  /// A building's contact force from free bodies, summed as f_contact is (same chunks, same
-  /// order: with no free partner it is exactly zero, and exactly f_contact with only free ones).
-  void reduce_free_contacts() {
-    const V3* pf = Exec::ptr(free_force_);
-    sum_chunks(SPHDEM_LAMBDA(Index k, const Body& s, V3& f, V3&) {
-      if (s.building) f += pf[k];
-    });
-    sum_bodies(SPHDEM_LAMBDA(Body & s, const V3& f, const V3&) {
-      if (s.building) s.f_free = f;
-    });
-  }
-
-  /// Body external force and torque from the per-particle external forces (held).
-  void reduce_external() {
-    const V3* pe = Exec::ptr(ext_);
-    const V3* px = Exec::ptr(x_);
-    sum_chunks(SPHDEM_LAMBDA(Index k, const Body& s, V3& f, V3& t) {
-      f += pe[k];
-      t += (px[k] - s.x).cross(pe[k]);
-    });
-    sum_bodies(SPHDEM_LAMBDA(Body & s, const V3& f, const V3& t) {
-      s.f_ext = f;
-      s.t_ext = t;
+    sum_contact_chunks();
+    sum_bodies(has_building_, SPHDEM_LAMBDA(Body & s, bool summed, const V3& f, const V3& t, const V3& f_free) {
+      if (summed) store_contacts(s, f, t, f_free);
     });
   }
 
