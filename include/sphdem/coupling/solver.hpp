@@ -226,7 +226,8 @@ class Solver {
 
   Soil soil_;
   Dem dem_;
-  typename Exec::template vector<Vec<double, 3>> weighted_v_;  // scratch of one step
+  // Scratch of one step; a scene without rocks carries none.
+  std::conditional_t<has_dem, typename Exec::template vector<Vec<double, 3>>, detail::NoDem> weighted_v_;
   Coupling coupling_{};
   Real dem_dt_ = 0;
   bool energy_on_ = false;
